@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.18)
+# Debian's VTK config needs C enabled (its MPI::MPI_C target).
+project(LPSStudio VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(LPS_BUILD_GUI "Build the Qt/VTK GUI (lps-studio, lps_widgets)" ON)
+option(LPS_BUILD_TESTS "Build tests and benchmarks" ON)
+
+# Path of the shared test data (real scans); tests skip when it is absent.
+set(LPS_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with real test data")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(model)
+if(EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
+  add_subdirectory(inference)
+endif()
+if(LPS_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(LPS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

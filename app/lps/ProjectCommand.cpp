@@ -1,0 +1,75 @@
+// `lps project`: the colourised range image of a scan as a PNG.
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/lps/CliSupport.h"
+#include "app/lps/ScanInput.h"
+#include "app/lps/Subcommands.h"
+#include "model/colouring/PointColouring.h"
+#include "model/io/AtomicFile.h"
+
+namespace lps::cli {
+namespace {
+
+struct ProjectOptions {
+  ScanInput input;
+  std::string schema_path;
+  std::string channel = "range";
+  std::string out_path;
+  int row_scale = 1;
+};
+
+Result<std::vector<Rgb>> colorsFor(const ProjectOptions& o, const Scan& scan,
+                                   const PanopticLabels& labels) {
+  if (o.channel == "range") return scalarColors(pointRanges(scan), 0.f, 80.f);
+  if (o.channel == "intensity") return scalarColors(pointIntensities(scan), 0.f, 1.f);
+  if (labels.empty()) return badInput("--channel " + o.channel + " needs --labels");
+  if (o.channel == "instance") return instanceColors(labels);
+  auto schema = loadSchema(o.schema_path);
+  if (!schema) return schema.error();
+  return semanticColors(labels, *schema);
+}
+
+int runProject(const ProjectOptions& o) {
+  auto scan = o.input.loadScan();
+  if (!scan) return fail(scan.error());
+  auto labels = o.input.loadLabels(scan->size());
+  if (!labels) return fail(labels.error());
+  auto config = o.input.projectionConfig(*scan);
+  if (!config) return fail(config.error());
+  const ProjectedScan projected = projectScan(*scan, *config);
+  for (const auto& w : projected.assignment.warnings) warn(w);
+  auto colors = colorsFor(o, *scan, *labels);
+  if (!colors) return fail(colors.error());
+  const RangeImage& img = projected.image;
+  const std::vector<Rgb> pixels = rangeImageColors(img, *colors);
+  cv::Mat bgr(img.height() * o.row_scale, img.width(), CV_8UC3);
+  for (int r = 0; r < bgr.rows; ++r) {
+    for (int c = 0; c < img.width(); ++c) {
+      const Rgb& p = pixels[img.pixelIndex(r / o.row_scale, c)];
+      bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(p.b, p.g, p.r);
+    }
+  }
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", bgr, png)) return fail(internalError("PNG encoding failed"));
+  const Status written = writeFileAtomically(o.out_path, png.data(), png.size());
+  if (!written) return fail(written.error());
+  return kSuccess;
+}
+
+}  // namespace
+
+void addProjectCommand(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<ProjectOptions>();
+  CLI::App* cmd = app.add_subcommand("project", "Write the colourised range image as PNG");
+  options->input.addOptions(*cmd);
+  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  cmd->add_option("--channel", options->channel, "What to colour")
+      ->check(CLI::IsMember({"range", "intensity", "label", "instance"}));
+  cmd->add_option("--out", options->out_path, "Output PNG")->required();
+  cmd->add_option("--row-scale", options->row_scale, "Stretch each row to N pixels")
+      ->check(CLI::Range(1, 32));
+  cmd->callback([options, &run] { run = [options] { return runProject(*options); }; });
+}
+
+}  // namespace lps::cli

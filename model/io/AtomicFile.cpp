@@ -1,0 +1,92 @@
+#include "model/io/AtomicFile.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace lps {
+namespace fs = std::filesystem;
+namespace {
+
+Error ioError(const std::string& path, const std::string& what) {
+  return badInput("cannot write " + path + ": " + what + " (" + std::strerror(errno) + ")");
+}
+
+bool writeAll(int fd, const char* data, std::size_t bytes) {
+  while (bytes > 0) {
+    const ssize_t n = ::write(fd, data, bytes);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += n;
+    bytes -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+void syncFolder(const fs::path& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+Status writeFileAtomically(const std::string& path, const void* data, std::size_t bytes,
+                           const AtomicWriteOptions& options) {
+  const fs::path target(path);
+  const fs::path folder = target.parent_path();
+  std::string tmpl = (folder / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  const int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) return ioError(path, "cannot create a temporary file in its folder");
+  const bool written = writeAll(fd, static_cast<const char*>(data), bytes);
+  const int write_errno = errno;
+  const bool synced = written && ::fsync(fd) == 0;
+  ::fchmod(fd, 0644);
+  if (::close(fd) != 0 || !synced) {
+    errno = written ? errno : write_errno;
+    ::unlink(tmpl.c_str());
+    return ioError(path, written ? "flush failed" : "write failed (disk full?)");
+  }
+  if (options.keep_backup && fs::exists(target)) {
+    const std::string backup = path + ".bak";
+    ::unlink(backup.c_str());
+    if (::link(path.c_str(), backup.c_str()) != 0) {
+      std::error_code ec;
+      fs::copy_file(target, backup, fs::copy_options::overwrite_existing, ec);
+      if (ec) {
+        ::unlink(tmpl.c_str());
+        return ioError(path, "cannot keep a backup at " + backup);
+      }
+    }
+  }
+  if (::rename(tmpl.c_str(), path.c_str()) != 0) {
+    ::unlink(tmpl.c_str());
+    return ioError(path, "rename of the temporary file failed");
+  }
+  syncFolder(folder);
+  return Status::ok();
+}
+
+Result<std::string> readWholeFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return badInput(path + ": no such file");
+  if (fs::is_directory(path, ec)) return badInput(path + ": is a folder, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return badInput(path + ": cannot open for reading");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) return badInput(path + ": read error");
+  return buffer.str();
+}
+
+}  // namespace lps

@@ -1,0 +1,27 @@
+#pragma once
+// Crash-safe file replacement: write a temporary file in the target's folder, fsync, rename.
+// A reader never sees a half-written file and a failed write leaves the old file intact.
+
+#include <cstddef>
+#include <string>
+
+#include "model/core/Result.h"
+
+namespace lps {
+
+struct AtomicWriteOptions {
+  // Keep the file being replaced as `<path>.bak` (hard link, so no extra copy).
+  bool keep_backup = false;
+  AtomicWriteOptions& keepBackup(bool v) {
+    keep_backup = v;
+    return *this;
+  }
+};
+
+Status writeFileAtomically(const std::string& path, const void* data, std::size_t bytes,
+                           const AtomicWriteOptions& options = {});
+
+// Whole file into memory, with a message naming the file on failure.
+Result<std::string> readWholeFile(const std::string& path);
+
+}  // namespace lps
