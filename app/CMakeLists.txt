@@ -1,10 +1,18 @@
 add_library(lps_cli_support STATIC lps/CliSupport.cpp lps/ScanInput.cpp)
-target_link_libraries(lps_cli_support PUBLIC lps_model CLI11::CLI11)
+target_link_libraries(lps_cli_support PUBLIC lps_model CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-add_executable(lps lps/main.cpp lps/InfoCommand.cpp lps/ProjectCommand.cpp)
-target_link_libraries(lps PRIVATE lps_cli_support lps_model nlohmann_json::nlohmann_json)
+# Every lps/*Command.cpp registers one subcommand (see lps/Subcommands.h).
+file(GLOB LPS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lps/*Command.cpp)
+add_executable(lps lps/main.cpp ${LPS_CLI_COMMANDS})
+target_link_libraries(lps PRIVATE lps_cli_support lps_model)
+if(TARGET lps_inference)
+  target_link_libraries(lps PRIVATE lps_inference)
+endif()
 
 if(LPS_BUILD_GUI)
-  add_executable(lps-studio studio/main.cpp)
+  file(GLOB LPS_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.h)
+  add_executable(lps-studio ${LPS_STUDIO_SOURCES})
+  set_target_properties(lps-studio PROPERTIES AUTOMOC ON)
   target_link_libraries(lps-studio PRIVATE lps_widgets lps_model)
 endif()

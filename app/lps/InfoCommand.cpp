@@ -88,3 +88,5 @@ void addInfoCommand(CLI::App& app, Runner& run) {
 }
 
 }  // namespace lps::cli
+
+LPS_SUBCOMMAND(lps::cli::addInfoCommand);

@@ -73,3 +73,5 @@ void addProjectCommand(CLI::App& app, Runner& run) {
 }
 
 }  // namespace lps::cli
+
+LPS_SUBCOMMAND(lps::cli::addProjectCommand);

@@ -10,8 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"lps: LiDAR panoptic segmentation tools (LPS Studio)"};
   app.require_subcommand(1);
   lps::cli::Runner run;
-  lps::cli::addInfoCommand(app, run);
-  lps::cli::addProjectCommand(app, run);
+  for (auto factory : lps::cli::subcommandFactories()) factory(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
