@@ -2,8 +2,8 @@
 # Installs what is missing, builds, and opens LPS Studio on the default data.
 set -euo pipefail
 cd "$(dirname "$0")"
-tools/install-deps.sh
-tools/build.sh
+app/scripts/install-deps.sh
+app/scripts/build.sh
 DATA=${LPS_DEFAULT_DATA:-"$PWD/build/default-data"}
 if [[ -x build/app/lps && ! -d "$DATA/sequences" ]] && build/app/lps simulate --help >/dev/null 2>&1; then
   echo "Generating the default synthetic sequence in $DATA"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Configures and builds LPS Studio (Release, ccache when present, -j2) into ./build.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build build -j "${LPS_JOBS:-2}"
