@@ -32,6 +32,14 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+# Imported targets are directory-scoped: find the big frameworks here so every folder sees them.
+if(EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
+  find_package(Torch REQUIRED)
+endif()
+if(LPS_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
+endif()
+
 add_subdirectory(model)
 if(EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
   add_subdirectory(inference)

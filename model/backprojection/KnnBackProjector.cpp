@@ -35,50 +35,60 @@ BackProjectedLabels KnnBackProjector::project(const RangeImage& image,
   out.vote_share.assign(n, 0.f);
   const auto& ranges = image.pointRanges();
 
-  std::vector<std::pair<float, int>> candidates(cells);  // (distance, cell)
+  // Range per pixel with +inf where empty, so the inner loop needs no occupancy test.
+  std::vector<float> pixel_range(image.pixelCount());
+  for (int p = 0; p < image.pixelCount(); ++p) {
+    pixel_range[p] = image.closestPoint(p) >= 0 ? image.range(p) : kInf;
+  }
+  std::vector<int> column_of(win);
+  std::vector<float> best_d(k + 1);
+  std::vector<int> best_pixel(k + 1);
   std::vector<uint32_t> voters(k);
   for (std::size_t i = 0; i < n; ++i) {
     const int pixel = image.pixelOfPoint(i);
     if (pixel < 0) continue;
     const int row = pixel / W, col = pixel % W;
     const float own = ranges[i];
-    for (int dr = -half; dr <= half; ++dr) {
-      for (int dc = -half; dc <= half; ++dc) {
-        const int cell = (dr + half) * win + (dc + half);
-        int r = row + dr, c = col + dc;
-        if (options_.wrap_columns) c = (c + W) % W;
-        float d = kInf;
-        if (r >= 0 && r < H && c >= 0 && c < W) {
-          const int q = r * W + c;
-          if (dr == 0 && dc == 0) {
-            d = 0.f;  // the centre uses the point's own range
-          } else if (image.closestPoint(q) >= 0) {
-            d = std::abs(image.range(q) - own);
-          }
-          d *= weights_[cell];
+    for (int dc = 0; dc < win; ++dc) {
+      int c = col + dc - half;
+      if (options_.wrap_columns) c = (c + W) % W;
+      column_of[dc] = (c >= 0 && c < W) ? c : -1;
+    }
+    // Keep the k smallest (distance, cell) in a sorted array; cells arrive in index order,
+    // so inserting only when strictly smaller keeps ties in cell order.
+    int kept = 0;
+    for (int dr = 0; dr < win; ++dr) {
+      const int r = row + dr - half;
+      if (r < 0 || r >= H) continue;
+      for (int dc = 0; dc < win; ++dc) {
+        const int c = column_of[dc];
+        if (c < 0) continue;
+        const int q = r * W + c;
+        const float d = (dr == half && dc == half) ? 0.f
+                                                   : std::abs(pixel_range[q] - own) *
+                                                         weights_[dr * win + dc];
+        if (!(d <= cutoff)) continue;  // cannot vote: skip early (also empty pixels)
+        if (kept == k && !(d < best_d[k - 1])) continue;
+        int j = kept < k ? kept++ : k - 1;
+        while (j > 0 && d < best_d[j - 1]) {
+          best_d[j] = best_d[j - 1];
+          best_pixel[j] = best_pixel[j - 1];
+          --j;
         }
-        candidates[cell] = {d, cell};
+        best_d[j] = d;
+        best_pixel[j] = q;
       }
     }
-    // Ties broken by cell index, so the result does not depend on the sort's internals.
-    std::partial_sort(candidates.begin(), candidates.begin() + k, candidates.end());
-    int voter_count = 0;
-    for (int j = 0; j < k; ++j) {
-      if (!(candidates[j].first <= cutoff)) continue;
-      const int cell = candidates[j].second;
-      const int r = row + cell / win - half;
-      int c = col + cell % win - half;
-      if (options_.wrap_columns) c = (c + W) % W;
-      voters[voter_count++] = pixel_labels[r * W + c];
-    }
-    if (voter_count == 0) continue;
-    std::sort(voters.begin(), voters.begin() + voter_count);
+    if (kept == 0) continue;
+    // Majority vote, ties to the smaller label.
+    for (int j = 0; j < kept; ++j) voters[j] = pixel_labels[best_pixel[j]];
+    std::sort(voters.begin(), voters.begin() + kept);
     uint32_t best = voters[0];
     int best_votes = 0;
-    for (int j = 0; j < voter_count;) {
+    for (int j = 0; j < kept;) {
       int e = j;
-      while (e < voter_count && voters[e] == voters[j]) ++e;
-      if (e - j > best_votes) {  // strict: ties go to the smaller label
+      while (e < kept && voters[e] == voters[j]) ++e;
+      if (e - j > best_votes) {
         best_votes = e - j;
         best = voters[j];
       }

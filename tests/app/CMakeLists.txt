@@ -1,0 +1,2 @@
+lps_add_gtest(test_lps_cli SOURCES test_info_project.cpp LIBS lps_model nlohmann_json::nlohmann_json)
+add_dependencies(test_lps_cli lps)

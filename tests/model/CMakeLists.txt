@@ -1,0 +1,9 @@
+lps_add_gtest(test_model_foundation
+  SOURCES
+    test_label_schema.cpp
+    test_point_cloud_readers.cpp
+    test_label_file.cpp
+    test_dataset.cpp
+    test_projection.cpp
+    test_knn_backprojection.cpp
+  LIBS lps_model)
