@@ -1,0 +1,50 @@
+#pragma once
+// Ground truth for the instance head, and Mask R-CNN's target assignment and sampling
+// (REFERENCE.md section 4): IoU assignment of anchors (0.7 / 0.3) and RoIs (0.5), balanced
+// sampling of 256 anchors at 50% positives and 256 RoIs at 25% positives.
+
+#include <torch/types.h>
+
+#include <vector>
+
+namespace lps::inference {
+
+// Instances of one image, from its projected panoptic labels.
+struct GroundTruthInstances {
+  torch::Tensor boxes;   // G x 4 float: x1, y1, x2, y2 in input pixels (pixel edges)
+  torch::Tensor things;  // G int64: index into the thing classes
+  torch::Tensor masks;   // G x H x W float 0/1
+  int64_t size() const { return boxes.defined() ? boxes.size(0) : 0; }
+};
+
+// semantic: H x W int64 learning ids; instance: H x W int64 ids (0 = none). Each distinct
+// (thing class, instance id > 0) pair with at least `min_pixels` pixels becomes one instance.
+GroundTruthInstances instancesFromPanoptic(const torch::Tensor& semantic,
+                                           const torch::Tensor& instance,
+                                           const std::vector<int>& thing_classes,
+                                           int64_t min_pixels = 1);
+
+struct IouAssignerOptions {
+  double positive_iou = 0.7;
+  double negative_iou = 0.3;
+  // Also make each GT's best anchor positive when its IoU is at least this (Faster R-CNN), so
+  // that small objects get anchors; <= 0 disables.
+  double low_quality_min_iou = 0.3;
+  IouAssignerOptions& positiveIou(double v) { positive_iou = v; return *this; }
+  IouAssignerOptions& negativeIou(double v) { negative_iou = v; return *this; }
+  IouAssignerOptions& lowQualityMinIou(double v) { low_quality_min_iou = v; return *this; }
+};
+
+struct IouAssignment {
+  torch::Tensor labels;   // N int64: 1 positive, 0 negative, -1 ignored
+  torch::Tensor matched;  // N int64: index of the best GT (meaningful for positives)
+};
+
+IouAssignment assignByIou(const torch::Tensor& boxes, const torch::Tensor& gt_boxes,
+                          const IouAssignerOptions& options);
+
+// Keeps at most `count` labelled entries, positives up to count * positive_fraction and the
+// rest negatives, chosen at random (torch's global generator); the others become -1.
+torch::Tensor sampleBalanced(const torch::Tensor& labels, int64_t count, double positive_fraction);
+
+}  // namespace lps::inference

@@ -1,0 +1,3 @@
+if(TARGET lps_inference)
+  lps_add_gtest(test_training_losses SOURCES test_losses.cpp test_instance_targets.cpp LIBS lps_inference)
+endif()
