@@ -8,3 +8,4 @@ function(lps_add_benchmark name)
 endfunction()
 
 lps_add_benchmark(bench_projection SOURCES bench_projection.cpp LIBS lps_model)
+lps_add_benchmark(bench_annotation SOURCES bench_annotation.cpp LIBS lps_model)

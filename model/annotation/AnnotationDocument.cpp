@@ -1,0 +1,145 @@
+#include "model/annotation/AnnotationDocument.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <utility>
+
+#include "model/io/LabelFile.h"
+#include "model/io/PointCloudReaders.h"
+
+namespace lps {
+
+Result<AnnotationDocument> AnnotationDocument::create(std::shared_ptr<const Scan> scan,
+                                                      PanopticLabels labels, LabelSchema schema,
+                                                      std::string label_path,
+                                                      std::vector<Provenance> provenance,
+                                                      Provenance loaded_as) {
+  if (!scan) return badInput("annotation document: no scan given");
+  if (labels.size() != scan->size()) {
+    return badInput(label_path + ": " + std::to_string(labels.size()) + " labels for a scan of " +
+                    std::to_string(scan->size()) + " points");
+  }
+  if (!provenance.empty() && provenance.size() != labels.size()) {
+    return badInput(label_path + ": " + std::to_string(provenance.size()) +
+                    " provenance entries for " + std::to_string(labels.size()) + " points");
+  }
+  if (provenance.empty()) {
+    provenance.resize(labels.size());
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      provenance[i] = labels.semantic(i) == 0 ? Provenance::kUnlabelled : loaded_as;
+    }
+  }
+  AnnotationDocument doc;
+  doc.scan_ = std::move(scan);
+  doc.schema_ = std::move(schema);
+  doc.labels_ = std::move(labels);
+  doc.provenance_ = std::move(provenance);
+  doc.label_path_ = std::move(label_path);
+  return doc;
+}
+
+Result<AnnotationDocument> AnnotationDocument::open(const std::string& scan_path,
+                                                    const std::string& label_path,
+                                                    LabelSchema schema, Provenance loaded_as) {
+  auto scan = readPointCloud(scan_path);
+  if (!scan) return scan.error();
+  const std::size_t n = scan->size();
+  PanopticLabels labels(n, 0);
+  std::error_code ec;
+  if (std::filesystem::exists(label_path, ec)) {
+    auto read = readLabelFile(label_path, n);
+    if (!read) return read.error();
+    labels = std::move(*read);
+  }
+  return create(std::make_shared<const Scan>(std::move(*scan)), std::move(labels),
+                std::move(schema), label_path, {}, loaded_as);
+}
+
+// --- steps, strokes, undo ------------------------------------------------------------------
+
+void AnnotationDocument::beginStroke() {
+  in_stroke_ = true;
+  stroke_has_step_ = false;
+}
+
+void AnnotationDocument::endStroke() {
+  in_stroke_ = false;
+  stroke_has_step_ = false;
+}
+
+void AnnotationDocument::commit(std::string name, LabelDiff diff) {
+  if (diff.empty()) return;
+  const bool merge = in_stroke_ && stroke_has_step_;
+  journalStep(JournalRecordKind::kEdit, merge, name, diff);
+  diff.applyForward(labels_, provenance_);
+  std::vector<uint32_t> points = diff.points();
+  history_.record(std::move(name), std::move(diff), merge);
+  if (in_stroke_) stroke_has_step_ = true;
+  compactJournalIfLarge();
+  ++revision_;
+  notify(DocumentChange::Kind::kEdit, std::move(points));
+}
+
+bool AnnotationDocument::undo() { return moveInHistory(false); }
+bool AnnotationDocument::redo() { return moveInHistory(true); }
+
+bool AnnotationDocument::moveInHistory(bool forward) {
+  if (forward ? !canRedo() : !canUndo()) return false;
+  stroke_has_step_ = false;  // later samples of a stroke start a new step
+  const EditStep& step = forward ? history_.stepToRedo() : history_.stepToUndo();
+  journalStep(forward ? JournalRecordKind::kRedo : JournalRecordKind::kUndo, false, step.name,
+              step.diff);
+  if (forward) {
+    step.diff.applyForward(labels_, provenance_);
+    history_.moveForward();
+  } else {
+    step.diff.applyBackward(labels_, provenance_);
+    history_.moveBack();
+  }
+  compactJournalIfLarge();
+  ++revision_;
+  notify(forward ? DocumentChange::Kind::kRedo : DocumentChange::Kind::kUndo, step.diff.points());
+  return true;
+}
+
+// --- saving --------------------------------------------------------------------------------
+
+Status AnnotationDocument::save() { return saveAs(label_path_); }
+
+Status AnnotationDocument::saveAs(const std::string& label_path) {
+  if (label_path.empty()) return badInput("no label file path to save to");
+  if (auto s = writeLabelFile(label_path, labels_, AtomicWriteOptions().keepBackup(true)); !s) {
+    return s;
+  }
+  // The label file now holds every edit; the journal of the old path has done its job.
+  if (journal_) {
+    autosave_status_ = journal_->remove();
+    journal_.reset();
+  }
+  label_path_ = label_path;
+  history_.markClean();
+  stroke_has_step_ = false;
+  notify(DocumentChange::Kind::kSaved, {});
+  return Status::ok();
+}
+
+// --- observers -----------------------------------------------------------------------------
+
+int AnnotationDocument::addObserver(DocumentObserver observer) {
+  observers_.emplace_back(next_observer_id_, std::move(observer));
+  return next_observer_id_++;
+}
+
+void AnnotationDocument::removeObserver(int id) {
+  observers_.erase(std::remove_if(observers_.begin(), observers_.end(),
+                                  [id](const auto& o) { return o.first == id; }),
+                   observers_.end());
+}
+
+void AnnotationDocument::notify(DocumentChange::Kind kind, std::vector<uint32_t> points) {
+  if (observers_.empty()) return;
+  DocumentChange change{kind, std::move(points), revision_, isDirty()};
+  for (const auto& [id, observer] : observers_) observer(change);
+}
+
+}  // namespace lps

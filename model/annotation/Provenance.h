@@ -1,0 +1,27 @@
+#pragma once
+// Where a point's current label came from, so annotators can tell their own work from a
+// network's guess and curation can weigh labels by trust.
+
+#include <cstdint>
+
+namespace lps {
+
+enum class Provenance : uint8_t { kUnlabelled = 0, kPredicted = 1, kPseudo = 2, kManual = 3 };
+
+inline const char* provenanceName(Provenance p) {
+  switch (p) {
+    case Provenance::kUnlabelled:
+      return "unlabelled";
+    case Provenance::kPredicted:
+      return "predicted";
+    case Provenance::kPseudo:
+      return "pseudo";
+    case Provenance::kManual:
+      return "manual";
+  }
+  return "unknown";
+}
+
+inline bool isValidProvenance(uint8_t value) { return value <= 3; }
+
+}  // namespace lps

@@ -1,0 +1,99 @@
+#pragma once
+// Point selections made in the range image: a brush disk around a pixel and a region fill by
+// range continuity. Both can reach the points hidden behind a pixel's closest point (about 40% of
+// a KITTI scan at 64 x 2048), which point_labeler users could not label.
+
+#include <cstdint>
+#include <vector>
+
+#include "model/core/Result.h"
+#include "model/projection/RangeImage.h"
+
+namespace lps {
+
+// Which of a pixel's points a selection takes.
+struct HiddenPointOptions {
+  bool include_hidden = false;
+  // Hidden points count when their range exceeds the pixel's closest range by at most this.
+  float hidden_range_tolerance = 0.5f;  // metres
+  HiddenPointOptions& includeHidden(bool v) {
+    include_hidden = v;
+    return *this;
+  }
+  HiddenPointOptions& hiddenRangeTolerance(float v) {
+    hidden_range_tolerance = v;
+    return *this;
+  }
+};
+
+struct BrushOptions {
+  float radius_pixels = 5.f;
+  bool wrap_columns = true;  // the image is a 360 degree panorama
+  HiddenPointOptions hidden;
+  BrushOptions& radiusPixels(float v) {
+    radius_pixels = v;
+    return *this;
+  }
+  BrushOptions& wrapColumns(bool v) {
+    wrap_columns = v;
+    return *this;
+  }
+  BrushOptions& hiddenPoints(const HiddenPointOptions& v) {
+    hidden = v;
+    return *this;
+  }
+};
+
+struct RegionFillOptions {
+  // Neighbouring pixels join the region when their ranges differ by at most this.
+  float range_tolerance = 0.3f;  // metres
+  bool wrap_columns = true;
+  bool eight_connected = false;
+  HiddenPointOptions hidden;
+  RegionFillOptions& rangeTolerance(float v) {
+    range_tolerance = v;
+    return *this;
+  }
+  RegionFillOptions& wrapColumns(bool v) {
+    wrap_columns = v;
+    return *this;
+  }
+  RegionFillOptions& eightConnected(bool v) {
+    eight_connected = v;
+    return *this;
+  }
+  RegionFillOptions& hiddenPoints(const HiddenPointOptions& v) {
+    hidden = v;
+    return *this;
+  }
+};
+
+// Pixels whose centre is within the radius of (row, col); empty pixels are skipped.
+std::vector<int> brushPixels(const RangeImage& image, int row, int col,
+                             const BrushOptions& options);
+Result<std::vector<uint32_t>> brushPoints(const RangeImage& image, int row, int col,
+                                          const BrushOptions& options);
+
+// Flood fill from the seed over occupied pixels; ascending pixel indices. Empty seed: none.
+Result<std::vector<int>> regionFillPixels(const RangeImage& image, int seed_row, int seed_col,
+                                          const RegionFillOptions& options);
+Result<std::vector<uint32_t>> regionFillPoints(const RangeImage& image, int seed_row, int seed_col,
+                                               const RegionFillOptions& options);
+
+// A polygon drawn in the range image, vertices in pixel coordinates (x = column, y = row; the
+// centre of pixel (r, c) is (c + 0.5, r + 0.5)). It does not wrap around the 360 degree seam.
+struct PixelPolygon {
+  std::vector<float> xs;
+  std::vector<float> ys;
+};
+
+// Occupied pixels whose centre is inside the polygon (even-odd rule), ascending.
+Result<std::vector<int>> lassoPixels(const RangeImage& image, const PixelPolygon& polygon);
+Result<std::vector<uint32_t>> lassoPoints(const RangeImage& image, const PixelPolygon& polygon,
+                                          const HiddenPointOptions& hidden);
+
+// The points of the pixels (the closest one, plus hidden ones when asked), ascending, unique.
+std::vector<uint32_t> pointsOfPixels(const RangeImage& image, const std::vector<int>& pixels,
+                                     const HiddenPointOptions& hidden);
+
+}  // namespace lps

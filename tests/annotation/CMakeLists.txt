@@ -1,0 +1,10 @@
+lps_add_gtest(test_annotation
+  SOURCES
+    test_document_operations.cpp
+    test_undo_property.cpp
+    test_point_components.cpp
+    test_range_selection.cpp
+    test_edit_journal.cpp
+    test_document_saving.cpp
+    test_history_and_classes.cpp
+  LIBS lps_model)
