@@ -1,39 +1,55 @@
-// lps-studio: opens a scan given on the command line and shows its range image.
+// lps-studio: the LPS Studio main window. See StudioCommandLine.h for the command line.
+
+#include <QVTKOpenGLNativeWidget.h>
 
 #include <QApplication>
-#include <QMainWindow>
-#include <QMessageBox>
-#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <cstdio>
 
-#include "model/colouring/PointColouring.h"
-#include "model/io/LabelFile.h"
-#include "model/io/PointCloudReaders.h"
+#include "ScreenshotMode.h"
+#include "StudioCommandLine.h"
 #include "model/io/ResourcePaths.h"
-#include "model/projection/ScanProjector.h"
-#include "widgets/rangeview/RangeImageView.h"
+#include "model/schema/LabelSchema.h"
+#include "widgets/studio/MainWindow.h"
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setApplicationName("LPS Studio");
-  QMainWindow window;
-  auto* view = new lps::RangeImageView(&window);
-  window.setCentralWidget(view);
-  window.resize(1400, 400);
-  const QStringList args = QApplication::arguments();
-  if (args.size() > 1) {
-    const std::string path = args[1].toStdString();
-    auto scan = lps::readPointCloud(path);
-    if (!scan) {
-      QMessageBox::critical(&window, "LPS Studio", QString::fromStdString(scan.message()));
-    } else {
-      const auto projected = lps::projectScan(*scan, lps::ProjectionConfig());
-      std::vector<lps::Rgb> colors = lps::scalarColors(lps::pointRanges(*scan), 0.f, 80.f);
-      window.statusBar()->showMessage(
-          QString("%1: %2 points").arg(args[1]).arg(static_cast<qulonglong>(scan->size())));
-      view->setImage(lps::rangeImageColors(projected.image, colors), projected.image.height(),
-                     projected.image.width());
-    }
+  QStringList arguments;
+  for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+  QString error;
+  const auto line = lps::parseStudioCommandLine(arguments, error);
+  if (!line) {
+    std::fprintf(stderr, "lps-studio: %s\n", qPrintable(error));
+    return 2;
   }
+  if (!line->help_text.isEmpty()) {
+    std::printf("%s", qPrintable(line->help_text));
+    return 0;
+  }
+
+  // VTK's GL view needs its surface format before the application exists.
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("lps-studio");
+  QApplication::setOrganizationName("LPS Studio");
+  QApplication::setApplicationVersion(LPS_STUDIO_VERSION);
+  const std::string schema_path =
+      line->schema_path.isEmpty() ? lps::defaultSchemaPath() : line->schema_path.toStdString();
+  lps::Result<lps::LabelSchema> schema = lps::LabelSchema::load(schema_path);
+  if (!schema) {
+    std::fprintf(stderr, "lps-studio: %s\n", schema.message().c_str());
+    return 2;
+  }
+
+  const bool screenshot = !line->screenshot_file.isEmpty();
+  // A screenshot run must not depend on (or change) the user's saved window layout.
+  lps::MainWindow window(std::move(schema.value()),
+                         lps::StudioOptions().useSettings(!screenshot).errorDialogs(!screenshot));
+  if (screenshot) return lps::runScreenshot(window, *line);
+
   window.show();
+  if (!line->path.isEmpty() && window.openPath(line->path) && line->scan_index > 0) {
+    window.showScan(line->scan_index);
+  }
+  if (line->mode) window.setColourMode(*line->mode);
   return QApplication::exec();
 }

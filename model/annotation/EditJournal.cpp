@@ -64,19 +64,6 @@ Error journalError(const std::string& path, const std::string& what) {
   return badInput("autosave journal " + path + ": " + what + " (" + std::strerror(errno) + ")");
 }
 
-bool writeAll(int fd, const char* data, std::size_t bytes) {
-  while (bytes > 0) {
-    const ssize_t n = ::write(fd, data, bytes);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    data += n;
-    bytes -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 std::string encodeRecordBody(JournalRecordKind kind, bool merge, const std::string& full_name,
                              const LabelDiff& diff) {
   ByteWriter w;
@@ -200,19 +187,13 @@ Result<EditJournal> EditJournal::create(const std::string& path, const JournalHe
   const std::string bytes = encodeHeader(header);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) return journalError(path, "cannot create");
-  if (!writeAll(fd, bytes.data(), bytes.size()) || ::fsync(fd) != 0) {
+  if (!writeAllToDescriptor(fd, bytes.data(), bytes.size()) || ::fsync(fd) != 0) {
     const Error e = journalError(path, "cannot write the header");
     ::close(fd);
     ::unlink(path.c_str());
     return e;
   }
-  // The new directory entry must survive a power loss too.
-  const std::string folder = fs::path(path).parent_path().string();
-  const int dir = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
+  syncFolder(fs::path(path).parent_path().string());  // the new entry must survive power loss
   EditJournal journal(path, fd, bytes.size(), options);
   journal.sync_count_ = 1;
   return journal;
@@ -312,7 +293,7 @@ Status EditJournal::append(JournalRecordKind kind, bool merge_with_previous,
   if (fd_ < 0) return badInput("autosave journal " + path_ + " is closed");
   const std::string record = encodeRecord(kind, merge_with_previous, name, diff);
   // One write per record: a crash leaves a whole record or a torn one the reader drops.
-  if (!writeAll(fd_, record.data(), record.size())) {
+  if (!writeAllToDescriptor(fd_, record.data(), record.size())) {
     const Error e = journalError(path_, "cannot append a record (disk full?)");
     // Later records must not land behind a half-written one, where replay would never reach.
     if (::ftruncate(fd_, static_cast<off_t>(bytes_)) != 0) close();

@@ -18,28 +18,29 @@ Error ioError(const std::string& path, const std::string& what) {
   return badInput("cannot write " + path + ": " + what + " (" + std::strerror(errno) + ")");
 }
 
-bool writeAll(int fd, const char* data, std::size_t bytes) {
+}  // namespace
+
+bool writeAllToDescriptor(int fd, const void* data, std::size_t bytes) {
+  const char* p = static_cast<const char*>(data);
   while (bytes > 0) {
-    const ssize_t n = ::write(fd, data, bytes);
+    const ssize_t n = ::write(fd, p, bytes);
     if (n < 0) {
       if (errno == EINTR) continue;
       return false;
     }
-    data += n;
+    p += n;
     bytes -= static_cast<std::size_t>(n);
   }
   return true;
 }
 
-void syncFolder(const fs::path& folder) {
-  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+void syncFolder(const std::string& folder) {
+  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd >= 0) {
     ::fsync(fd);
     ::close(fd);
   }
 }
-
-}  // namespace
 
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t bytes,
                            const AtomicWriteOptions& options) {
@@ -48,7 +49,7 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
   std::string tmpl = (folder / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) return ioError(path, "cannot create a temporary file in its folder");
-  const bool written = writeAll(fd, static_cast<const char*>(data), bytes);
+  const bool written = writeAllToDescriptor(fd, data, bytes);
   const int write_errno = errno;
   const bool synced = written && ::fsync(fd) == 0;
   ::fchmod(fd, 0644);
@@ -73,7 +74,7 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
     ::unlink(tmpl.c_str());
     return ioError(path, "rename of the temporary file failed");
   }
-  syncFolder(folder);
+  syncFolder(folder.string());
   return Status::ok();
 }
 

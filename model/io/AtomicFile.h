@@ -21,6 +21,11 @@ struct AtomicWriteOptions {
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t bytes,
                            const AtomicWriteOptions& options = {});
 
+// write(2) until every byte is out (retries on EINTR and short writes); false on an error.
+bool writeAllToDescriptor(int fd, const void* data, std::size_t bytes);
+// fsync of a folder, so a new or renamed entry in it survives a power loss.
+void syncFolder(const std::string& folder);
+
 // Whole file into memory, with a message naming the file on failure.
 Result<std::string> readWholeFile(const std::string& path);
 

@@ -9,3 +9,6 @@ endfunction()
 
 lps_add_benchmark(bench_projection SOURCES bench_projection.cpp LIBS lps_model)
 lps_add_benchmark(bench_annotation SOURCES bench_annotation.cpp LIBS lps_model)
+if(TARGET lps_widgets)
+  lps_add_benchmark(bench_studio SOURCES bench_studio.cpp LIBS lps_widgets)
+endif()

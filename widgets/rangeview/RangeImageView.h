@@ -1,7 +1,10 @@
 #pragma once
-// Shows a colourised range image, each row stretched to a few screen pixels.
+// Shows a colourised range image: each row stretched to a few screen pixels (adjustable), zoom
+// with the wheel, pan by dragging. It reports the pixel under the mouse and clicks, and draws
+// the hover and selection markers it is given; it holds no scan data of its own.
 
 #include <QImage>
+#include <QPointF>
 #include <QWidget>
 #include <vector>
 
@@ -16,16 +19,57 @@ class RangeImageView : public QWidget {
 
   // `pixels` holds height x width colours, row-major.
   void setImage(const std::vector<Rgb>& pixels, int height, int width);
-  void setRowStretch(int screen_pixels_per_row);
   const QImage& image() const { return image_; }
+  int imageHeight() const { return image_.height(); }
+  int imageWidth() const { return image_.width(); }
+
+  void setRowStretch(int screen_pixels_per_row);
+  int rowStretch() const { return row_stretch_; }
+  // 1 = the image width fits the widget; zoom keeps the point under `anchor` in place.
+  void setZoom(double zoom, QPointF anchor);
+  double zoom() const { return zoom_; }
+  void resetView();
+
+  void setHoverMarker(int pixel);  // -1 none
+  void setSelectedPixels(std::vector<int> pixels);
+  int hoverMarker() const { return hover_pixel_; }
+  const std::vector<int>& selectedPixels() const { return selected_pixels_; }
+
+  // Image pixel index under a widget position, -1 outside the image.
+  int pixelAt(QPointF widget_pos) const;
+  // Widget position of a pixel's centre.
+  QPointF pixelCentre(int pixel) const;
+
   QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
+
+ signals:
+  void pixelHovered(int pixel);  // -1 when the mouse leaves the image
+  void pixelClicked(int pixel);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void leaveEvent(QEvent* event) override;
 
  private:
+  double columnScale() const;  // screen pixels per image column
+  double rowScale() const;     // screen pixels per image row
+  QRectF pixelRect(int pixel) const;
+
   QImage image_;
   int row_stretch_ = 4;
+  double zoom_ = 1.0;
+  QPointF offset_{0.0, 0.0};  // screen position of the image's top-left corner
+  int hover_pixel_ = -1;
+  std::vector<int> selected_pixels_;
+  bool dragging_ = false;
+  bool dragged_ = false;
+  QPointF press_pos_;
+  QPointF press_offset_;
 };
 
 }  // namespace lps

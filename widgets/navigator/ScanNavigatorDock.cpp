@@ -1,0 +1,103 @@
+#include "widgets/navigator/ScanNavigatorDock.h"
+
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <map>
+
+namespace lps {
+
+namespace {
+constexpr int kIndexRole = Qt::UserRole + 1;
+}
+
+ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"), parent) {
+  setObjectName("ScanNavigatorDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  tree_ = new QTreeWidget(body);
+  tree_->setColumnCount(2);
+  tree_->setHeaderLabels({tr("Scan"), tr("Status")});
+  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
+  layout->addWidget(tree_);
+
+  auto* row = new QHBoxLayout();
+  auto* previous = new QPushButton(tr("Previous"), body);
+  auto* next = new QPushButton(tr("Next"), body);
+  jump_ = new QSpinBox(body);
+  jump_->setPrefix(tr("#"));
+  jump_->setKeyboardTracking(false);
+  position_ = new QLabel(body);
+  row->addWidget(previous);
+  row->addWidget(next);
+  row->addWidget(jump_);
+  row->addWidget(position_);
+  layout->addLayout(row);
+  setWidget(body);
+
+  connect(previous, &QPushButton::clicked, this, [this] {
+    if (current_ > 0) emit scanRequested(current_ - 1);
+  });
+  connect(next, &QPushButton::clicked, this, [this] {
+    if (current_ + 1 < scanCount()) emit scanRequested(current_ + 1);
+  });
+  connect(jump_, QOverload<int>::of(&QSpinBox::valueChanged), this, [this](int value) {
+    if (value != current_ && value >= 0 && value < scanCount()) emit scanRequested(value);
+  });
+  connect(tree_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item, int) {
+    const QVariant index = item->data(0, kIndexRole);
+    if (index.isValid()) emit scanRequested(index.toInt());
+  });
+}
+
+void ScanNavigatorDock::setCatalogue(const ScanCatalogue& catalogue) {
+  tree_->clear();
+  items_.clear();
+  current_ = -1;
+  std::map<std::string, QTreeWidgetItem*> sequences;
+  for (std::size_t i = 0; i < catalogue.size(); ++i) {
+    const ScanEntry& e = catalogue.entry(i);
+    const QString sequence_name =
+        e.sequence.empty() ? tr("(single scan)") : tr("sequence %1").arg(e.sequence.c_str());
+    QTreeWidgetItem*& parent = sequences[e.sequence];
+    if (!parent) {
+      parent = new QTreeWidgetItem(tree_, {sequence_name});
+      parent->setExpanded(true);
+    }
+    auto* item =
+        new QTreeWidgetItem(parent, {QString::fromStdString(e.frame),
+                                     QString::fromStdString(scanStatusName(catalogue.status(i)))});
+    item->setData(0, kIndexRole, static_cast<int>(i));
+    items_.push_back(item);
+  }
+  const QSignalBlocker block(jump_);
+  jump_->setRange(0, std::max(0, scanCount() - 1));
+  position_->setText(tr("of %1").arg(scanCount()));
+}
+
+void ScanNavigatorDock::setCurrent(std::size_t index) {
+  if (index >= items_.size()) return;
+  current_ = static_cast<int>(index);
+  tree_->setCurrentItem(items_[index]);
+  tree_->scrollToItem(items_[index]);
+  const QSignalBlocker block(jump_);
+  jump_->setValue(current_);
+}
+
+void ScanNavigatorDock::setStatus(std::size_t index, ScanStatus status) {
+  if (index < items_.size())
+    items_[index]->setText(1, QString::fromStdString(scanStatusName(status)));
+}
+
+QString ScanNavigatorDock::statusText(std::size_t index) const {
+  return index < items_.size() ? items_[index]->text(1) : QString();
+}
+
+}  // namespace lps

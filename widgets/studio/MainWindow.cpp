@@ -1,0 +1,310 @@
+#include "widgets/studio/MainWindow.h"
+
+#include <QCloseEvent>
+#include <QFileInfo>
+#include <QPainter>
+#include <QSettings>
+#include <QSplitter>
+
+#include "model/io/LabelFile.h"
+#include "model/viewing/ClassVisibility.h"
+#include "model/viewing/InstanceBoxes.h"
+#include "widgets/classes/ClassPanelDock.h"
+#include "widgets/cloudview/PointCloudView.h"
+#include "widgets/loading/ScanLoader.h"
+#include "widgets/navigator/ScanNavigatorDock.h"
+#include "widgets/selection/ViewSelectionModel.h"
+#include "widgets/studio/ErrorReporter.h"
+#include "widgets/studio/LegendContent.h"
+#include "widgets/studio/RangeImagePanel.h"
+#include "widgets/studio/StudioStatusBar.h"
+
+namespace lps {
+
+MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* parent)
+    : QMainWindow(parent), schema_(std::move(schema)), options_(options) {
+  setWindowTitle(tr("LPS Studio"));
+  setObjectName("LpsStudioMainWindow");
+  errors_ = new ErrorReporter(this);
+  errors_->setDialogsEnabled(options_.error_dialogs);
+  selection_ = new ViewSelectionModel(this);
+  loader_ = new ScanLoader(options_.cache_capacity, this);
+
+  splitter_ = new QSplitter(Qt::Vertical, this);
+  splitter_->setObjectName("ViewSplitter");
+  range_panel_ = new RangeImagePanel(splitter_);
+  cloud_view_ = new PointCloudView(splitter_);
+  splitter_->addWidget(range_panel_);
+  splitter_->addWidget(cloud_view_);
+  splitter_->setStretchFactor(0, 1);
+  splitter_->setStretchFactor(1, 3);
+  setCentralWidget(splitter_);
+
+  navigator_ = new ScanNavigatorDock(this);
+  class_panel_ = new ClassPanelDock(this);
+  class_panel_->setSchema(schema_);
+  addDockWidget(Qt::LeftDockWidgetArea, navigator_);
+  addDockWidget(Qt::RightDockWidgetArea, class_panel_);
+  status_ = new StudioStatusBar(this);
+  setStatusBar(status_);
+
+  createActions();
+  createMenus();
+  createToolBar();
+
+  connect(loader_, &ScanLoader::scanReady, this, &MainWindow::onScanReady);
+  connect(loader_, &ScanLoader::loadFailed, this, &MainWindow::onLoadFailed);
+  connect(loader_, &ScanLoader::loadingStarted, this, [this](int index) {
+    if (catalogue_) {
+      status_->setLoading(tr("loading %1").arg(catalogue_->displayName(index).c_str()));
+    }
+  });
+  connect(navigator_, &ScanNavigatorDock::scanRequested, this, &MainWindow::showScan);
+  connect(class_panel_, &ClassPanelDock::visibilityChanged, this, &MainWindow::recolour);
+
+  // Linking: the views report, the selection model decides, both views draw the result.
+  RangeImageView* range = range_panel_->view();
+  connect(range, &RangeImageView::pixelHovered, selection_, &ViewSelectionModel::hoverPixel);
+  connect(range, &RangeImageView::pixelClicked, selection_, &ViewSelectionModel::selectPixel);
+  connect(cloud_view_, &PointCloudView::pointPicked, this, [this](int point) {
+    selection_->selectPoints(point >= 0 ? std::vector<int32_t>{point} : std::vector<int32_t>{});
+  });
+  connect(selection_, &ViewSelectionModel::hoverChanged, this, [this] {
+    range_panel_->view()->setHoverMarker(selection_->hoveredPixel());
+    cloud_view_->setHighlightedPoints(selection_->hoveredPoints());
+    cloud_view_->requestRender();
+    updateCursorInfo();
+  });
+  connect(selection_, &ViewSelectionModel::selectionChanged, this,
+          &MainWindow::updateSelectionMarks);
+
+  resize(1600, 1000);
+  // The range image needs its 64 stretched rows and the legend; the 3D view takes the rest.
+  splitter_->setSizes({64 * rangeView()->rowStretch() + 40, 700});
+  if (options_.use_settings) restoreSettings();
+  updateModeActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+RangeImageView* MainWindow::rangeView() const { return range_panel_->view(); }
+
+bool MainWindow::openPath(const QString& path) {
+  Result<ScanCatalogue> opened = ScanCatalogue::open(path.toStdString());
+  if (!opened) {
+    errors_->report(path, QString::fromStdString(opened.message()));
+    return false;
+  }
+  catalogue_ = std::move(opened.value());
+  current_.reset();
+  current_index_ = -1;
+  loader_->setEntries(catalogue_->entries());
+  navigator_->setCatalogue(*catalogue_);
+  recent_.add(QFileInfo(path).absoluteFilePath());
+  rebuildRecentMenu();
+  setWindowTitle(tr("LPS Studio - %1").arg(QFileInfo(path).fileName()));
+  showScan(0);
+  return true;
+}
+
+void MainWindow::showScan(int index) {
+  if (!catalogue_ || index < 0 || index >= static_cast<int>(catalogue_->size())) return;
+  loader_->request(index);
+}
+
+void MainWindow::showNext() {
+  const int target = loader_->wanted() >= 0 ? loader_->wanted() : current_index_;
+  showScan(target + 1);
+}
+
+void MainWindow::showPrevious() {
+  const int target = loader_->wanted() >= 0 ? loader_->wanted() : current_index_;
+  showScan(target - 1);
+}
+
+void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
+  status_->setLoading(QString());
+  current_ = std::move(scan);
+  current_index_ = index;
+  QStringList warnings;
+  for (const std::string& warning : current_->warnings) warnings << QString::fromStdString(warning);
+  status_->setWarning(warnings.join("; "));
+  const PanopticLabels* labels = current_->displayedLabels();
+  class_panel_->setCounts(labels ? countPointsPerClass(*labels)
+                                 : std::map<uint32_t, std::size_t>());
+  cloud_view_->setScan(current_);
+  cloud_view_->setInstanceBoxes(
+      labels ? instanceBoxes(current_->scan, *labels, schema_) : std::vector<InstanceBox>(),
+      schema_);
+  if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
+  updateModeActions();
+  selection_->setScan(current_);
+  recolour();
+  navigator_->setCurrent(static_cast<std::size_t>(index));
+  status_->setScan(QString::fromStdString(catalogue_->displayName(index)),
+                   static_cast<qulonglong>(current_->pointCount()));
+  // Neighbours load while the user looks at this scan.
+  loader_->prefetch(index + 1);
+  loader_->prefetch(index - 1);
+  emit scanShown(index);
+}
+
+void MainWindow::onLoadFailed(int index, const QString& file, const QString& message) {
+  status_->setLoading(QString());
+  if (index >= 0 && index < static_cast<int>(catalogue_ ? catalogue_->size() : 0)) {
+    navigator_->setCurrent(static_cast<std::size_t>(index));
+  }
+  errors_->report(file, message);
+}
+
+void MainWindow::recolour() {
+  if (!current_) return;
+  const std::vector<Rgb> colours = colourPoints(mode_, *current_, schema_, colouring_);
+  const std::vector<uint8_t> visible =
+      class_panel_->visibility().visiblePoints(current_->displayedLabels(), current_->pointCount());
+  const RangeImage& image = current_->image;
+  range_panel_->view()->setImage(pixelColours(image, colours, visible), image.height(),
+                                 image.width());
+  fillLegend(*range_panel_->legend(), mode_, *current_, schema_, colouring_);
+  cloud_view_->setPointColours(colours);
+  cloud_view_->setVisiblePoints(visible);
+  cloud_view_->requestRender();
+}
+
+void MainWindow::setColourMode(ColourMode mode) {
+  if (current_ && !colourModeAvailable(mode, *current_)) return;
+  mode_ = mode;
+  if (mode_actions_.count(mode)) mode_actions_[mode]->setChecked(true);
+  recolour();
+}
+
+bool MainWindow::isColourModeEnabled(ColourMode mode) const {
+  auto it = mode_actions_.find(mode);
+  return it != mode_actions_.end() && it->second->isEnabled();
+}
+
+void MainWindow::updateModeActions() {
+  for (auto& [mode, action] : mode_actions_) {
+    action->setEnabled(current_ && colourModeAvailable(mode, *current_));
+    if (mode == mode_) action->setChecked(true);
+  }
+}
+
+bool MainWindow::attachPrediction(const QString& label_path) {
+  if (!current_) return false;
+  Result<PanopticLabels> read = readLabelFile(label_path.toStdString(), current_->pointCount());
+  if (!read) {
+    errors_->report(label_path, QString::fromStdString(read.message()));
+    return false;
+  }
+  auto with_prediction = std::make_shared<ViewedScan>(*current_);
+  with_prediction->prediction = std::move(read.value());
+  current_ = with_prediction;
+  loader_->replace(current_index_, current_);
+  catalogue_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
+  navigator_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
+  selection_->setScan(current_);
+  updateModeActions();
+  recolour();
+  return true;
+}
+
+QString MainWindow::describePoint(int32_t i) const {
+  const LidarPoint& p = current_->scan.points[i];
+  QString label = tr("no labels");
+  if (const PanopticLabels* labels = current_->displayedLabels()) {
+    label = tr("%1 (%2), instance %3")
+                .arg(QString::fromStdString(schema_.rawName(labels->semantic(i))))
+                .arg(labels->semantic(i))
+                .arg(labels->instance(i));
+  }
+  return tr("point %1, %2, range %3 m, intensity %4")
+      .arg(i)
+      .arg(label)
+      .arg(double(p.range()), 0, 'f', 2)
+      .arg(double(p.intensity), 0, 'f', 2);
+}
+
+void MainWindow::updateCursorInfo() {
+  const int pixel = selection_->hoveredPixel();
+  if (!current_ || pixel < 0) {
+    status_->setCursorInfo(QString());
+    return;
+  }
+  const RangeImage& image = current_->image;
+  const int row = pixel / image.width(), col = pixel % image.width();
+  const std::vector<int32_t>& points = selection_->hoveredPoints();
+  if (points.empty()) {
+    status_->setCursorInfo(tr("pixel (%1, %2): empty").arg(row).arg(col));
+    return;
+  }
+  QString text = tr("pixel (%1, %2): %3").arg(row).arg(col).arg(describePoint(points.front()));
+  if (points.size() > 1) text += tr(", %1 hidden behind").arg(points.size() - 1);
+  status_->setCursorInfo(text);
+}
+
+void MainWindow::updateSelectionMarks() {
+  range_panel_->view()->setSelectedPixels(selection_->selectedPixels());
+  cloud_view_->setSelectedPoints(selection_->selectedPoints());
+  cloud_view_->requestRender();
+  const auto& points = selection_->selectedPoints();
+  if (points.empty() || !current_) return;
+  if (points.size() == 1) {
+    status_->setCursorInfo(tr("selected %1").arg(describePoint(points.front())));
+  } else {
+    status_->setCursorInfo(tr("selected %1 points at %2 pixel(s), first %3")
+                               .arg(points.size())
+                               .arg(selection_->selectedPixels().size())
+                               .arg(describePoint(points.front())));
+  }
+}
+
+void MainWindow::showPane(Pane pane) {
+  range_panel_->setVisible(pane != Pane::kPointCloud);
+  cloud_view_->setVisible(pane != Pane::kRangeImage);
+}
+
+QImage MainWindow::screenshot() {
+  cloud_view_->renderNow();
+  QImage image = grab().toImage();
+  // Compose the GL view from its own framebuffer: a widget grab does not always include it.
+  if (cloud_view_->isVisible()) {
+    const QImage gl = cloud_view_->grabFramebuffer();
+    QPainter painter(&image);
+    const QPoint origin = cloud_view_->mapTo(this, QPoint(0, 0));
+    painter.drawImage(QRect(origin, cloud_view_->size()), gl);
+  }
+  return image;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (options_.use_settings) saveSettings();
+  cloud_view_->setOrbiting(false);
+  event->accept();
+}
+
+void MainWindow::restoreSettings() {
+  QSettings settings;
+  recent_.load(settings);
+  rebuildRecentMenu();
+  restoreGeometry(settings.value("geometry").toByteArray());
+  restoreState(settings.value("windowState").toByteArray());
+  splitter_->restoreState(settings.value("splitter").toByteArray());
+  range_panel_->view()->setRowStretch(settings.value("rowStretch", 4).toInt());
+  cloud_view_->setPointSize(settings.value("pointSize", 2.0).toDouble());
+  const QColor background = settings.value("background").value<QColor>();
+  if (background.isValid()) cloud_view_->setBackgroundColour(background);
+}
+
+void MainWindow::saveSettings() {
+  QSettings settings;
+  recent_.save(settings);
+  settings.setValue("geometry", saveGeometry());
+  settings.setValue("windowState", saveState());
+  settings.setValue("splitter", splitter_->saveState());
+  settings.setValue("rowStretch", range_panel_->view()->rowStretch());
+  settings.setValue("pointSize", cloud_view_->pointSize());
+  settings.setValue("background", cloud_view_->backgroundColour());
+}
+
+}  // namespace lps
