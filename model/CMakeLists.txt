@@ -1,10 +1,12 @@
 # lps_model: plain C++ (no Qt widgets, no LibTorch). Sources are listed per concept folder.
 file(GLOB_RECURSE LPS_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(lps_model STATIC ${LPS_MODEL_SOURCES})
+# nuScenes panoptic .npz files are zip archives (model/nuscenes/ZipArchive.cpp).
+find_library(LPS_LIBZIP_LIBRARY zip REQUIRED)
 target_include_directories(lps_model PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lps_model
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS} yaml-cpp Threads::Threads
-  PRIVATE ${HDF5_CXX_LIBRARIES})
+  PRIVATE ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY})
 target_include_directories(lps_model SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} PRIVATE ${HDF5_INCLUDE_DIRS})
 set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(lps_model PRIVATE

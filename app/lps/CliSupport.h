@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/core/Result.h"
+#include "model/core/Scan.h"
 #include "model/schema/LabelSchema.h"
 
 namespace lps::cli {
@@ -21,5 +22,7 @@ inline void warn(const std::string& message) { std::cerr << "lps: warning: " << 
 
 // The given schema file, or the shipped SemanticKITTI schema when `path` is empty.
 Result<LabelSchema> loadSchema(const std::string& path);
+// The same, but a nuScenes scan defaults to the shipped nuScenes schema.
+Result<LabelSchema> loadSchemaFor(const std::string& path, const Scan& scan);
 
 }  // namespace lps::cli

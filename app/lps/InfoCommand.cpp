@@ -63,7 +63,7 @@ int runInfo(const InfoOptions& o) {
   const ProjectedScan projected = projectScan(*scan, *config);
   ScanSummary summary = summarizeScan(*scan, projected);
   if (!labels->empty()) {
-    auto schema = loadSchema(o.schema_path);
+    auto schema = loadSchemaFor(o.schema_path, *scan);
     if (!schema) return fail(schema.error());
     summarizeLabels(*labels, *schema, summary);
   }

@@ -25,7 +25,7 @@ Result<std::vector<Rgb>> colorsFor(const ProjectOptions& o, const Scan& scan,
   if (o.channel == "intensity") return scalarColors(pointIntensities(scan), 0.f, 1.f);
   if (labels.empty()) return badInput("--channel " + o.channel + " needs --labels");
   if (o.channel == "instance") return instanceColors(labels);
-  auto schema = loadSchema(o.schema_path);
+  auto schema = loadSchemaFor(o.schema_path, scan);
   if (!schema) return schema.error();
   return semanticColors(labels, *schema);
 }

@@ -2,6 +2,7 @@
 
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
+#include "model/nuscenes/NuScenesLabels.h"
 
 namespace lps::cli {
 
@@ -26,6 +27,7 @@ Result<Scan> ScanInput::loadScan() const {
 
 Result<PanopticLabels> ScanInput::loadLabels(std::size_t point_count) const {
   if (labels_path.empty()) return PanopticLabels();
+  if (isNuScenesLabelPath(labels_path)) return readNuScenesLabels(labels_path, point_count);
   return readLabelFile(labels_path, point_count);
 }
 

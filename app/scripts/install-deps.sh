@@ -8,7 +8,9 @@ PACKAGES=(
   qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev libvtk9-dev
   libopencv-dev libhdf5-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtorch-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libopenblas0-openmp  # LibTorch links the reference BLAS otherwise: 14x slower matmul
   xvfb xauth libgl1-mesa-dri mesa-utils
+  libzip-dev unzip python3-numpy
 )
 
 missing=()

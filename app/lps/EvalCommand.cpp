@@ -1,0 +1,259 @@
+// `lps eval`: panoptic quality of predictions against ground truth, the SemanticKITTI
+// benchmark's figures (evaluate_panoptic.py), plus per-scan ranking and border IoU.
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/lps/CliSupport.h"
+#include "app/lps/Subcommands.h"
+#include "model/io/AtomicFile.h"
+#include "model/io/LabelFile.h"
+#include "model/io/PointCloudReaders.h"
+#include "model/io/SemanticKittiDataset.h"
+#include "model/metrics/BenchmarkLayout.h"
+#include "model/metrics/BorderIoU.h"
+#include "model/metrics/PanopticEvaluator.h"
+#include "model/metrics/ScanScores.h"
+#include "model/projection/ScanProjector.h"
+
+namespace lps::cli {
+namespace {
+
+struct EvalOptions {
+  std::string dataset;
+  std::string predictions;
+  std::string sequences;
+  std::string schema_path;
+  int min_points = PanopticEvaluatorOptions().min_points;
+  bool json = false;
+  std::string per_scan_csv;
+  int threads = 1;
+  bool border_iou = false;
+};
+
+// What the workers share; each thread keeps its own tallies, every scan added at its index, and
+// they are merged at the end, which is exact, so --threads never changes a figure.
+struct EvalRun {
+  const EvalOptions& options;
+  const LabelSchema& schema;
+  const std::vector<EvaluationPair>& pairs;
+  std::vector<ScanScore> scan_scores;
+  std::vector<std::string> errors;  // per scan, empty when fine
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+};
+
+std::string velodynePath(const EvalOptions& o, const EvaluationPair& p) {
+  return (std::filesystem::path(o.dataset) / "sequences" / p.sequence / "velodyne" /
+          (p.frame + ".bin"))
+      .string();
+}
+
+// Evaluates one scan; returns an error message or "".
+std::string evaluateScan(EvalRun& run, std::size_t index, PanopticEvaluator& panoptic,
+                         BorderIoUEvaluator& border) {
+  const EvaluationPair& pair = run.pairs[index];
+  auto gt = readLabelFile(pair.gt_path);
+  if (!gt) return gt.message();
+  auto pred = readLabelFile(pair.pred_path);
+  if (!pred) return pred.message();
+  if (pred->size() != gt->size()) {
+    return pair.pred_path + ": holds " + std::to_string(pred->size()) + " labels but " +
+           pair.gt_path + " holds " + std::to_string(gt->size());
+  }
+  auto counts = panoptic.countScan(*gt, *pred);
+  if (!counts) return pair.pred_path + ": " + counts.message();
+  run.scan_scores[index] = scoreScan(*counts, run.schema);
+  const Status added = panoptic.addScanCounts(*counts, static_cast<int64_t>(index));
+  if (!added) return added.message();
+  if (run.options.border_iou) {
+    auto scan = readPointCloud(velodynePath(run.options, pair));
+    if (!scan) return scan.message() + " (needed by --border-iou)";
+    if (scan->size() != gt->size()) {
+      return scan->source_path + ": " + std::to_string(scan->size()) + " points but " +
+             pair.gt_path + " holds " + std::to_string(gt->size()) + " labels";
+    }
+    const ProjectedScan projected = projectScan(*scan, ProjectionConfig());
+    const Status border_added = border.addScan(projected.image, *gt, *pred);
+    if (!border_added) return border_added.message();
+  }
+  return "";
+}
+
+void worker(EvalRun& run, PanopticEvaluator& panoptic, BorderIoUEvaluator& border) {
+  while (!run.failed) {
+    const std::size_t i = run.next++;
+    if (i >= run.pairs.size()) return;
+    run.errors[i] = evaluateScan(run, i, panoptic, border);
+    if (!run.errors[i].empty()) run.failed = true;
+  }
+}
+
+std::string percent(double fraction) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << std::setw(6) << 100.0 * fraction;
+  return s.str();
+}
+
+nlohmann::json toJson(const PanopticScores& s, const BorderIoUScores* border) {
+  nlohmann::json j;
+  j["pq_mean"] = s.pq;
+  j["pq_dagger"] = s.pq_dagger;
+  j["sq_mean"] = s.sq;
+  j["rq_mean"] = s.rq;
+  j["iou_mean"] = s.miou;
+  j["pq_things"] = s.pq_things;
+  j["sq_things"] = s.sq_things;
+  j["rq_things"] = s.rq_things;
+  j["pq_stuff"] = s.pq_stuff;
+  j["sq_stuff"] = s.sq_stuff;
+  j["rq_stuff"] = s.rq_stuff;
+  j["classes"] = nlohmann::json::object();
+  for (const ClassScores& c : s.classes) {
+    j["classes"][c.name] = {{"pq", c.pq}, {"sq", c.sq}, {"rq", c.rq}, {"iou", c.iou},
+                            {"tp", c.tp}, {"fp", c.fp}, {"fn", c.fn}};
+  }
+  j["scans"] = s.scans;
+  if (border) {
+    j["border_iou"] = nlohmann::json::object();
+    j["border_iou"]["mean"] = border->mean_iou;
+    for (const BorderClassIoU& c : border->classes) j["border_iou"][c.name] = c.iou;
+  }
+  return j;
+}
+
+void printTable(const PanopticScores& s, const BorderIoUScores* border) {
+  std::cout << "class              PQ     SQ     RQ    IoU      TP      FP      FN"
+            << (border ? "  border IoU" : "") << "\n";
+  for (const ClassScores& c : s.classes) {
+    std::cout << std::left << std::setw(15) << c.name << std::right << percent(c.pq) << " "
+              << percent(c.sq) << " " << percent(c.rq) << " " << percent(c.iou) << " "
+              << std::setw(7) << c.tp << " " << std::setw(7) << c.fp << " " << std::setw(7) << c.fn;
+    if (border && c.thing) {
+      for (const BorderClassIoU& b : border->classes) {
+        if (b.learning_id == c.learning_id) std::cout << "      " << percent(b.iou);
+      }
+    }
+    // The benchmark's means count such classes as 0; say why the row is 0.
+    if (!c.present) std::cout << "  (absent)";
+    std::cout << "\n";
+  }
+  std::cout << "\nscans " << s.scans << " (figures in percent)\n"
+            << "PQ      " << percent(s.pq) << "   PQ-dagger " << percent(s.pq_dagger) << "\n"
+            << "SQ      " << percent(s.sq) << "   RQ        " << percent(s.rq) << "\n"
+            << "PQ th   " << percent(s.pq_things) << "   SQ th     " << percent(s.sq_things)
+            << "   RQ th " << percent(s.rq_things) << "\n"
+            << "PQ st   " << percent(s.pq_stuff) << "   SQ st     " << percent(s.sq_stuff)
+            << "   RQ st " << percent(s.rq_stuff) << "\n"
+            << "mIoU    " << percent(s.miou) << "\n";
+  if (border) std::cout << "border IoU (things) " << percent(border->mean_iou) << "\n";
+}
+
+Status writePerScanCsv(const std::string& path, const std::vector<EvaluationPair>& pairs,
+                       const std::vector<ScanScore>& scores) {
+  std::ostringstream csv;
+  csv << "sequence,frame,pq,miou,pq_things,pq_stuff,worst_class,worst_class_pq\n";
+  csv << std::setprecision(17);
+  for (std::size_t i : rankWorstFirst(scores)) {
+    const ScanScore& s = scores[i];
+    csv << pairs[i].sequence << "," << pairs[i].frame << "," << s.pq << "," << s.miou << ","
+        << s.pq_things << "," << s.pq_stuff << "," << s.worst_class_name << "," << s.worst_class_pq
+        << "\n";
+  }
+  const std::string text = csv.str();
+  return writeFileAtomically(path, text.data(), text.size());
+}
+
+void warnUnknownIds(const std::map<uint32_t, int64_t>& ids, const std::string& where) {
+  for (const auto& [id, points] : ids) {
+    warn(where + ": " + std::to_string(points) + " points with raw id " + std::to_string(id) +
+         " that the schema's learning_map does not know; evaluated as class 0 as the "
+         "benchmark does");
+  }
+}
+
+int runEval(const EvalOptions& o) {
+  auto schema = loadSchema(o.schema_path);
+  if (!schema) return fail(schema.error());
+  if (o.min_points < 1) return fail(badInput("--min-points must be at least 1"));
+  auto pairs = pairBenchmarkFiles(o.dataset, o.predictions, parseSequenceList(o.sequences));
+  if (!pairs) return fail(pairs.error());
+
+  const PanopticEvaluatorOptions eval_options = PanopticEvaluatorOptions().minPoints(o.min_points);
+  EvalRun run{o, *schema, *pairs, std::vector<ScanScore>(pairs->size()),
+              std::vector<std::string>(pairs->size())};
+  const int threads = std::max(1, std::min<int>(o.threads, static_cast<int>(pairs->size())));
+  std::vector<std::unique_ptr<PanopticEvaluator>> panoptic;
+  std::vector<std::unique_ptr<BorderIoUEvaluator>> border;
+  for (int t = 0; t < threads; ++t) {
+    panoptic.push_back(std::make_unique<PanopticEvaluator>(*schema, eval_options));
+    border.push_back(std::make_unique<BorderIoUEvaluator>(*schema));
+  }
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) {
+    pool.emplace_back(worker, std::ref(run), std::ref(*panoptic[t]), std::ref(*border[t]));
+  }
+  worker(run, *panoptic[0], *border[0]);
+  for (auto& th : pool) th.join();
+  for (const std::string& e : run.errors) {
+    if (!e.empty()) return fail(badInput(e));
+  }
+  for (int t = 1; t < threads; ++t) {
+    const Status merged = panoptic[0]->merge(*panoptic[t]);
+    if (!merged) return fail(internalError(merged.message()));
+    border[0]->merge(*border[t]);
+  }
+
+  warnUnknownIds(panoptic[0]->counts().unknown_gt_ids, "ground truth");
+  warnUnknownIds(panoptic[0]->counts().unknown_pred_ids, "predictions");
+  const PanopticScores scores = panoptic[0]->results();
+  const BorderIoUScores border_scores = border[0]->results();
+  const BorderIoUScores* border_shown = o.border_iou ? &border_scores : nullptr;
+  if (!o.per_scan_csv.empty()) {
+    const Status written = writePerScanCsv(o.per_scan_csv, *pairs, run.scan_scores);
+    if (!written) return fail(written.error());
+  }
+  if (o.json) {
+    std::cout << toJson(scores, border_shown).dump(2) << "\n";
+  } else {
+    printTable(scores, border_shown);
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void addEvalCommand(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "eval", "Panoptic quality of predictions against ground truth (SemanticKITTI benchmark)");
+  cmd->add_option("--dataset", options->dataset, "DATASET with sequences/NN/labels/*.label")
+      ->required();
+  cmd->add_option("--predictions", options->predictions,
+                  "PREDICTIONS with sequences/NN/predictions/*.label")
+      ->required();
+  cmd->add_option("--sequences", options->sequences,
+                  "Comma-separated sequences, e.g. 08 (default: all with labels/)");
+  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  cmd->add_option("--min-points", options->min_points,
+                  "Smallest unmatched segment counted as FP/FN (50 SemanticKITTI, 15 nuScenes)");
+  cmd->add_flag("--json", options->json, "Print one JSON object (fractions 0..1)");
+  cmd->add_option("--per-scan", options->per_scan_csv, "Write per-scan scores, worst first (CSV)");
+  cmd->add_option("--threads", options->threads, "Scans evaluated in parallel")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--border-iou", options->border_iou,
+                "Also IoU within 2 px of instance borders (reads DATASET velodyne scans)");
+  cmd->callback([options, &run] { run = [options] { return runEval(*options); }; });
+}
+
+}  // namespace lps::cli
+
+LPS_SUBCOMMAND(lps::cli::addEvalCommand);
