@@ -1,0 +1,125 @@
+// `lps simulate`: synthetic HDL-64E sequences with panoptic ground truth in SemanticKITTI layout.
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/lps/CliSupport.h"
+#include "app/lps/Subcommands.h"
+#include "model/colouring/PointColouring.h"
+#include "model/io/AtomicFile.h"
+#include "model/io/SemanticKittiDataset.h"
+#include "model/simulation/ScanPreviewRenderer.h"
+#include "model/simulation/SequenceSimulator.h"
+
+namespace lps::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string out;
+  std::string sequences = "00";
+  int scans = 50;
+  uint64_t seed = 1;
+  int threads = 1;
+  double ego_speed = 8.0;
+  double yaw_rate = 0.0;
+  bool no_motion_correction = false;
+  bool json = false;
+  std::string schema_path;
+  std::string preview_path;
+};
+
+// 3D view of the first scan, points coloured by class.
+Status writePreview(const SequenceSimulator& simulator, const LabelSchema& schema,
+                    const std::string& path) {
+  const SimulatedScan first = simulator.simulateScan(0);
+  const cv::Mat image = renderScanPreview(first.scan, semanticColors(first.labels, schema));
+  std::vector<uchar> png;
+  if (!cv::imencode(".png", image, png)) return internalError("PNG encoding failed");
+  return writeFileAtomically(path, png.data(), png.size());
+}
+
+int runSimulate(const SimulateOptions& o) {
+  const std::vector<std::string> sequences = parseSequenceList(o.sequences);
+  if (sequences.empty()) return fail(badInput("--sequences: no sequence given"));
+  std::vector<int> numbers;
+  for (const auto& name : sequences) {
+    try {
+      std::size_t used = 0;
+      numbers.push_back(std::stoi(name, &used));
+      if (used != name.size() || numbers.back() < 0) throw std::invalid_argument(name);
+    } catch (const std::exception&) {
+      return fail(badInput("--sequences: '" + name + "' is not a sequence number"));
+    }
+  }
+  auto schema = loadSchema(o.schema_path);
+  if (!schema) return fail(schema.error());
+  const SequenceSimulationOptions options = SequenceSimulationOptions()
+                                                .setScans(o.scans)
+                                                .setSeed(o.seed)
+                                                .egoSpeed(o.ego_speed)
+                                                .egoYawRate(o.yaw_rate)
+                                                .motionCorrection(!o.no_motion_correction);
+  const auto start = std::chrono::steady_clock::now();
+  SequenceWriteStats total;
+  for (std::size_t i = 0; i < sequences.size(); ++i) {
+    const SequenceSimulator simulator(options, numbers[i]);
+    const std::string folder = o.out + "/sequences/" + sequences[i];
+    auto stats = writeSimulatedSequence(simulator, folder, o.threads);
+    if (!stats) return fail(stats.error());
+    if (i == 0 && !o.preview_path.empty()) {
+      const Status written = writePreview(simulator, *schema, o.preview_path);
+      if (!written) return fail(written.error());
+    }
+    total.scans += stats->scans;
+    total.points += stats->points;
+    for (const auto& [id, count] : stats->semantic_counts) total.semantic_counts[id] += count;
+    if (!o.json) {
+      std::cout << folder << ": " << stats->scans << " scans, " << stats->points << " points\n";
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.json) {
+    nlohmann::json j;
+    j["scans"] = total.scans;
+    j["points"] = total.points;
+    j["seconds"] = seconds;
+    j["sequences"] = sequences;
+    j["classes"] = nlohmann::json::object();
+    for (const auto& [id, count] : total.semantic_counts) j["classes"][schema->rawName(id)] = count;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << total.scans << " scans, " << total.points << " points in " << seconds << " s\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Write synthetic HDL-64E sequences with panoptic labels (SemanticKITTI layout)");
+  cmd->add_option("--out", options->out, "Dataset folder (gets sequences/NN/...)")->required();
+  cmd->add_option("--sequences", options->sequences, "Sequence numbers, e.g. 00,01");
+  cmd->add_option("--scans", options->scans, "Scans per sequence")->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", options->seed, "Random seed (same seed, same bytes)");
+  cmd->add_option("--threads", options->threads, "Scans simulated in parallel")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--ego-speed", options->ego_speed, "Ego speed in m/s")
+      ->check(CLI::Range(0.0, 40.0));
+  cmd->add_option("--yaw-rate", options->yaw_rate, "Ego yaw rate in rad/s")
+      ->check(CLI::Range(-1.0, 1.0));
+  cmd->add_flag("--no-motion-correction", options->no_motion_correction,
+                "Keep each point in the frame of its own firing");
+  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  cmd->add_flag("--json", options->json, "Print one JSON object");
+  cmd->add_option("--preview", options->preview_path,
+                  "Also write a 3D view of the first scan (PNG, coloured by class)");
+  cmd->callback([options, &run] { run = [options] { return runSimulate(*options); }; });
+}
+
+}  // namespace lps::cli
+
+LPS_SUBCOMMAND(lps::cli::addSimulateCommand);

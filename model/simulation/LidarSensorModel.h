@@ -1,0 +1,99 @@
+#pragma once
+// The simulated Velodyne HDL-64E as mounted on the KITTI car. Defaults follow the real
+// SemanticKITTI scan in ../shared/data (REFERENCE.md section 2): rows 0-31 about 1/3 degree
+// apart from +2.5 degrees down, rows 32-63 about 1/2 degree apart down to about -23.8 degrees
+// (the data sheet's nominal table is +2 to -24.9; KITTI's calibrated beams sit ~0.5 degree
+// higher), about 2000 returns per row (a 0.18 degree step: the files keep about every second
+// 0.09 degree firing), 80 m range, and the car's hood blocking the lowest beams straight ahead.
+
+#include <vector>
+
+namespace lps {
+
+struct LidarSensorModel {
+  int beams = 64;
+  double top_elevation_degrees = 2.5;
+  double upper_step_degrees = 1.0 / 3.0;        // beams 0-31
+  double block_gap_degrees = 0.6;               // from beam 31 to beam 32
+  double lower_step_degrees = 0.495;            // beams 32-63
+  double beam_elevation_jitter_degrees = 0.05;  // per-laser calibration offsets
+  double azimuth_step_degrees = 0.18;
+  double mount_height = 1.73;  // metres above the ground
+  double min_range = 1.0;
+  double max_range = 80.0;
+  double range_noise_sigma = 0.02;  // metres
+  double dropout_probability = 0.01;
+  double rotation_hz = 10.0;
+  // Hood: beams below `hood_top_elevation` lose returns within a yaw half-width that grows by
+  // `hood_widening` degrees per degree of elevation, up to `hood_max_half_width`.
+  double hood_top_elevation_degrees = -20.5;
+  double hood_base_half_width_degrees = 10.0;
+  double hood_widening = 3.5;
+  double hood_max_half_width_degrees = 21.0;
+
+  LidarSensorModel& setBeams(int v) {
+    beams = v;
+    return *this;
+  }
+  LidarSensorModel& topElevationDegrees(double v) {
+    top_elevation_degrees = v;
+    return *this;
+  }
+  LidarSensorModel& upperStepDegrees(double v) {
+    upper_step_degrees = v;
+    return *this;
+  }
+  LidarSensorModel& blockGapDegrees(double v) {
+    block_gap_degrees = v;
+    return *this;
+  }
+  LidarSensorModel& lowerStepDegrees(double v) {
+    lower_step_degrees = v;
+    return *this;
+  }
+  LidarSensorModel& beamElevationJitterDegrees(double v) {
+    beam_elevation_jitter_degrees = v;
+    return *this;
+  }
+  LidarSensorModel& azimuthStepDegrees(double v) {
+    azimuth_step_degrees = v;
+    return *this;
+  }
+  LidarSensorModel& mountHeight(double v) {
+    mount_height = v;
+    return *this;
+  }
+  LidarSensorModel& minRange(double v) {
+    min_range = v;
+    return *this;
+  }
+  LidarSensorModel& maxRange(double v) {
+    max_range = v;
+    return *this;
+  }
+  LidarSensorModel& rangeNoiseSigma(double v) {
+    range_noise_sigma = v;
+    return *this;
+  }
+  LidarSensorModel& dropoutProbability(double v) {
+    dropout_probability = v;
+    return *this;
+  }
+  LidarSensorModel& rotationHz(double v) {
+    rotation_hz = v;
+    return *this;
+  }
+  LidarSensorModel& hoodTopElevationDegrees(double v) {
+    hood_top_elevation_degrees = v;
+    return *this;
+  }
+
+  // Elevation of each beam in degrees, beam 0 (the top one, row 0 of the file) first.
+  std::vector<double> beamElevationsDegrees() const;
+  // Whether the car's hood blocks a beam at this elevation and yaw (degrees, 0 = ahead).
+  bool hoodBlocks(double elevation_degrees, double yaw_degrees) const;
+  // Firings per beam per revolution.
+  int firingsPerRevolution() const;
+};
+
+}  // namespace lps

@@ -1,0 +1,93 @@
+#pragma once
+// A simulated drive: one procedural street scene per sequence, the ego vehicle moving through
+// it at constant speed and yaw rate, one sweep per 1/10 s, written in SemanticKITTI layout
+// (velodyne/*.bin, labels/*.label, poses.txt, calib.txt).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "model/core/Result.h"
+#include "model/simulation/LidarSensorModel.h"
+#include "model/simulation/LidarSweepSimulator.h"
+#include "model/simulation/SimulatedScene.h"
+#include "model/simulation/StreetSceneGenerator.h"
+
+namespace lps {
+
+struct SequenceSimulationOptions {
+  int scans = 50;
+  uint64_t seed = 1;
+  double ego_speed = 8.0;     // m/s (29 km/h, a typical KITTI city drive)
+  double ego_yaw_rate = 0.0;  // rad/s
+  bool motion_correction = true;
+  LidarSensorModel sensor;
+  StreetSceneOptions scene;  // route length and ego speed are filled in from the above
+
+  SequenceSimulationOptions& setScans(int v) {
+    scans = v;
+    return *this;
+  }
+  SequenceSimulationOptions& setSeed(uint64_t v) {
+    seed = v;
+    return *this;
+  }
+  SequenceSimulationOptions& egoSpeed(double v) {
+    ego_speed = v;
+    return *this;
+  }
+  SequenceSimulationOptions& egoYawRate(double v) {
+    ego_yaw_rate = v;
+    return *this;
+  }
+  SequenceSimulationOptions& motionCorrection(bool v) {
+    motion_correction = v;
+    return *this;
+  }
+  SequenceSimulationOptions& setSensor(const LidarSensorModel& v) {
+    sensor = v;
+    return *this;
+  }
+  SequenceSimulationOptions& setScene(const StreetSceneOptions& v) {
+    scene = v;
+    return *this;
+  }
+};
+
+class SequenceSimulator {
+ public:
+  // Sequence `number` gets its own scene: the seed is combined with it.
+  SequenceSimulator(const SequenceSimulationOptions& options, int number);
+
+  int scanCount() const { return options_.scans; }
+  const SimulatedScene& scene() const { return scene_; }
+  const SequenceSimulationOptions& options() const { return options_; }
+
+  // Thread-safe; the same index always gives the same scan.
+  SimulatedScan simulateScan(int index) const;
+  // Sensor pose of scan `index` at the middle of its sweep, in the frame of scan 0.
+  Eigen::Matrix4d lidarPose(int index) const;
+  GroundPose egoPose(int index) const;
+
+ private:
+  SequenceSimulationOptions options_;
+  uint64_t sequence_seed_ = 0;
+  SimulatedScene scene_;
+};
+
+// KITTI-style velodyne -> left camera transform written to calib.txt (Tr).
+Eigen::Matrix4d simulatedVeloToCamera();
+
+struct SequenceWriteStats {
+  int scans = 0;
+  std::size_t points = 0;
+  std::map<uint32_t, std::size_t> semantic_counts;  // raw semantic id -> points
+};
+
+// Writes folder/{velodyne,labels}/NNNNNN.{bin,label}, poses.txt and calib.txt. Scans are
+// simulated on `threads` threads; files do not depend on the thread count.
+Result<SequenceWriteStats> writeSimulatedSequence(const SequenceSimulator& simulator,
+                                                  const std::string& folder, int threads = 1);
+
+}  // namespace lps

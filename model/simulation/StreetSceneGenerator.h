@@ -1,0 +1,55 @@
+#pragma once
+// Procedural, seeded street scenes for the simulator: a main street along +x (lanes, markings,
+// parking strips, curbs and sidewalks), crossing streets with zebra crossings, lots with
+// buildings, gardens, parking lots and plazas, street furniture, and things (parked and moving
+// vehicles, pedestrians, cyclists) with instance ids that stay the same for the whole sequence.
+
+#include <cstdint>
+
+#include "model/simulation/SimulatedScene.h"
+
+namespace lps {
+
+struct StreetSceneOptions {
+  double route_length = 20.0;  // metres the ego drives in the sequence
+  double margin = 95.0;        // scene extent beyond the route (sensor range is 80 m)
+  double ego_speed = 8.0;      // m/s, to place traffic that travels with the ego
+  int moving_cars = 6;
+  int pedestrians = 8;
+  int bicyclists = 2;
+  int motorcyclists = 1;
+
+  StreetSceneOptions& routeLength(double v) {
+    route_length = v;
+    return *this;
+  }
+  StreetSceneOptions& setMargin(double v) {
+    margin = v;
+    return *this;
+  }
+  StreetSceneOptions& egoSpeed(double v) {
+    ego_speed = v;
+    return *this;
+  }
+  StreetSceneOptions& movingCars(int v) {
+    moving_cars = v;
+    return *this;
+  }
+  StreetSceneOptions& setPedestrians(int v) {
+    pedestrians = v;
+    return *this;
+  }
+  StreetSceneOptions& setBicyclists(int v) {
+    bicyclists = v;
+    return *this;
+  }
+  StreetSceneOptions& setMotorcyclists(int v) {
+    motorcyclists = v;
+    return *this;
+  }
+};
+
+// Same seed and options, same scene. The ego starts at x = 0 in the right-hand lane, heading +x.
+SimulatedScene generateStreetScene(uint64_t seed, const StreetSceneOptions& options = {});
+
+}  // namespace lps
