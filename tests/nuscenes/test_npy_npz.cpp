@@ -164,14 +164,14 @@ TEST(PanopticNpz, UnzipSeesDataNpyWithTheExactBytes) {
 }
 
 TEST(PanopticNpz, NumpyReadsTheValues) {
-  if (std::system("python3 -c 'import numpy' >/dev/null 2>&1") != 0) {
+  if (std::system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "python3 with numpy is not installed";
   }
   test::TempDir dir;
   const std::string path = dir.file("tok_panoptic.npz");
   ASSERT_TRUE(writePanopticNpz(path, sampleLabels()));
   const auto r =
-      test::runCommand("python3 -c \"import numpy; a = numpy.load('" + path +
+      test::runCommand("/usr/bin/python3 -c \"import numpy; a = numpy.load('" + path +
                        "')['data']; print(a.dtype, a.shape, ' '.join(str(v) for v in a))\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "uint16 (5,) 17001 24000 0 2999 31000\n");
