@@ -12,7 +12,6 @@ namespace {
 
 struct InfoOptions {
   ScanInput input;
-  std::string schema_path;
   bool json = false;
 };
 
@@ -54,18 +53,13 @@ void printText(const ScanSummary& s) {
 }
 
 int runInfo(const InfoOptions& o) {
-  auto scan = o.input.loadScan();
-  if (!scan) return fail(scan.error());
-  auto labels = o.input.loadLabels(scan->size());
-  if (!labels) return fail(labels.error());
-  auto config = o.input.projectionConfig(*scan);
-  if (!config) return fail(config.error());
-  const ProjectedScan projected = projectScan(*scan, *config);
-  ScanSummary summary = summarizeScan(*scan, projected);
-  if (!labels->empty()) {
-    auto schema = loadSchemaFor(o.schema_path, *scan);
+  auto in = o.input.load();
+  if (!in) return fail(in.error());
+  ScanSummary summary = summarizeScan(in->scan, in->projected);
+  if (!in->labels.empty()) {
+    auto schema = loadSchemaFor(o.input.schema_path, in->scan);
     if (!schema) return fail(schema.error());
-    summarizeLabels(*labels, *schema, summary);
+    summarizeLabels(in->labels, *schema, summary);
   }
   for (const auto& w : summary.warnings) warn(w);
   if (o.json) {
@@ -82,7 +76,6 @@ void addInfoCommand(CLI::App& app, Runner& run) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Points, rows, hidden points and classes of a scan");
   options->input.addOptions(*cmd);
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_flag("--json", options->json, "Print one JSON object");
   cmd->callback([options, &run] { run = [options] { return runInfo(*options); }; });
 }

@@ -13,7 +13,6 @@ namespace {
 
 struct ProjectOptions {
   ScanInput input;
-  std::string schema_path;
   std::string channel = "range";
   std::string out_path;
   int row_scale = 1;
@@ -25,21 +24,17 @@ Result<std::vector<Rgb>> colorsFor(const ProjectOptions& o, const Scan& scan,
   if (o.channel == "intensity") return scalarColors(pointIntensities(scan), 0.f, 1.f);
   if (labels.empty()) return badInput("--channel " + o.channel + " needs --labels");
   if (o.channel == "instance") return instanceColors(labels);
-  auto schema = loadSchemaFor(o.schema_path, scan);
+  auto schema = loadSchemaFor(o.input.schema_path, scan);
   if (!schema) return schema.error();
   return semanticColors(labels, *schema);
 }
 
 int runProject(const ProjectOptions& o) {
-  auto scan = o.input.loadScan();
-  if (!scan) return fail(scan.error());
-  auto labels = o.input.loadLabels(scan->size());
-  if (!labels) return fail(labels.error());
-  auto config = o.input.projectionConfig(*scan);
-  if (!config) return fail(config.error());
-  const ProjectedScan projected = projectScan(*scan, *config);
+  auto in = o.input.load();
+  if (!in) return fail(in.error());
+  const ProjectedScan& projected = in->projected;
   for (const auto& w : projected.assignment.warnings) warn(w);
-  auto colors = colorsFor(o, *scan, *labels);
+  auto colors = colorsFor(o, in->scan, in->labels);
   if (!colors) return fail(colors.error());
   const RangeImage& img = projected.image;
   const std::vector<Rgb> pixels = rangeImageColors(img, *colors);
@@ -63,7 +58,6 @@ void addProjectCommand(CLI::App& app, Runner& run) {
   auto options = std::make_shared<ProjectOptions>();
   CLI::App* cmd = app.add_subcommand("project", "Write the colourised range image as PNG");
   options->input.addOptions(*cmd);
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_option("--channel", options->channel, "What to colour")
       ->check(CLI::IsMember({"range", "intensity", "label", "instance"}));
   cmd->add_option("--out", options->out_path, "Output PNG")->required();

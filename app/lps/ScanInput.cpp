@@ -15,6 +15,8 @@ void ScanInput::addOptions(CLI::App& command) {
   command.add_option("--projection", projection, "Range image projection")
       ->check(CLI::IsMember({"auto", "unfolding", "spherical", "ring"}));
   command.add_option("--width", width, "Range image width in pixels")->check(CLI::Range(8, 65536));
+  command.add_option("--schema", schema_path,
+                     "Label schema YAML (default: SemanticKITTI; nuScenes for .pcd.bin scans)");
 }
 
 Result<Scan> ScanInput::loadScan() const {
@@ -41,6 +43,20 @@ Result<ProjectionConfig> ScanInput::projectionConfig(const Scan& scan) const {
   }
   config.width = width;
   return config;
+}
+
+Result<LoadedScanInput> ScanInput::load() const {
+  auto scan = loadScan();
+  if (!scan) return scan.error();
+  auto labels = loadLabels(scan->size());
+  if (!labels) return labels.error();
+  auto config = projectionConfig(*scan);
+  if (!config) return config.error();
+  LoadedScanInput in;
+  in.projected = projectScan(*scan, *config);
+  in.scan = std::move(*scan);
+  in.labels = std::move(*labels);
+  return in;
 }
 
 }  // namespace lps::cli
