@@ -54,7 +54,9 @@ TEST(AssignByIou, MatchesABruteForceAssignment) {
     }
     const int expected = (best >= 0.7 || low_quality) ? 1 : (best < 0.3 ? 0 : -1);
     ASSERT_EQ(a.labels[i].item<int64_t>(), expected) << "box " << i;
-    if (best >= 0.7) EXPECT_EQ(a.matched[i].item<int64_t>(), arg);
+    if (best >= 0.7) {
+      EXPECT_EQ(a.matched[i].item<int64_t>(), arg);
+    }
   }
   for (int g = 0; g < 5; ++g) {  // every GT's best box is positive
     if (gt_best[g] < 0.3) continue;
