@@ -1,23 +1,13 @@
 #include "inference/PanopticPostProcessing.h"
 
+#include "inference/StageClock.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace lps::inference {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point& start) {
-  const auto now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - start).count();
-  start = now;
-  return ms;
-}
-
-}  // namespace
 
 std::vector<PredictedInstance> collectPredictedInstances(const Scan& scan, const RangeImage& image,
                                                          const PanopticLabels& labels,
@@ -73,7 +63,7 @@ Prediction postProcessPanoptic(const PostProcessingInput& input, const Detection
   const RangeImage& image = *input.image;
   const int64_t h = image.height(), w = image.width();
   Prediction result;
-  auto clock = Clock::now();
+  auto clock = StageClock::now();
 
   // Boxes and the stuff area scale from the network size to the range image.
   Detections scaled = detections;

@@ -9,6 +9,7 @@
 
 #include "inference/NetworkInput.h"
 #include "inference/PanopticPostProcessing.h"
+#include "inference/StageClock.h"
 #include "inference/fusion/PanopticFusion.h"
 #include "inference/weights/NetworkFile.h"
 #include "model/projection/ScanProjector.h"
@@ -23,18 +24,6 @@ struct Predictor::Impl {
   std::mutex mutex;
 };
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point& start) {
-  const auto now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - start).count();
-  start = now;
-  return ms;
-}
-
-}  // namespace
 
 Predictor::Predictor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Predictor::Predictor(Predictor&&) noexcept = default;
@@ -79,7 +68,7 @@ Result<Prediction> Predictor::predict(const Scan& scan) const {
   torch::set_num_threads(std::max(1, opt.threads));
   c10::InferenceMode inference_mode;
   Prediction result;
-  auto clock = Clock::now();
+  auto clock = StageClock::now();
 
   // Projection and the normalised network input.
   ProjectionConfig projection;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 
 #include "model/backprojection/KnnBackProjector.h"
@@ -77,41 +78,57 @@ TEST(KnnBackProjector, WindowWeightsAreOneMinusNormalisedGaussian) {
   EXPECT_NEAR(p.windowWeights()[1], 1 - e1 / sum, 1e-6);
 }
 
-TEST(KnnBackProjector, WindowOneKOneKeepsVisibleLabelsExactly) {
-  LPS_REQUIRE_SHARED_DATA();
+// The real scan 00/000000 with its GT labels, projected, with the GT of each pixel's closest point.
+struct RealScanWithGroundTruth {
+  Scan scan;
+  PanopticLabels gt;
+  ProjectedScan projected;
+  std::vector<uint32_t> pixel_labels;
+};
+
+std::optional<RealScanWithGroundTruth> loadRealScanWithGroundTruth() {
   auto scan = readKittiBin(test::sharedData("semantickitti/sequences/00/velodyne/000000.bin"));
+  if (!scan) return std::nullopt;
   auto gt = readLabelFile(test::sharedData("semantickitti/sequences/00/labels/000000.label"),
                           scan->size());
-  ASSERT_TRUE(scan && gt);
-  const ProjectedScan projected = projectScan(*scan, ProjectionConfig());
-  const auto pixel_labels = projected.image.pixelLabels(gt->values());
+  if (!gt) return std::nullopt;
+  RealScanWithGroundTruth r{std::move(*scan), std::move(*gt), {}, {}};
+  r.projected = projectScan(r.scan, ProjectionConfig());
+  r.pixel_labels = r.projected.image.pixelLabels(r.gt.values());
+  return r;
+}
+
+TEST(KnnBackProjector, WindowOneKOneKeepsVisibleLabelsExactly) {
+  LPS_REQUIRE_SHARED_DATA();
+  auto real = loadRealScanWithGroundTruth();
+  ASSERT_TRUE(real);
+  const ProjectedScan& projected = real->projected;
+  const auto& pixel_labels = real->pixel_labels;
   const KnnBackProjector p(KnnBackProjectionOptions().setWindow(1).setK(1).setCutoff(1e9));
   const auto out = p.project(projected.image, pixel_labels);
-  for (std::size_t i = 0; i < scan->size(); ++i) {
+  for (std::size_t i = 0; i < real->scan.size(); ++i) {
     const int pixel = projected.image.pixelOfPoint(i);
     ASSERT_EQ(out.labels[i], pixel_labels[pixel]);  // hidden points take their pixel's label
     if (projected.image.closestPoint(pixel) == static_cast<int32_t>(i)) {
-      ASSERT_EQ(out.labels[i], gt->raw(i));
+      ASSERT_EQ(out.labels[i], real->gt.raw(i));
     }
   }
 }
 
 TEST(KnnBackProjector, RecoversGroundTruthOfTheRealScan) {
   LPS_REQUIRE_SHARED_DATA();
-  auto scan = readKittiBin(test::sharedData("semantickitti/sequences/00/velodyne/000000.bin"));
-  auto gt = readLabelFile(test::sharedData("semantickitti/sequences/00/labels/000000.label"),
-                          scan->size());
-  ASSERT_TRUE(scan && gt);
-  const ProjectedScan projected = projectScan(*scan, ProjectionConfig());
-  const auto pixel_labels = projected.image.pixelLabels(gt->values());
+  auto real = loadRealScanWithGroundTruth();
+  ASSERT_TRUE(real);
+  const ProjectedScan& projected = real->projected;
+  const auto& pixel_labels = real->pixel_labels;
   std::size_t naive_ok = 0, knn_ok = 0;
   const auto out = KnnBackProjector().project(projected.image, pixel_labels);
-  for (std::size_t i = 0; i < scan->size(); ++i) {
-    naive_ok += pixel_labels[projected.image.pixelOfPoint(i)] == gt->raw(i);
-    knn_ok += out.labels[i] == gt->raw(i);
+  for (std::size_t i = 0; i < real->scan.size(); ++i) {
+    naive_ok += pixel_labels[projected.image.pixelOfPoint(i)] == real->gt.raw(i);
+    knn_ok += out.labels[i] == real->gt.raw(i);
   }
-  const double naive = static_cast<double>(naive_ok) / scan->size();
-  const double knn = static_cast<double>(knn_ok) / scan->size();
+  const double naive = static_cast<double>(naive_ok) / real->scan.size();
+  const double knn = static_cast<double>(knn_ok) / real->scan.size();
   std::cout << "[ measured ] panoptic labels recovered at 64x2048: pixel copy " << naive * 100
             << "%, kNN back-projection " << knn * 100 << "%\n";
   EXPECT_GT(knn, 0.95);
