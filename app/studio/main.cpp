@@ -8,7 +8,9 @@
 
 #include "ScreenshotMode.h"
 #include "StudioCommandLine.h"
+#include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
+#include "model/nuscenes/NuScenesSchema.h"
 #include "model/schema/LabelSchema.h"
 #include "widgets/studio/MainWindow.h"
 
@@ -32,8 +34,12 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("lps-studio");
   QApplication::setOrganizationName("LPS Studio");
   QApplication::setApplicationVersion(LPS_STUDIO_VERSION);
-  const std::string schema_path =
-      line->schema_path.isEmpty() ? lps::defaultSchemaPath() : line->schema_path.toStdString();
+  // A nuScenes scan opens with the nuScenes schema unless one is given.
+  const bool nuscenes = lps::detectPointCloudFormat(line->path.toStdString()) ==
+                        lps::PointCloudFormat::kNuScenesBin;
+  const std::string schema_path = !line->schema_path.isEmpty() ? line->schema_path.toStdString()
+                                  : nuscenes                   ? lps::nuScenesSchemaPath()
+                                                               : lps::defaultSchemaPath();
   lps::Result<lps::LabelSchema> schema = lps::LabelSchema::load(schema_path);
   if (!schema) {
     std::fprintf(stderr, "lps-studio: %s\n", schema.message().c_str());

@@ -450,5 +450,21 @@ TEST(StudioWindowSingleScan, OpensOneScanFileWithItsSiblingLabels) {
   EXPECT_EQ(window.colourMode(), ColourMode::kSemantic);
 }
 
+// A nuScenes keyframe opens like a KITTI scan, its range image built from the 32 rings.
+TEST(StudioWindowSingleScan, OpensANuScenesKeyframeWithThirtyTwoRows) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  window.show();
+  QSignalSpy shown(&window, &MainWindow::scanShown);
+  ASSERT_TRUE(window.openPath(QString::fromStdString(test::sharedData(
+      "nuscenes/samples/LIDAR_TOP/"
+      "n008-2018-08-30-10-33-52-0400__LIDAR_TOP__1535639716699138.pcd.bin"))));
+  ASSERT_TRUE(test::waitForScan(window, shown, 0));
+  ASSERT_NE(window.currentScan(), nullptr);
+  EXPECT_EQ(window.currentScan()->scan.size(), 34400u);
+  EXPECT_EQ(window.currentScan()->image.height(), 32);
+}
+
 }  // namespace
 }  // namespace lps
