@@ -49,14 +49,24 @@ Status writeFileAtomically(const std::string& path, const void* data, std::size_
   std::string tmpl = (folder / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) return ioError(path, "cannot create a temporary file in its folder");
-  const bool written = writeAllToDescriptor(fd, data, bytes);
-  const int write_errno = errno;
-  const bool synced = written && ::fsync(fd) == 0;
+  // The first failing step names the problem; its errno goes into the message.
+  const char* failure = nullptr;
+  int failure_errno = 0;
+  if (!writeAllToDescriptor(fd, data, bytes)) {
+    failure = "write failed (disk full?)";
+  } else if (::fsync(fd) != 0) {
+    failure = "flush failed";
+  }
+  if (failure) failure_errno = errno;
   ::fchmod(fd, 0644);
-  if (::close(fd) != 0 || !synced) {
-    errno = written ? errno : write_errno;
+  if (::close(fd) != 0 && !failure) {
+    failure = "flush failed";
+    failure_errno = errno;
+  }
+  if (failure) {
     ::unlink(tmpl.c_str());
-    return ioError(path, written ? "flush failed" : "write failed (disk full?)");
+    errno = failure_errno;
+    return ioError(path, failure);
   }
   if (options.keep_backup && fs::exists(target)) {
     const std::string backup = path + ".bak";
