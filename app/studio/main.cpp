@@ -48,8 +48,14 @@ int main(int argc, char** argv) {
 
   const bool screenshot = !line->screenshot_file.isEmpty();
   // A screenshot run must not depend on (or change) the user's saved window layout.
+  // Scripted sessions answer the editing prompts through the environment instead of a dialog:
+  // LPS_STUDIO_UNSAVED=save|discard|cancel, LPS_STUDIO_RECOVER=recover|discard.
   lps::MainWindow window(std::move(schema.value()),
-                         lps::StudioOptions().useSettings(!screenshot).errorDialogs(!screenshot));
+                         lps::StudioOptions()
+                             .useSettings(!screenshot)
+                             .errorDialogs(!screenshot)
+                             .unsavedAnswer(qEnvironmentVariable("LPS_STUDIO_UNSAVED"))
+                             .recoveryAnswer(qEnvironmentVariable("LPS_STUDIO_RECOVER")));
   if (screenshot) return lps::runScreenshot(window, *line);
 
   window.show();

@@ -86,6 +86,13 @@ class AnnotationDocument {
   Status addToInstance(const PointSet& points, const InstanceRef& instance);
   // The instance's points among `points` keep their class and get instance id 0.
   Status removeFromInstance(const PointSet& points, const InstanceRef& instance);
+  // The points keep their (thing) class and get instance id `id`, which the caller chose: the
+  // sequence-wide ids of an aggregate of scans (model/aggregation) come from outside one scan.
+  Status setInstanceId(const PointSet& points, uint32_t id);
+  // Each of `points` gets the label at the same position of `labels` (a network's prediction,
+  // see model/prelabel) and `provenance` (unlabelled where the class is 0), as one undo step.
+  Status adoptLabels(const PointSet& points, const std::vector<uint32_t>& labels,
+                     Provenance provenance, const std::string& name);
   Status mergeInstances(const std::vector<InstanceRef>& instances);
   // Fresh ids of the new parts, in order of part size.
   Result<std::vector<uint32_t>> splitInstanceByConnectivity(const InstanceRef& instance,

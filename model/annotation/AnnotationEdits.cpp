@@ -126,6 +126,55 @@ Status AnnotationDocument::removeFromInstance(const PointSet& points, const Inst
   return Status::ok();
 }
 
+Status AnnotationDocument::setInstanceId(const PointSet& points, uint32_t id) {
+  if (auto s = checkPoints(points); !s) return s;
+  if (id == 0 || id > kMaxInstanceId) {
+    return badInput("instance id " + std::to_string(id) + " is outside 1.." +
+                    std::to_string(kMaxInstanceId));
+  }
+  for (uint32_t p : points) {
+    if (!isThing(labels_.semantic(p))) {
+      return badInput("point " + std::to_string(p) + " has the stuff class " +
+                      schema_.rawName(labels_.semantic(p)) + "; only things have instance ids");
+    }
+  }
+  commit("Set instance " + std::to_string(id), diffOver(sortedUnique(points), [&](uint32_t old) {
+           return PanopticLabels::compose(PanopticLabels::semanticOf(old), id);
+         }));
+  return Status::ok();
+}
+
+Status AnnotationDocument::adoptLabels(const PointSet& points, const std::vector<uint32_t>& labels,
+                                       Provenance provenance, const std::string& name) {
+  if (points.size() != labels.size()) {
+    return badInput(std::to_string(labels.size()) + " labels for " + std::to_string(points.size()) +
+                    " points");
+  }
+  if (auto s = checkPoints(points); !s) return s;
+  std::vector<std::pair<uint32_t, uint32_t>> changes(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (auto s = checkClass(PanopticLabels::semanticOf(labels[i])); !s) return s;
+    changes[i] = {points[i], labels[i]};
+  }
+  std::sort(changes.begin(), changes.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  LabelDiff diff;
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    if (i > 0 && changes[i].first == changes[i - 1].first) {
+      if (changes[i].second != changes[i - 1].second) {
+        return badInput("point " + std::to_string(changes[i].first) + " is given two labels");
+      }
+      continue;
+    }
+    const auto [p, after] = changes[i];
+    const Provenance source =
+        PanopticLabels::semanticOf(after) == 0 ? Provenance::kUnlabelled : provenance;
+    diff.add({p, labels_.raw(p), after, provenance_[p], source});
+  }
+  commit(name, std::move(diff));
+  return Status::ok();
+}
+
 Status AnnotationDocument::mergeInstances(const std::vector<InstanceRef>& instances) {
   if (instances.size() < 2) return badInput("merging needs at least two instances");
   for (const auto& instance : instances) {

@@ -48,6 +48,30 @@ std::vector<uint32_t> pointsOfPixels(const RangeImage& image, const std::vector<
   return out;
 }
 
+std::vector<uint32_t> editablePointsOfPixels(const RangeImage& image,
+                                             const std::vector<int>& pixels,
+                                             const HiddenPointOptions& hidden,
+                                             const std::vector<uint8_t>& editable) {
+  if (editable.size() != image.pointCount()) return pointsOfPixels(image, pixels, hidden);
+  std::vector<uint32_t> out;
+  const auto& ranges = image.pointRanges();
+  for (int pixel : pixels) {
+    const int32_t* p = image.pointsAtBegin(pixel);
+    const int32_t* end = image.pointsAtEnd(pixel);
+    while (p != end && !editable[*p]) ++p;
+    if (p == end) continue;
+    const float front = ranges[*p];
+    out.push_back(static_cast<uint32_t>(*p));
+    if (!hidden.include_hidden) continue;
+    for (++p; p != end && ranges[*p] - front <= hidden.hidden_range_tolerance; ++p) {
+      if (editable[*p]) out.push_back(static_cast<uint32_t>(*p));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::vector<int> brushPixels(const RangeImage& image, int row, int col,
                              const BrushOptions& options) {
   std::vector<int> pixels;

@@ -96,4 +96,12 @@ Result<std::vector<uint32_t>> lassoPoints(const RangeImage& image, const PixelPo
 std::vector<uint32_t> pointsOfPixels(const RangeImage& image, const std::vector<int>& pixels,
                                      const HiddenPointOptions& hidden);
 
+// Same, among the points a tool may touch (`editable`, one flag per point): the first editable
+// point of a pixel stands in for the closest one, because that is the point the range image
+// shows when filters hide the ones in front; the hidden-point tolerance counts from it.
+std::vector<uint32_t> editablePointsOfPixels(const RangeImage& image,
+                                             const std::vector<int>& pixels,
+                                             const HiddenPointOptions& hidden,
+                                             const std::vector<uint8_t>& editable);
+
 }  // namespace lps

@@ -64,39 +64,71 @@ namespace {
 
 // Wrong where the learning classes differ; points the ground truth ignores count as correct
 // because the evaluation drops them.
-std::vector<Rgb> errorColours(const ViewedScan& scan, const LabelSchema& schema,
-                              const ColouringOptions& options) {
-  std::vector<Rgb> out(scan.pointCount(), options.correct_colour);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const int truth = schema.toLearning(scan.labels->semantic(i));
-    if (truth < 0 || schema.isIgnored(truth)) continue;
-    if (schema.toLearning(scan.prediction->semantic(i)) != truth) out[i] = options.wrong_colour;
-  }
-  return out;
+Rgb errorColour(const PanopticLabels& truth_labels, const ViewedScan& scan, std::size_t i,
+                const LabelSchema& schema, const ColouringOptions& options) {
+  const int truth = schema.toLearning(truth_labels.semantic(i));
+  if (truth < 0 || schema.isIgnored(truth)) return options.correct_colour;
+  return schema.toLearning(scan.prediction->semantic(i)) != truth ? options.wrong_colour
+                                                                  : options.correct_colour;
 }
 
 }  // namespace
 
 std::vector<Rgb> colourPoints(ColourMode mode, const ViewedScan& scan, const LabelSchema& schema,
                               const ColouringOptions& options) {
+  return colourPoints(mode, scan, nullptr, schema, options);
+}
+
+std::vector<Rgb> colourPoints(ColourMode mode, const ViewedScan& scan, const PanopticLabels* labels,
+                              const LabelSchema& schema, const ColouringOptions& options) {
   if (!colourModeAvailable(mode, scan)) {
     return std::vector<Rgb>(scan.pointCount(), options.unavailable_colour);
   }
+  const PanopticLabels* shown =
+      labels && labels->size() == scan.pointCount() ? labels : scan.displayedLabels();
   switch (mode) {
     case ColourMode::kSemantic:
-      return semanticColors(*scan.displayedLabels(), schema);
+      return semanticColors(*shown, schema);
     case ColourMode::kInstance:
-      return instanceColors(*scan.displayedLabels());
+      return instanceColors(*shown);
     case ColourMode::kRange:
       return scalarColors(pointRanges(scan.scan), 0.f, options.max_range_m);
     case ColourMode::kIntensity:
       return scalarColors(pointIntensities(scan.scan), 0.f, 1.f);
     case ColourMode::kConfidence:
       return scalarColors(scan.confidence, 0.f, 1.f);
-    case ColourMode::kError:
-      return errorColours(scan, schema, options);
+    case ColourMode::kError: {
+      const PanopticLabels& truth =
+          labels && labels->size() == scan.pointCount() ? *labels : *scan.labels;
+      std::vector<Rgb> out(scan.pointCount());
+      for (std::size_t i = 0; i < out.size(); ++i) {
+        out[i] = errorColour(truth, scan, i, schema, options);
+      }
+      return out;
+    }
   }
   return {};
+}
+
+bool colourDependsOnLabels(ColourMode mode) {
+  return mode == ColourMode::kSemantic || mode == ColourMode::kInstance ||
+         mode == ColourMode::kError;
+}
+
+Rgb labelColour(ColourMode mode, const ViewedScan& scan, const PanopticLabels& labels,
+                std::size_t i, const LabelSchema& schema, const ColouringOptions& options) {
+  switch (mode) {
+    case ColourMode::kSemantic:
+      return schema.rawColor(labels.semantic(i));
+    case ColourMode::kInstance:
+      return instanceColor(labels.semantic(i), labels.instance(i));
+    case ColourMode::kError:
+      if (scan.hasPrediction()) return errorColour(labels, scan, i, schema, options);
+      break;
+    default:
+      break;
+  }
+  return options.unavailable_colour;
 }
 
 std::vector<Rgb> pixelColours(const RangeImage& image, const std::vector<Rgb>& point_colours,

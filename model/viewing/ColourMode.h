@@ -36,6 +36,18 @@ struct ColouringOptions {
 std::vector<Rgb> colourPoints(ColourMode mode, const ViewedScan& scan, const LabelSchema& schema,
                               const ColouringOptions& options = ColouringOptions());
 
+// Same, with `labels` in place of the scan's displayed labels (the labels being edited); null
+// falls back to the scan's own.
+std::vector<Rgb> colourPoints(ColourMode mode, const ViewedScan& scan, const PanopticLabels* labels,
+                              const LabelSchema& schema,
+                              const ColouringOptions& options = ColouringOptions());
+// Whether an edit of the labels changes the colours of `mode`.
+bool colourDependsOnLabels(ColourMode mode);
+// Colour of one point under a label-dependent mode, for updating only the edited points.
+Rgb labelColour(ColourMode mode, const ViewedScan& scan, const PanopticLabels& labels,
+                std::size_t point, const LabelSchema& schema,
+                const ColouringOptions& options = ColouringOptions());
+
 // Range-image pixel colours: the colour of each pixel's closest visible point (`visible` empty =
 // all visible), `hidden` where all its points are hidden, `empty` where the pixel has none.
 std::vector<Rgb> pixelColours(const RangeImage& image, const std::vector<Rgb>& point_colours,

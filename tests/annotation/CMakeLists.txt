@@ -7,4 +7,5 @@ lps_add_gtest(test_annotation
     test_edit_journal.cpp
     test_document_saving.cpp
     test_history_and_classes.cpp
+    test_scan_export.cpp
   LIBS lps_model)

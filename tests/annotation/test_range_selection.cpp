@@ -279,5 +279,30 @@ TEST(Brush, RealScanHiddenPointsAreReachable) {
   EXPECT_GT(through->size(), visible->size()) << "some points hide behind others";
 }
 
+// Hand-worked: one pixel with points at 5.0, 5.2, 5.4 and 7.0 m; the 5.0 m one is filtered out.
+TEST(EditablePointsOfPixels, FirstEditablePointStandsInForTheClosest) {
+  HandImage h;
+  h.assignment.height = 1;
+  h.assignment.width = 2;
+  for (float range : {5.4f, 5.0f, 7.0f, 5.2f}) {
+    h.scan.points.push_back(LidarPoint{range, 0.f, 0.f, 0.f});
+    h.assignment.row.push_back(0);
+    h.assignment.column.push_back(0);
+  }
+  h.image = RangeImage::build(h.scan, h.assignment);
+  const std::vector<uint8_t> all_but_closest = {1, 0, 1, 1};
+  const HiddenPointOptions off;
+  const HiddenPointOptions on = HiddenPointOptions().includeHidden(true).hiddenRangeTolerance(0.3f);
+  EXPECT_EQ(editablePointsOfPixels(h.image, {0, 1}, off, all_but_closest),
+            (std::vector<uint32_t>{3}));
+  // From 5.2 m: 5.4 m is within 0.3 m, 7.0 m is not.
+  EXPECT_EQ(editablePointsOfPixels(h.image, {0}, on, all_but_closest),
+            (std::vector<uint32_t>{0, 3}));
+  EXPECT_TRUE(editablePointsOfPixels(h.image, {0}, on, {0, 0, 0, 0}).empty());
+  // Without a mask it is pointsOfPixels: the closest, then 5.2 m (5.4 m is 0.4 m behind).
+  EXPECT_EQ(editablePointsOfPixels(h.image, {0}, on, {}), pointsOfPixels(h.image, {0}, on));
+  EXPECT_EQ(pointsOfPixels(h.image, {0}, on), (std::vector<uint32_t>{1, 3}));
+}
+
 }  // namespace
 }  // namespace lps

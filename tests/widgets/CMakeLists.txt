@@ -1,6 +1,7 @@
 # The viewer's model pieces (no display needed) and the lps-studio window (run under xvfb-run;
 # without a display the window tests skip).
-lps_add_gtest(test_viewing_model SOURCES test_viewing_model.cpp LIBS lps_model)
+lps_add_gtest(test_viewing_model SOURCES test_viewing_model.cpp test_editing_model.cpp
+  LIBS lps_model)
 
 if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
@@ -9,4 +10,8 @@ if(TARGET lps_widgets)
     LIBS lps_widgets Qt5::Test)
   # Window tests start a QApplication and a VTK window per test: give them room.
   set_target_properties(test_studio_window PROPERTIES AUTOMOC ON)
+  # Editing tools, saving, autosave recovery after SIGKILL (re-runs itself as the child).
+  lps_add_gtest(test_studio_editing
+    SOURCES studio_test_main.cpp test_studio_editing.cpp
+    LIBS lps_widgets Qt5::Test)
 endif()

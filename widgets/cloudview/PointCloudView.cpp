@@ -9,6 +9,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIntArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -18,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <QMouseEvent>
+#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -123,6 +125,19 @@ void PointCloudView::setPointColours(const std::vector<Rgb>& colours) {
   if (!array || static_cast<std::size_t>(array->GetNumberOfTuples()) != colours.size()) return;
   static_assert(sizeof(Rgb) == 3, "Rgb must be three packed bytes");
   std::memcpy(array->GetPointer(0), colours.data(), colours.size() * 3);
+  array->Modified();
+}
+
+void PointCloudView::updatePointColours(const std::vector<uint32_t>& points,
+                                        const std::vector<Rgb>& colours) {
+  auto* array = vtkUnsignedCharArray::SafeDownCast(cloud_->GetPointData()->GetScalars());
+  if (!array || points.size() != colours.size()) return;
+  const std::size_t n = static_cast<std::size_t>(array->GetNumberOfTuples());
+  unsigned char* data = array->GetPointer(0);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (points[k] >= n) continue;
+    std::memcpy(data + 3 * std::size_t(points[k]), &colours[k], 3);
+  }
   array->Modified();
 }
 
@@ -317,6 +332,120 @@ QPointF PointCloudView::widgetPositionOf(int32_t point) const {
   renderer_->GetDisplayPoint(display);
   const double ratio = devicePixelRatioF();
   return QPointF(display[0] / ratio, height() - display[1] / ratio);
+}
+
+void PointCloudView::setTool(CloudTool tool) {
+  tool_ = tool;
+  drawing_ = false;
+  setCursor(tool == CloudTool::kNone ? Qt::ArrowCursor : Qt::CrossCursor);
+}
+
+ScreenProjection PointCloudView::projectDrawnPoints() const {
+  const double ratio = devicePixelRatioF();
+  const int w = static_cast<int>(std::lround(width() * ratio));
+  const int h = static_cast<int>(std::lround(height() * ratio));
+  if (!scan_) return ScreenProjection{w, h, {}, {}, {}};
+  vtkMatrix4x4* m = renderer_->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+      static_cast<double>(w) / std::max(1, h), -1, 1);
+  std::array<double, 16> world_to_clip{};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) world_to_clip[4 * r + c] = m->GetElement(r, c);
+  }
+  return projectToScreen(scan_->scan.points, world_to_clip, w, h, visible_);
+}
+
+DepthBuffer PointCloudView::renderedDepth() {
+  renderNow();
+  DepthBuffer buffer;
+  const int* size = window_->GetSize();
+  buffer.width = size[0];
+  buffer.height = size[1];
+  buffer.values.assign(static_cast<std::size_t>(buffer.width) * buffer.height, 1.f);
+  double range[2];
+  renderer_->GetActiveCamera()->GetClippingRange(range);
+  buffer.near_plane = range[0];
+  buffer.far_plane = range[1];
+  if (buffer.values.empty()) return buffer;
+  makeCurrent();
+  window_->GetZbufferData(0, 0, buffer.width - 1, buffer.height - 1, buffer.values.data());
+  doneCurrent();
+  return buffer;
+}
+
+// The VTK widget hands every mouse event to its interactor in event(), before the mouse*Event
+// handlers run; a tool's left-button drag must not reach it, or the camera turns while drawing.
+bool PointCloudView::event(QEvent* event) {
+  if (tool_ != CloudTool::kNone) {
+    switch (event->type()) {
+      case QEvent::MouseButtonPress: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->button() == Qt::LeftButton && scan_) {
+          toolPress(*mouse);
+          return true;
+        }
+        break;
+      }
+      case QEvent::MouseMove:
+        if (drawing_) {
+          toolMove(*static_cast<QMouseEvent*>(event));
+          return true;
+        }
+        break;
+      case QEvent::MouseButtonRelease: {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (drawing_ && mouse->button() == Qt::LeftButton) {
+          toolRelease(*mouse);
+          return true;
+        }
+        break;
+      }
+      case QEvent::Wheel: {
+        auto* wheel = static_cast<QWheelEvent*>(event);
+        if (wheel->modifiers() & Qt::ControlModifier) {
+          const int steps = wheel->angleDelta().y() / 120;
+          if (steps != 0) emit brushRadiusWheel(steps);
+          return true;
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  return QVTKOpenGLNativeWidget::event(event);
+}
+
+void PointCloudView::toolPress(const QMouseEvent& event) {
+  drawing_ = true;
+  const QPointF pos = event.localPos();
+  lasso_xs_.assign(1, static_cast<float>(pos.x()));
+  lasso_ys_.assign(1, static_cast<float>(pos.y()));
+  if (tool_ == CloudTool::kBrush) emit brushPressed(pos, event.modifiers());
+}
+
+void PointCloudView::toolMove(const QMouseEvent& event) {
+  const QPointF pos = event.localPos();
+  if (tool_ == CloudTool::kBrush) {
+    emit brushMoved(pos);
+  } else {
+    lasso_xs_.push_back(static_cast<float>(pos.x()));
+    lasso_ys_.push_back(static_cast<float>(pos.y()));
+  }
+}
+
+void PointCloudView::toolRelease(const QMouseEvent& event) {
+  drawing_ = false;
+  const QPointF pos = event.localPos();
+  if (tool_ == CloudTool::kBrush) {
+    emit brushReleased();
+  } else if (tool_ == CloudTool::kBox) {
+    emit boxFinished(QRectF(QPointF(lasso_xs_.front(), lasso_ys_.front()), pos).normalized(),
+                     event.modifiers());
+  } else if (tool_ == CloudTool::kLasso && lasso_xs_.size() >= 3) {
+    emit lassoFinished(std::move(lasso_xs_), std::move(lasso_ys_), event.modifiers());
+  }
+  lasso_xs_.clear();
+  lasso_ys_.clear();
 }
 
 void PointCloudView::mousePressEvent(QMouseEvent* event) {

@@ -18,6 +18,7 @@
 #include "model/viewing/CameraPresets.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "model/viewing/RayPicking.h"
+#include "model/viewing/ScreenSelection.h"
 #include "model/viewing/ViewedScan.h"
 
 class vtkActor;
@@ -30,6 +31,9 @@ namespace lps {
 
 class InstanceBoxOverlay;
 
+// What the left button does; the camera keeps the middle and right buttons (pan, zoom).
+enum class CloudTool { kNone, kBrush, kLasso, kBox };
+
 class PointCloudView : public QVTKOpenGLNativeWidget {
   Q_OBJECT
  public:
@@ -39,6 +43,8 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   // Geometry of a new scan; every point drawn in grey until colours arrive.
   void setScan(const ViewedScanPtr& scan);
   void setPointColours(const std::vector<Rgb>& colours);
+  // New colours for a few points only (`colours[k]` for `points[k]`), after an edit.
+  void updatePointColours(const std::vector<uint32_t>& points, const std::vector<Rgb>& colours);
   // One flag per point; empty = all shown.
   void setVisiblePoints(const std::vector<uint8_t>& visible);
   void setHighlightedPoints(const std::vector<int32_t>& points);
@@ -77,16 +83,35 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   QPointF widgetPositionOf(int32_t point) const;
   vtkRenderer* renderer() const;
 
+  void setTool(CloudTool tool);
+  CloudTool tool() const { return tool_; }
+  // Where the drawn points appear now, in device pixels (origin top-left).
+  ScreenProjection projectDrawnPoints() const;
+  // Renders and reads back the depth buffer the points were drawn with.
+  DepthBuffer renderedDepth();
+  double devicePixelRatioOfView() const { return devicePixelRatioF(); }
+
  signals:
   void pointPicked(int point);  // -1 when the click hit nothing
+  // Tool strokes, in widget coordinates.
+  void brushPressed(QPointF pos, Qt::KeyboardModifiers modifiers);
+  void brushMoved(QPointF pos);
+  void brushReleased();
+  void lassoFinished(std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers);
+  void boxFinished(QRectF box, Qt::KeyboardModifiers modifiers);
+  void brushRadiusWheel(int steps);  // Ctrl + wheel while a tool is active
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  bool event(QEvent* event) override;
 
  private:
   void setOverlayPoints(vtkPolyData* overlay, const std::vector<int32_t>& points);
   static std::vector<int32_t> overlayIds(vtkPolyData* overlay);
+  void toolPress(const QMouseEvent& event);
+  void toolMove(const QMouseEvent& event);
+  void toolRelease(const QMouseEvent& event);
   void orbitStep();
   void rebuildCells();
   void onStartInteraction();
@@ -115,6 +140,9 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   QTimer render_timer_;
   QPointF press_pos_;
   bool press_left_ = false;
+  CloudTool tool_ = CloudTool::kNone;
+  bool drawing_ = false;
+  std::vector<float> lasso_xs_, lasso_ys_;
 };
 
 }  // namespace lps

@@ -40,6 +40,39 @@ void RangeImageView::setImage(const std::vector<Rgb>& pixels, int height, int wi
   update();
 }
 
+void RangeImageView::setPixelColours(const std::vector<int>& pixels,
+                                     const std::vector<Rgb>& colours) {
+  if (image_.isNull() || pixels.size() != colours.size()) return;
+  const int w = image_.width();
+  for (std::size_t k = 0; k < pixels.size(); ++k) {
+    const int p = pixels[k];
+    if (p < 0 || p >= w * image_.height()) continue;
+    uchar* px = image_.scanLine(p / w) + 3 * (p % w);
+    px[0] = colours[k].r;
+    px[1] = colours[k].g;
+    px[2] = colours[k].b;
+  }
+  update();
+}
+
+void RangeImageView::setTool(RangeTool tool) {
+  tool_ = tool;
+  drawing_ = false;
+  lasso_xs_.clear();
+  lasso_ys_.clear();
+  setCursor(tool == RangeTool::kNone ? Qt::ArrowCursor : Qt::CrossCursor);
+  update();
+}
+
+void RangeImageView::setBrushRadius(float image_pixels) {
+  brush_radius_ = std::clamp(image_pixels, 0.f, 200.f);
+  update();
+}
+
+QPointF RangeImageView::imagePosition(QPointF pos) const {
+  return QPointF((pos.x() - offset_.x()) / columnScale(), (pos.y() - offset_.y()) / rowScale());
+}
+
 void RangeImageView::setRowStretch(int screen_pixels_per_row) {
   row_stretch_ = std::clamp(screen_pixels_per_row, 1, 32);
   updateGeometry();
@@ -125,9 +158,37 @@ void RangeImageView::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(Qt::white, 1.5));
     painter.drawRect(marker(hover_pixel_));
   }
+  painter.setRenderHint(QPainter::Antialiasing);
+  if (tool_ == RangeTool::kBrush && cursor_.x() >= 0) {
+    // The brush covers pixel centres within the radius in image pixels: an ellipse on screen.
+    painter.setPen(QPen(QColor(255, 255, 255, 220), 1.0));
+    painter.drawEllipse(cursor_, (brush_radius_ + 0.5) * columnScale(),
+                        (brush_radius_ + 0.5) * rowScale());
+  }
+  if (tool_ == RangeTool::kLasso && lasso_xs_.size() > 1) {
+    QPolygonF outline;
+    for (std::size_t k = 0; k < lasso_xs_.size(); ++k) {
+      outline << QPointF(offset_.x() + lasso_xs_[k] * columnScale(),
+                         offset_.y() + lasso_ys_[k] * rowScale());
+    }
+    painter.setPen(QPen(QColor(255, 230, 0), 1.5, Qt::DashLine));
+    painter.drawPolygon(outline);
+  }
 }
 
 void RangeImageView::mouseMoveEvent(QMouseEvent* event) {
+  cursor_ = event->localPos();
+  if (tool_ == RangeTool::kBrush) update();
+  if (drawing_) {
+    const QPointF at = imagePosition(event->localPos());
+    if (tool_ == RangeTool::kBrush) {
+      emit brushMoved(static_cast<int>(std::floor(at.y())), static_cast<int>(std::floor(at.x())));
+    } else if (tool_ == RangeTool::kLasso) {
+      lasso_xs_.push_back(static_cast<float>(at.x()));
+      lasso_ys_.push_back(static_cast<float>(at.y()));
+      update();
+    }
+  }
   if (dragging_) {
     const QPointF delta = event->localPos() - press_pos_;
     if (dragged_ || std::hypot(delta.x(), delta.y()) > kDragThreshold) {
@@ -140,6 +201,24 @@ void RangeImageView::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void RangeImageView::mousePressEvent(QMouseEvent* event) {
+  if (tool_ == RangeTool::kFill && event->button() == Qt::LeftButton && !image_.isNull()) {
+    const QPointF at = imagePosition(event->localPos());
+    emit fillRequested(static_cast<int>(std::floor(at.y())), static_cast<int>(std::floor(at.x())),
+                       event->modifiers());
+    return;
+  }
+  if (tool_ != RangeTool::kNone && event->button() == Qt::LeftButton && !image_.isNull()) {
+    drawing_ = true;
+    const QPointF at = imagePosition(event->localPos());
+    if (tool_ == RangeTool::kBrush) {
+      emit brushPressed(static_cast<int>(std::floor(at.y())), static_cast<int>(std::floor(at.x())),
+                        event->modifiers());
+    } else {
+      lasso_xs_.assign(1, static_cast<float>(at.x()));
+      lasso_ys_.assign(1, static_cast<float>(at.y()));
+    }
+    return;
+  }
   if (event->button() != Qt::LeftButton && event->button() != Qt::MiddleButton) return;
   dragging_ = true;
   dragged_ = false;
@@ -148,17 +227,40 @@ void RangeImageView::mousePressEvent(QMouseEvent* event) {
 }
 
 void RangeImageView::mouseReleaseEvent(QMouseEvent* event) {
+  if (drawing_ && event->button() == Qt::LeftButton) {
+    drawing_ = false;
+    if (tool_ == RangeTool::kBrush) {
+      emit brushReleased();
+    } else if (tool_ == RangeTool::kLasso) {
+      std::vector<float> xs, ys;
+      xs.swap(lasso_xs_);
+      ys.swap(lasso_ys_);
+      update();
+      if (xs.size() >= 3) emit lassoFinished(std::move(xs), std::move(ys), event->modifiers());
+    }
+    return;
+  }
   const bool was_click = dragging_ && !dragged_ && event->button() == Qt::LeftButton;
   dragging_ = false;
   if (was_click) emit pixelClicked(pixelAt(event->localPos()));
 }
 
 void RangeImageView::wheelEvent(QWheelEvent* event) {
+  if (tool_ != RangeTool::kNone && (event->modifiers() & Qt::ControlModifier)) {
+    const int steps = event->angleDelta().y() / 120;
+    if (steps != 0) emit brushRadiusWheel(steps);
+    event->accept();
+    return;
+  }
   const double steps = event->angleDelta().y() / 120.0;
   setZoom(zoom_ * std::pow(1.25, steps), event->position());
   event->accept();
 }
 
-void RangeImageView::leaveEvent(QEvent*) { emit pixelHovered(-1); }
+void RangeImageView::leaveEvent(QEvent*) {
+  cursor_ = QPointF(-1.0, -1.0);
+  if (tool_ != RangeTool::kNone) update();
+  emit pixelHovered(-1);
+}
 
 }  // namespace lps

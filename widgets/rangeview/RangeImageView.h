@@ -12,6 +12,9 @@
 
 namespace lps {
 
+// What the left button does; the middle button always pans.
+enum class RangeTool { kNone, kBrush, kLasso, kFill };
+
 class RangeImageView : public QWidget {
   Q_OBJECT
  public:
@@ -35,6 +38,16 @@ class RangeImageView : public QWidget {
   int hoverMarker() const { return hover_pixel_; }
   const std::vector<int>& selectedPixels() const { return selected_pixels_; }
 
+  // Repaints only the given pixels (after an edit changed their points).
+  void setPixelColours(const std::vector<int>& pixels, const std::vector<Rgb>& colours);
+
+  void setTool(RangeTool tool);
+  RangeTool tool() const { return tool_; }
+  void setBrushRadius(float image_pixels);
+  float brushRadius() const { return brush_radius_; }
+  // Image coordinates (x = column, y = row, pixel centres at +0.5) of a widget position.
+  QPointF imagePosition(QPointF widget_pos) const;
+
   // Image pixel index under a widget position, -1 outside the image.
   int pixelAt(QPointF widget_pos) const;
   // Widget position of a pixel's centre.
@@ -46,6 +59,16 @@ class RangeImageView : public QWidget {
  signals:
   void pixelHovered(int pixel);  // -1 when the mouse leaves the image
   void pixelClicked(int pixel);
+  // Brush tool: a stroke is a press, moves with the button down, and a release.
+  void brushPressed(int row, int col, Qt::KeyboardModifiers modifiers);
+  void brushMoved(int row, int col);
+  void brushReleased();
+  // Lasso tool: the closed outline in image coordinates.
+  void lassoFinished(std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers);
+  // Fill tool: a click on the seed pixel.
+  void fillRequested(int row, int col, Qt::KeyboardModifiers modifiers);
+  // Ctrl + wheel while a tool is active, in wheel steps.
+  void brushRadiusWheel(int steps);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -70,6 +93,11 @@ class RangeImageView : public QWidget {
   bool dragged_ = false;
   QPointF press_pos_;
   QPointF press_offset_;
+  RangeTool tool_ = RangeTool::kNone;
+  float brush_radius_ = 5.f;
+  bool drawing_ = false;
+  QPointF cursor_{-1.0, -1.0};
+  std::vector<float> lasso_xs_, lasso_ys_;
 };
 
 }  // namespace lps

@@ -8,9 +8,11 @@
 
 #include "model/io/LabelFile.h"
 #include "model/viewing/ClassVisibility.h"
+#include "model/viewing/EditFilters.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/EditFilterDock.h"
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
@@ -23,7 +25,7 @@ namespace lps {
 
 MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* parent)
     : QMainWindow(parent), schema_(std::move(schema)), options_(options) {
-  setWindowTitle(tr("LPS Studio"));
+  setWindowTitle(tr("LPS Studio[*]"));
   setObjectName("LpsStudioMainWindow");
   errors_ = new ErrorReporter(this);
   errors_->setDialogsEnabled(options_.error_dialogs);
@@ -48,7 +50,9 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
   status_ = new StudioStatusBar(this);
   setStatusBar(status_);
 
+  createEditing();
   createActions();
+  createEditingActions();
   createMenus();
   createToolBar();
 
@@ -102,13 +106,17 @@ bool MainWindow::openPath(const QString& path) {
   navigator_->setCatalogue(*catalogue_);
   recent_.add(QFileInfo(path).absoluteFilePath());
   rebuildRecentMenu();
-  setWindowTitle(tr("LPS Studio - %1").arg(QFileInfo(path).fileName()));
+  setWindowTitle(tr("LPS Studio - %1[*]").arg(QFileInfo(path).fileName()));
   showScan(0);
   return true;
 }
 
 void MainWindow::showScan(int index) {
   if (!catalogue_ || index < 0 || index >= static_cast<int>(catalogue_->size())) return;
+  if (index != current_index_ && !resolveUnsavedChanges()) {
+    if (current_index_ >= 0) navigator_->setCurrent(static_cast<std::size_t>(current_index_));
+    return;
+  }
   loader_->request(index);
 }
 
@@ -124,6 +132,8 @@ void MainWindow::showPrevious() {
 
 void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
   status_->setLoading(QString());
+  display_labels_.reset();
+  display_mask_.clear();
   current_ = std::move(scan);
   current_index_ = index;
   QStringList warnings;
@@ -136,6 +146,8 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
   cloud_view_->setInstanceBoxes(
       labels ? instanceBoxes(current_->scan, *labels, schema_) : std::vector<InstanceBox>(),
       schema_);
+  if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
+  openDocument();
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   updateModeActions();
   selection_->setScan(current_);
@@ -159,15 +171,26 @@ void MainWindow::onLoadFailed(int index, const QString& file, const QString& mes
 
 void MainWindow::recolour() {
   if (!current_) return;
-  const std::vector<Rgb> colours = colourPoints(mode_, *current_, schema_, colouring_);
-  const std::vector<uint8_t> visible =
-      class_panel_->visibility().visiblePoints(current_->displayedLabels(), current_->pointCount());
+  // While editing, the document's labels are the ones on screen.
+  const AnnotationDocument* doc = editing_->document();
+  const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels();
+  const bool override_labels = display_labels_ &&
+                               display_labels_->size() == current_->pointCount() &&
+                               (mode_ == ColourMode::kSemantic || mode_ == ColourMode::kInstance);
+  point_colours_ = colourPoints(mode_, *current_, override_labels ? display_labels_.get() : labels,
+                                schema_, colouring_);
+  editable_ =
+      editablePoints(current_->scan, labels, class_panel_->visibility(), edit_filters_->filters());
+  if (display_mask_.size() == editable_.size()) {
+    for (std::size_t i = 0; i < editable_.size(); ++i) editable_[i] &= display_mask_[i];
+  }
+  editing_->setEditable(editable_);
   const RangeImage& image = current_->image;
-  range_panel_->view()->setImage(pixelColours(image, colours, visible), image.height(),
+  range_panel_->view()->setImage(pixelColours(image, point_colours_, editable_), image.height(),
                                  image.width());
   fillLegend(*range_panel_->legend(), mode_, *current_, schema_, colouring_);
-  cloud_view_->setPointColours(colours);
-  cloud_view_->setVisiblePoints(visible);
+  cloud_view_->setPointColours(point_colours_);
+  cloud_view_->setVisiblePoints(editable_);
   cloud_view_->requestRender();
 }
 
@@ -197,8 +220,17 @@ bool MainWindow::attachPrediction(const QString& label_path) {
     errors_->report(label_path, QString::fromStdString(read.message()));
     return false;
   }
+  return attachPrediction(current_index_, std::move(read.value()), current_->confidence);
+}
+
+bool MainWindow::attachPrediction(int index, PanopticLabels labels, std::vector<float> confidence) {
+  if (!current_ || index != current_index_ || labels.size() != current_->pointCount() ||
+      (!confidence.empty() && confidence.size() != current_->pointCount())) {
+    return false;
+  }
   auto with_prediction = std::make_shared<ViewedScan>(*current_);
-  with_prediction->prediction = std::move(read.value());
+  with_prediction->prediction = std::move(labels);
+  with_prediction->confidence = std::move(confidence);
   current_ = with_prediction;
   loader_->replace(current_index_, current_);
   catalogue_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
@@ -207,6 +239,13 @@ bool MainWindow::attachPrediction(const QString& label_path) {
   updateModeActions();
   recolour();
   return true;
+}
+
+void MainWindow::setDisplayOverride(std::shared_ptr<const PanopticLabels> labels,
+                                    std::vector<uint8_t> mask) {
+  display_labels_ = std::move(labels);
+  display_mask_ = std::move(mask);
+  recolour();
 }
 
 QString MainWindow::describePoint(int32_t i) const {
@@ -278,6 +317,11 @@ QImage MainWindow::screenshot() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!resolveUnsavedChanges()) {
+    event->ignore();
+    return;
+  }
+  editing_->close(false);
   if (options_.use_settings) saveSettings();
   cloud_view_->setOrbiting(false);
   event->accept();

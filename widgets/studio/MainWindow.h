@@ -4,14 +4,19 @@
 // the class panel as docks. It wires the pieces together; each piece lives in its own class.
 
 #include <QAction>
+#include <QFutureWatcher>
 #include <QMainWindow>
+#include <QTimer>
 #include <map>
 #include <memory>
 #include <optional>
 
 #include "model/schema/LabelSchema.h"
 #include "model/viewing/ColourMode.h"
+#include "model/viewing/EditFilters.h"
 #include "model/viewing/ScanCatalogue.h"
+#include "model/viewing/ScreenSelection.h"
+#include "widgets/editing/AnnotationController.h"
 #include "widgets/studio/RecentDatasets.h"
 
 class QActionGroup;
@@ -20,7 +25,10 @@ class QSplitter;
 
 namespace lps {
 
+class ClassPaletteDock;
 class ClassPanelDock;
+class EditFilterDock;
+class InstancePanelDock;
 class ErrorReporter;
 class PointCloudView;
 class RangeImagePanel;
@@ -34,6 +42,25 @@ struct StudioOptions {
   bool use_settings = true;   // restore and save window state and recent datasets
   bool error_dialogs = true;  // tests switch the dialogs off and watch errorOccurred
   std::size_t cache_capacity = 8;
+  // Answers for the editing prompts, so that tests and scripts never block on a dialog:
+  // unsaved changes ("save", "discard", "cancel"; empty = ask) and a found autosave journal
+  // ("recover", "discard"; empty = ask). Without error dialogs an empty answer keeps everything
+  // as it is (cancel the switch, leave the journal), so nothing blocks and nothing is lost.
+  QString unsaved_answer;
+  QString recovery_answer;
+  EditingOptions editing;
+  StudioOptions& unsavedAnswer(const QString& v) {
+    unsaved_answer = v;
+    return *this;
+  }
+  StudioOptions& recoveryAnswer(const QString& v) {
+    recovery_answer = v;
+    return *this;
+  }
+  StudioOptions& editingOptions(const EditingOptions& v) {
+    editing = v;
+    return *this;
+  }
   StudioOptions& useSettings(bool v) {
     use_settings = v;
     return *this;
@@ -52,6 +79,7 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   enum class Pane { kBoth, kRangeImage, kPointCloud };
+  enum class EditTool { kNavigate, kBrush, kPolygon, kBox, kFill };
 
   explicit MainWindow(LabelSchema schema, StudioOptions options = StudioOptions(),
                       QWidget* parent = nullptr);
@@ -71,6 +99,14 @@ class MainWindow : public QMainWindow {
   bool isColourModeEnabled(ColourMode mode) const;
   // Reads a .label file as the network's prediction for the current scan (error mode needs it).
   bool attachPrediction(const QString& label_path);
+  // A network's output for scan `index` (pre-labelling, widgets/prelabel), kept with the scan so
+  // that the error and confidence modes use it (`confidence` may be empty). False unless `index`
+  // is on screen and the sizes fit.
+  bool attachPrediction(int index, PanopticLabels labels, std::vector<float> confidence);
+  // Pre-labelling display: colour the label modes by `labels` instead of the document's (null:
+  // the document's) and hide the points whose flag in `mask` is 0, on top of the edit filters
+  // (empty: none). Reset whenever another scan is shown.
+  void setDisplayOverride(std::shared_ptr<const PanopticLabels> labels, std::vector<uint8_t> mask);
 
   void showPane(Pane pane);
   // The window as it looks, the 3D view's GL content included.
@@ -86,8 +122,35 @@ class MainWindow : public QMainWindow {
   StudioStatusBar* studioStatusBar() const { return status_; }
   const LabelSchema& schema() const { return schema_; }
 
+  // --- editing (MainWindowEditing.cpp) ------------------------------------------------------
+  AnnotationController* editing() const { return editing_; }
+  ClassPaletteDock* palette() const { return palette_; }
+  InstancePanelDock* instancePanel() const { return instance_panel_; }
+  EditFilterDock* editFilters() const { return edit_filters_; }
+  void setEditTool(EditTool tool);
+  EditTool editTool() const { return edit_tool_; }
+  void setBrushRadius(float pixels);  // range-image pixels; the 3D brush uses 4x screen pixels
+  float brushRadius() const { return brush_radius_; }
+  // 3D tools: only the points the rendered depth shows (true) or every point under the shape.
+  void setVisibleOnly(bool on);
+  bool visibleOnly() const { return visible_only_; }
+  // Range-image tools: also the points hidden behind a pixel within the range tolerance.
+  void setIncludeHidden(bool on);
+  bool includeHidden() const { return include_hidden_; }
+  bool saveLabels();
+  // Saves into another dataset folder (DATASET/sequences/NN/labels/NNNNNN.label).
+  bool saveLabelsToDataset(const QString& dataset_folder);
+  // Writes the scans edited in this session (of the current scan's sequence) in SemanticKITTI
+  // layout under `folder`, off the UI thread; exportFinished follows.
+  bool exportEditedScans(const QString& folder);
+  bool exportRunning() const;
+  QString keyMapText() const;
+  QAction* undoAction() const { return undo_; }
+  QAction* redoAction() const { return redo_; }
+
  signals:
   void scanShown(int index);
+  void exportFinished(bool ok, QString message);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -109,6 +172,21 @@ class MainWindow : public QMainWindow {
   void updateSelectionMarks();
   void restoreSettings();
   void saveSettings();
+  // MainWindowEditing.cpp
+  void createEditing();
+  void createEditingActions();
+  void addEditingMenus(QMenu* file, QMenu* edit, QMenu* help);
+  void openDocument();
+  bool resolveUnsavedChanges();  // false: the user cancelled (or saving failed)
+  void onLabelsChanged(const std::vector<uint32_t>& points);
+  void refreshEditingPanels();
+  void updateHistoryActions();
+  void connectRangeTools();
+  void connectCloudTools();
+  std::vector<uint32_t> rangeBrushPoints(int row, int col) const;
+  void beginCloudStroke();
+  void frameInstance(const InstanceRef& instance);
+  void runInstanceOperation(const Status& status);
 
   LabelSchema schema_;
   StudioOptions options_;
@@ -158,6 +236,36 @@ class MainWindow : public QMainWindow {
   QAction* load_prediction_ = nullptr;
   QAction* about_ = nullptr;
   QAction* shortcuts_ = nullptr;
+
+  // editing
+  AnnotationController* editing_ = nullptr;
+  ClassPaletteDock* palette_ = nullptr;
+  InstancePanelDock* instance_panel_ = nullptr;
+  EditFilterDock* edit_filters_ = nullptr;
+  EditTool edit_tool_ = EditTool::kNavigate;
+  float brush_radius_ = 3.f;
+  bool visible_only_ = true;
+  bool include_hidden_ = false;
+  std::vector<Rgb> point_colours_;  // what the views were drawn with, patched per edit
+  std::shared_ptr<const PanopticLabels> display_labels_;  // setDisplayOverride
+  std::vector<uint8_t> display_mask_;
+  std::vector<uint8_t> editable_;
+  ScreenProjection stroke_projection_;  // 3D stroke: screen positions fixed at its start
+  std::vector<uint8_t> stroke_eligible_;
+  std::map<int, std::string> edited_scans_;  // index -> saved label file: what Export writes
+  QTimer* panel_refresh_ = nullptr;
+  QFutureWatcher<Status>* export_watcher_ = nullptr;
+  std::map<EditTool, QAction*> tool_actions_;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  QAction* save_ = nullptr;
+  QAction* save_as_ = nullptr;
+  QAction* export_ = nullptr;
+  QAction* visible_only_action_ = nullptr;
+  QAction* include_hidden_action_ = nullptr;
+  QAction* bigger_brush_ = nullptr;
+  QAction* smaller_brush_ = nullptr;
+  QAction* keys_ = nullptr;
 };
 
 }  // namespace lps

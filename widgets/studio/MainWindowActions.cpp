@@ -9,9 +9,14 @@
 #include <QSplitter>
 #include <QToolBar>
 
+#include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
+#ifdef LPS_WITH_INFERENCE
+#include "widgets/prelabel/Prelabelling.h"
+#endif
+#include "widgets/review/ReviewMenu.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/ErrorReporter.h"
 #include "widgets/studio/MainWindow.h"
@@ -162,16 +167,8 @@ void MainWindow::createActions() {
                            .arg(QApplication::applicationVersion()));
   });
   shortcuts_ = make(tr("&Keyboard shortcuts"));
-  connect(shortcuts_, &QAction::triggered, this, [this] {
-    QMessageBox::information(this, tr("Keyboard shortcuts"),
-                             tr("Left / Right: previous / next scan\n"
-                                "Alt+1..6: colour modes\n"
-                                "F5 / F6 / F7: bird's-eye, driver's, orbit camera; F8: orbit\n"
-                                "B: instance boxes; + / -: point size\n"
-                                "Ctrl+Up / Ctrl+Down: range-image row height; wheel: zoom\n"
-                                "Ctrl+1 / 2 / 3: both views, range image, 3D view\n"
-                                "Esc: clear selection"));
-  });
+  connect(shortcuts_, &QAction::triggered, this,
+          [this] { QMessageBox::information(this, tr("Keyboard shortcuts"), keyMapText()); });
 }
 
 void MainWindow::createMenus() {
@@ -205,13 +202,19 @@ void MainWindow::createMenus() {
   view->addSeparator();
   view->addAction(navigator_->toggleViewAction());
   view->addAction(class_panel_->toggleViewAction());
+  installAggregationAction(this, view);  // the aggregated view of a window of scans
 
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   model->addAction(load_prediction_);
+  installModelWorkflowDocks(this);  // Review menu: failure review and pseudo-label curation
+#ifdef LPS_WITH_INFERENCE
+  Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
+#endif
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);
   help->addAction(about_);
+  addEditingMenus(file, edit, help);
   rebuildRecentMenu();
 }
 

@@ -1,0 +1,48 @@
+#pragma once
+// What an annotator hides while editing, besides whole classes: the ground below a height, the
+// points beyond a range, or everything already labelled. Hidden points are neither drawn nor
+// touched by a tool, so a brush over a car cannot paint the road under it.
+
+#include <cstdint>
+#include <vector>
+
+#include "model/core/PanopticLabels.h"
+#include "model/core/Scan.h"
+#include "model/viewing/ClassVisibility.h"
+
+namespace lps {
+
+struct EditFilters {
+  bool hide_below_height = false;
+  // Sensor frame; the HDL-64E of KITTI sits 1.73 m above the road.
+  float ground_height_m = -1.4f;
+  float max_range_m = 0.f;  // 0 = no range limit
+  bool only_unlabelled = false;
+  EditFilters& hideBelowHeight(bool v) {
+    hide_below_height = v;
+    return *this;
+  }
+  EditFilters& groundHeightM(float v) {
+    ground_height_m = v;
+    return *this;
+  }
+  EditFilters& maxRangeM(float v) {
+    max_range_m = v;
+    return *this;
+  }
+  EditFilters& onlyUnlabelled(bool v) {
+    only_unlabelled = v;
+    return *this;
+  }
+  bool hidesNothing() const { return !hide_below_height && max_range_m <= 0.f && !only_unlabelled; }
+};
+
+// One flag per point (1 = drawn and editable): the class visibility and the filters together.
+std::vector<uint8_t> editablePoints(const Scan& scan, const PanopticLabels* labels,
+                                    const ClassVisibility& classes, const EditFilters& filters);
+
+// Whether one point passes; the same rule as editablePoints.
+bool isEditable(const LidarPoint& point, uint32_t label, bool have_label,
+                const ClassVisibility& classes, const EditFilters& filters);
+
+}  // namespace lps

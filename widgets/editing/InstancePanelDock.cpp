@@ -1,0 +1,163 @@
+#include "widgets/editing/InstancePanelDock.h"
+
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+
+namespace lps {
+
+namespace {
+constexpr int kRowRole = Qt::UserRole + 1;
+}
+
+InstancePanelDock::InstancePanelDock(QWidget* parent) : QDockWidget(tr("Instances"), parent) {
+  setObjectName("InstancePanelDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  list_ = new QTreeWidget(body);
+  list_->setRootIsDecorated(false);
+  list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  list_->setHeaderLabels({tr("Id"), tr("Class"), tr("Points"), tr("Provenance"), tr("Score")});
+  list_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  layout->addWidget(list_);
+  auto* buttons = new QGridLayout();
+  auto* frame = new QPushButton(tr("Frame"), body);
+  auto* merge = new QPushButton(tr("Merge"), body);
+  auto* split = new QPushButton(tr("Split (gap)"), body);
+  auto* plane = new QPushButton(tr("Split (plane)"), body);
+  auto* remove = new QPushButton(tr("Delete"), body);
+  distance_ = new QDoubleSpinBox(body);
+  distance_->setRange(0.05, 5.0);
+  distance_->setSingleStep(0.1);
+  distance_->setValue(0.5);
+  distance_->setSuffix(" m");
+  distance_->setToolTip(tr("Points further apart than this end up in different parts"));
+  buttons->addWidget(frame, 0, 0);
+  buttons->addWidget(merge, 0, 1);
+  buttons->addWidget(remove, 0, 2);
+  buttons->addWidget(split, 1, 0);
+  buttons->addWidget(distance_, 1, 1);
+  buttons->addWidget(plane, 1, 2);
+  layout->addLayout(buttons);
+  setWidget(body);
+
+  connect(list_, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (item) emit instanceActivated(rows_[item->data(0, kRowRole).toInt()]);
+  });
+  connect(list_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
+    emit frameRequested(rows_[item->data(0, kRowRole).toInt()]);
+  });
+  connect(frame, &QPushButton::clicked, this, [this] {
+    const auto c = chosen();
+    if (!c.empty()) emit frameRequested(c.front());
+  });
+  connect(merge, &QPushButton::clicked, this, [this] {
+    const auto c = chosen();
+    if (c.size() >= 2) emit mergeRequested(c);
+  });
+  connect(split, &QPushButton::clicked, this, [this] {
+    const auto c = chosen();
+    if (!c.empty()) emit splitRequested(c.front(), splitDistance());
+  });
+  connect(plane, &QPushButton::clicked, this, [this] {
+    const auto c = chosen();
+    if (!c.empty()) emit planeSplitRequested(c.front());
+  });
+  connect(remove, &QPushButton::clicked, this, [this] {
+    const auto c = chosen();
+    if (!c.empty()) emit deleteRequested(c.front());
+  });
+}
+
+void InstancePanelDock::setInstances(const PanopticLabels& labels,
+                                     const std::vector<Provenance>& provenance,
+                                     const std::vector<float>& confidence) {
+  const std::vector<InstanceRef> keep = selectedInstances();
+  const std::vector<InstanceSummary> summaries = listInstances(labels, provenance);
+  // Mean confidence per instance, in one pass over the points.
+  std::vector<double> score_sum(summaries.size(), 0.0);
+  if (confidence.size() == labels.size() && !summaries.empty()) {
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (labels.instance(i) == 0) continue;
+      for (std::size_t k = 0; k < summaries.size(); ++k) {
+        if (isInstanceMember(labels.raw(i), summaries[k].ref)) {
+          score_sum[k] += confidence[i];
+          break;
+        }
+      }
+    }
+  }
+  QSignalBlocker block(list_);
+  list_->clear();
+  rows_.clear();
+  for (std::size_t k = 0; k < summaries.size(); ++k) {
+    const InstanceSummary& s = summaries[k];
+    auto* item = new QTreeWidgetItem(list_);
+    item->setData(0, kRowRole, static_cast<int>(rows_.size()));
+    rows_.push_back(s.ref);
+    item->setText(0, QString::number(s.ref.id));
+    item->setText(1, QString::fromStdString(schema_.rawName(s.ref.semantic)));
+    item->setText(2, QString::number(s.point_count));
+    const uint32_t other = s.point_count - s.manual_count;
+    item->setText(3, s.manual_count == s.point_count ? tr("manual")
+                     : s.manual_count == 0
+                         ? tr("loaded")
+                         : tr("manual %1 / %2").arg(s.manual_count).arg(s.manual_count + other));
+    item->setText(4, confidence.size() == labels.size() && s.point_count > 0
+                         ? QString::number(score_sum[k] / s.point_count, 'f', 2)
+                         : QString());
+  }
+  selectInstances(keep);
+}
+
+void InstancePanelDock::clear() {
+  QSignalBlocker block(list_);
+  list_->clear();
+  rows_.clear();
+}
+
+int InstancePanelDock::rowCount() const { return static_cast<int>(rows_.size()); }
+
+InstanceRef InstancePanelDock::instanceAt(int row) const { return rows_.at(row); }
+
+QString InstancePanelDock::cellText(int row, int column) const {
+  const QTreeWidgetItem* item = list_->topLevelItem(row);
+  return item ? item->text(column) : QString();
+}
+
+std::vector<InstanceRef> InstancePanelDock::selectedInstances() const {
+  std::vector<InstanceRef> out;
+  for (QTreeWidgetItem* item : list_->selectedItems()) {
+    out.push_back(rows_[item->data(0, kRowRole).toInt()]);
+  }
+  return out;
+}
+
+void InstancePanelDock::selectInstances(const std::vector<InstanceRef>& instances) {
+  QSignalBlocker block(list_);
+  list_->clearSelection();
+  for (int r = 0; r < list_->topLevelItemCount(); ++r) {
+    if (std::find(instances.begin(), instances.end(), rows_[r]) != instances.end()) {
+      list_->topLevelItem(r)->setSelected(true);
+    }
+  }
+}
+
+float InstancePanelDock::splitDistance() const { return static_cast<float>(distance_->value()); }
+
+std::vector<InstanceRef> InstancePanelDock::chosen() const {
+  std::vector<InstanceRef> out = selectedInstances();
+  if (out.empty() && list_->currentItem()) {
+    out.push_back(rows_[list_->currentItem()->data(0, kRowRole).toInt()]);
+  }
+  return out;
+}
+
+}  // namespace lps

@@ -1,0 +1,604 @@
+// The editing half of the main window: tools in both views, palette and instance panel,
+// filters, undo/redo, saving with the unsaved-changes prompt, autosave recovery and export.
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QFileDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "model/annotation/RangeImageSelection.h"
+#include "model/annotation/ScanExport.h"
+#include "model/viewing/ClassVisibility.h"
+#include "model/viewing/ColourPatch.h"
+#include "model/viewing/InstanceBoxes.h"
+#include "widgets/classes/ClassPanelDock.h"
+#include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/InstancePanelDock.h"
+#include "widgets/loading/ScanLoader.h"
+#include "widgets/navigator/ScanNavigatorDock.h"
+#include "widgets/rangeview/RangeImageView.h"
+#include "widgets/studio/ErrorReporter.h"
+#include "widgets/studio/MainWindow.h"
+#include "widgets/studio/StudioStatusBar.h"
+
+namespace lps {
+
+namespace {
+
+constexpr float kCloudBrushScale = 4.f;  // 3D brush radius in screen pixels per range pixel
+constexpr int kPanelRefreshMs = 150;     // instance list and counts follow a stroke, not a sample
+
+// Shift+digit arrives as the digit's symbol on a US keyboard; accept both spellings.
+QList<QKeySequence> withUsSymbol(const QKeySequence& key) {
+  static const int symbols[10] = {Qt::Key_ParenRight,  Qt::Key_Exclam,    Qt::Key_At,
+                                  Qt::Key_NumberSign,  Qt::Key_Dollar,    Qt::Key_Percent,
+                                  Qt::Key_AsciiCircum, Qt::Key_Ampersand, Qt::Key_Asterisk,
+                                  Qt::Key_ParenLeft};
+  QList<QKeySequence> keys{key};
+  const int combined = key[0];
+  const int code = combined & ~Qt::KeyboardModifierMask;
+  if (code >= Qt::Key_0 && code <= Qt::Key_9) {
+    keys << QKeySequence((combined & Qt::KeyboardModifierMask) + symbols[code - Qt::Key_0]);
+  }
+  return keys;
+}
+
+}  // namespace
+
+void MainWindow::createEditing() {
+  editing_ = new AnnotationController(schema_, options_.editing, this);
+  using Choice = AnnotationController::RecoveryChoice;
+  editing_->setRecoveryQuestion([this](const QString& label_path) {
+    const QString& answer = options_.recovery_answer;
+    if (!answer.isEmpty()) return answer == "recover" ? Choice::kRecover : Choice::kDiscard;
+    // Without dialogs (tests, screenshots) nobody can answer: the journal waits for a session.
+    if (!options_.error_dialogs) return Choice::kKeep;
+    const auto button = QMessageBox::question(
+        this, tr("Recover edits"),
+        tr("%1 has unsaved edits from an earlier session (autosave journal). Recover them?")
+            .arg(label_path),
+        QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, QMessageBox::Yes);
+    return button == QMessageBox::Yes  ? Choice::kRecover
+           : button == QMessageBox::No ? Choice::kDiscard
+                                       : Choice::kKeep;
+  });
+  palette_ = new ClassPaletteDock(this);
+  palette_->setSchema(schema_);
+  instance_panel_ = new InstancePanelDock(this);
+  instance_panel_->setSchema(schema_);
+  edit_filters_ = new EditFilterDock(this);
+  // Instances and filters share the class panel's place as tabs: the window must still fit
+  // a small screen (and the 900 x 600 screenshots).
+  addDockWidget(Qt::LeftDockWidgetArea, palette_);
+  tabifyDockWidget(class_panel_, instance_panel_);
+  tabifyDockWidget(class_panel_, edit_filters_);
+  class_panel_->raise();
+  editing_->setCurrentClass(palette_->currentClass());
+  connect(palette_, &ClassPaletteDock::currentClassChanged, editing_,
+          &AnnotationController::setCurrentClass);
+
+  connect(editing_, &AnnotationController::labelsChanged, this, &MainWindow::onLabelsChanged);
+  connect(editing_, &AnnotationController::historyChanged, this, &MainWindow::updateHistoryActions);
+  connect(editing_, &AnnotationController::editRejected, this,
+          [this](const QString& message) { status_->setWarning(message); });
+  connect(editing_, &AnnotationController::saveFailed, this,
+          [this](const QString& file, const QString& message) {
+            errors_->report(file, tr("not saved, the edits are kept: %1").arg(message));
+          });
+  connect(editing_, &AnnotationController::autosaveProblem, this,
+          [this](const QString& message) { status_->setWarning(tr("autosave: %1").arg(message)); });
+  connect(editing_, &AnnotationController::recovered, this, [this](int records, int points) {
+    status_->setWarning(tr("recovered %1 edit(s) on %2 point(s) from the autosave journal")
+                            .arg(records)
+                            .arg(points));
+  });
+  connect(edit_filters_, &EditFilterDock::filtersChanged, this, &MainWindow::recolour);
+
+  panel_refresh_ = new QTimer(this);
+  panel_refresh_->setSingleShot(true);
+  panel_refresh_->setInterval(kPanelRefreshMs);
+  connect(panel_refresh_, &QTimer::timeout, this, &MainWindow::refreshEditingPanels);
+
+  connect(instance_panel_, &InstancePanelDock::instanceActivated, this,
+          [this](InstanceRef instance) { editing_->setActiveInstance(instance); });
+  connect(instance_panel_, &InstancePanelDock::frameRequested, this, &MainWindow::frameInstance);
+  connect(instance_panel_, &InstancePanelDock::mergeRequested, this,
+          [this](std::vector<InstanceRef> instances) {
+            if (auto* doc = editing_->document())
+              runInstanceOperation(doc->mergeInstances(instances));
+          });
+  connect(instance_panel_, &InstancePanelDock::splitRequested, this,
+          [this](InstanceRef instance, float distance) {
+            auto* doc = editing_->document();
+            if (!doc) return;
+            auto parts = doc->splitInstanceByConnectivity(instance, distance);
+            runInstanceOperation(parts ? Status::ok() : Status(parts.error()));
+          });
+  connect(instance_panel_, &InstancePanelDock::planeSplitRequested, this, [this](InstanceRef ref) {
+    auto* doc = editing_->document();
+    if (!doc) return;
+    // The plane through the centroid, across the instance's longer horizontal extent.
+    const std::vector<uint32_t> members = instanceMembers(doc->labels(), ref);
+    if (members.empty()) return;
+    double c[3] = {0, 0, 0}, lo[2] = {1e30, 1e30}, hi[2] = {-1e30, -1e30};
+    for (uint32_t p : members) {
+      const LidarPoint& q = doc->scan().points[p];
+      const double xy[2] = {q.x, q.y};
+      c[0] += q.x, c[1] += q.y, c[2] += q.z;
+      for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], xy[a]), hi[a] = std::max(hi[a], xy[a]);
+    }
+    for (double& v : c) v /= members.size();
+    SplitPlane plane;
+    const bool along_x = hi[0] - lo[0] >= hi[1] - lo[1];
+    plane.nx = along_x ? 1.f : 0.f;
+    plane.ny = along_x ? 0.f : 1.f;
+    plane.nz = 0.f;
+    plane.offset = static_cast<float>(-(along_x ? c[0] : c[1]));
+    auto part = doc->splitInstanceByPlane(ref, plane);
+    runInstanceOperation(part ? Status::ok() : Status(part.error()));
+  });
+  connect(instance_panel_, &InstancePanelDock::deleteRequested, this, [this](InstanceRef ref) {
+    if (auto* doc = editing_->document()) runInstanceOperation(doc->deleteInstance(ref, 0));
+  });
+
+  export_watcher_ = new QFutureWatcher<Status>(this);
+  connect(export_watcher_, &QFutureWatcher<Status>::finished, this, [this] {
+    const Status status = export_watcher_->result();
+    if (!status) errors_->report(tr("export"), QString::fromStdString(status.message()));
+    status_->setLoading(QString());
+    emit exportFinished(status.isOk(),
+                        status ? tr("exported") : QString::fromStdString(status.message()));
+  });
+  connectRangeTools();
+  connectCloudTools();
+}
+
+void MainWindow::runInstanceOperation(const Status& status) {
+  editing_->check(status);
+  refreshEditingPanels();
+}
+
+void MainWindow::createEditingActions() {
+  auto make = [this](const QString& text, const QList<QKeySequence>& keys = {}) {
+    auto* action = new QAction(text, this);
+    action->setShortcuts(keys);
+    addAction(action);  // keys work whichever pane has the focus
+    return action;
+  };
+  undo_ = make(tr("&Undo"), {QKeySequence(tr("Ctrl+Z"))});
+  redo_ = make(tr("&Redo"), {QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+  connect(undo_, &QAction::triggered, editing_, &AnnotationController::undo);
+  connect(redo_, &QAction::triggered, editing_, &AnnotationController::redo);
+  save_ = make(tr("&Save labels"), {QKeySequence(tr("Ctrl+S"))});
+  connect(save_, &QAction::triggered, this, &MainWindow::saveLabels);
+  save_as_ = make(tr("Save labels &to dataset..."), {QKeySequence(tr("Ctrl+Shift+S"))});
+  connect(save_as_, &QAction::triggered, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Output dataset folder"));
+    if (!dir.isEmpty()) saveLabelsToDataset(dir);
+  });
+  export_ = make(tr("&Export edited scans..."), {QKeySequence(tr("Ctrl+E"))});
+  connect(export_, &QAction::triggered, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export to folder"));
+    if (!dir.isEmpty()) exportEditedScans(dir);
+  });
+
+  auto* tools = new QActionGroup(this);
+  const std::pair<EditTool, QPair<QString, QString>> tool_list[] = {
+      {EditTool::kNavigate, {tr("&Navigate (camera)"), "0"}},
+      {EditTool::kBrush, {tr("&Brush"), "1"}},
+      {EditTool::kPolygon, {tr("&Polygon / lasso"), "2"}},
+      {EditTool::kBox, {tr("Bo&x select (3D)"), "3"}},
+      {EditTool::kFill, {tr("Region &fill (range image)"), "4"}}};
+  for (const auto& [tool, text] : tool_list) {
+    QAction* action = make(text.first, {QKeySequence(text.second)});
+    action->setCheckable(true);
+    tools->addAction(action);
+    const EditTool t = tool;
+    connect(action, &QAction::triggered, this, [this, t] { setEditTool(t); });
+    tool_actions_[tool] = action;
+  }
+  tool_actions_[EditTool::kNavigate]->setChecked(true);
+  bigger_brush_ = make(tr("Larger brush"), {QKeySequence(Qt::Key_BracketRight)});
+  smaller_brush_ = make(tr("Smaller brush"), {QKeySequence(Qt::Key_BracketLeft)});
+  connect(bigger_brush_, &QAction::triggered, this, [this] { setBrushRadius(brush_radius_ + 1); });
+  connect(smaller_brush_, &QAction::triggered, this, [this] { setBrushRadius(brush_radius_ - 1); });
+  visible_only_action_ = make(tr("3D tools: &visible points only"), {QKeySequence(tr("V"))});
+  visible_only_action_->setCheckable(true);
+  visible_only_action_->setChecked(visible_only_);
+  connect(visible_only_action_, &QAction::toggled, this, &MainWindow::setVisibleOnly);
+  include_hidden_action_ =
+      make(tr("Range image tools: include &hidden points"), {QKeySequence(tr("H"))});
+  include_hidden_action_->setCheckable(true);
+  connect(include_hidden_action_, &QAction::toggled, this, &MainWindow::setIncludeHidden);
+
+  for (const PaletteEntry& entry : palette_->entries()) {
+    const uint32_t raw = entry.raw;
+    QAction* action = make(tr("Class %1").arg(QString::fromStdString(schema_.rawName(raw))),
+                           withUsSymbol(entry.key));
+    connect(action, &QAction::triggered, this, [this, raw] { palette_->setCurrentClass(raw); });
+  }
+  keys_ = make(tr("&Keys..."), {QKeySequence(Qt::Key_F1)});
+  connect(keys_, &QAction::triggered, this, [this] {
+    auto* box =
+        new QMessageBox(QMessageBox::NoIcon, tr("Keys"), keyMapText(), QMessageBox::Close, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+  });
+  updateHistoryActions();
+}
+
+void MainWindow::addEditingMenus(QMenu* file, QMenu* edit, QMenu* help) {
+  const QList<QAction*> file_actions = file->actions();
+  QAction* before = file_actions.size() > 3 ? file_actions[3] : nullptr;  // after Recent
+  file->insertActions(before, {save_, save_as_, export_});
+  file->insertSeparator(before);
+  QAction* first = edit->actions().isEmpty() ? nullptr : edit->actions().front();
+  edit->insertActions(first, {undo_, redo_});
+  edit->insertSeparator(first);
+  edit->addSeparator();
+  for (const auto& [tool, action] : tool_actions_) edit->addAction(action);
+  edit->addActions({bigger_brush_, smaller_brush_, visible_only_action_, include_hidden_action_});
+  QMenu* panels = edit->addMenu(tr("&Panels"));
+  panels->addActions({palette_->toggleViewAction(), instance_panel_->toggleViewAction(),
+                      edit_filters_->toggleViewAction()});
+  help->insertAction(help->actions().isEmpty() ? nullptr : help->actions().front(), keys_);
+}
+
+QString MainWindow::keyMapText() const {
+  return tr(
+      "Left / Right: previous / next scan\n"
+      "0: navigate (camera), 1: brush, 2: polygon / lasso, 3: box select (3D)\n"
+      "[ / ] or Ctrl+wheel: brush radius\n"
+      "Drag with a tool: assign the palette class; Shift+drag: new instance of it;\n"
+      "  Ctrl+drag: add to the active instance (last made or picked in Instances)\n"
+      "Shift+1..9, Shift+0: palette classes 1-10; Ctrl+Shift+1..9: classes 11-19;\n"
+      "  Ctrl+Shift+0: unlabelled\n"
+      "V: 3D tools touch visible points only (off: through)\n"
+      "H: range-image tools include hidden points behind a pixel\n"
+      "Ctrl+Z: undo; Ctrl+Shift+Z or Ctrl+Y: redo\n"
+      "Ctrl+S: save labels; Ctrl+Shift+S: save to another dataset; Ctrl+E: export\n"
+      "Alt+1..6: colour modes; F5 / F6 / F7: cameras; F8: orbit\n"
+      "Ctrl+P / Ctrl+Shift+P: predict scan / sequence; P: show prediction; L: low confidence\n"
+      "  only; A / Shift+A / Alt+A: accept for unlabelled / all / selected instances;\n"
+      "  Ctrl+U: next uncertain scan\n"
+      "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
+      "Ctrl+1 / 2 / 3: both views, range image, 3D view; Esc: clear selection; F1: keys");
+}
+
+void MainWindow::setEditTool(EditTool tool) {
+  edit_tool_ = tool;
+  if (tool_actions_.count(tool)) tool_actions_[tool]->setChecked(true);
+  const RangeTool range = tool == EditTool::kBrush     ? RangeTool::kBrush
+                          : tool == EditTool::kPolygon ? RangeTool::kLasso
+                          : tool == EditTool::kFill    ? RangeTool::kFill
+                                                       : RangeTool::kNone;
+  const CloudTool cloud = tool == EditTool::kBrush     ? CloudTool::kBrush
+                          : tool == EditTool::kPolygon ? CloudTool::kLasso
+                          : tool == EditTool::kBox     ? CloudTool::kBox
+                                                       : CloudTool::kNone;
+  rangeView()->setTool(range);
+  cloud_view_->setTool(cloud);
+}
+
+void MainWindow::setBrushRadius(float pixels) {
+  brush_radius_ = std::clamp(pixels, 0.f, 50.f);
+  rangeView()->setBrushRadius(brush_radius_);
+  status_->setCursorInfo(tr("brush radius %1").arg(double(brush_radius_)));
+}
+
+void MainWindow::setVisibleOnly(bool on) {
+  visible_only_ = on;
+  if (visible_only_action_ && visible_only_action_->isChecked() != on) {
+    visible_only_action_->setChecked(on);
+  }
+}
+
+void MainWindow::setIncludeHidden(bool on) {
+  include_hidden_ = on;
+  if (include_hidden_action_ && include_hidden_action_->isChecked() != on) {
+    include_hidden_action_->setChecked(on);
+  }
+}
+
+std::vector<uint32_t> MainWindow::rangeBrushPoints(int row, int col) const {
+  if (!current_) return {};
+  const RangeImage& image = current_->image;
+  if (row < 0 || col < 0 || row >= image.height() || col >= image.width()) return {};
+  const std::vector<int> pixels =
+      brushPixels(image, row, col, BrushOptions().radiusPixels(brush_radius_));
+  return editablePointsOfPixels(image, pixels, HiddenPointOptions().includeHidden(include_hidden_),
+                                editable_);
+}
+
+void MainWindow::connectRangeTools() {
+  RangeImageView* range = rangeView();
+  connect(range, &RangeImageView::brushPressed, this,
+          [this](int row, int col, Qt::KeyboardModifiers modifiers) {
+            editing_->beginStroke(strokeModeFor(modifiers));
+            editing_->strokePoints(rangeBrushPoints(row, col));
+          });
+  connect(range, &RangeImageView::brushMoved, this, [this](int row, int col) {
+    if (editing_->inStroke()) editing_->strokePoints(rangeBrushPoints(row, col));
+  });
+  connect(range, &RangeImageView::brushReleased, editing_, &AnnotationController::endStroke);
+  connect(
+      range, &RangeImageView::lassoFinished, this,
+      [this](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
+        if (!current_) return;
+        PixelPolygon polygon{std::move(xs), std::move(ys)};
+        Result<std::vector<int>> pixels = lassoPixels(current_->image, polygon);
+        if (!pixels) return;
+        editing_->applyToPoints(
+            strokeModeFor(modifiers),
+            editablePointsOfPixels(current_->image, pixels.value(),
+                                   HiddenPointOptions().includeHidden(include_hidden_), editable_));
+      });
+  connect(
+      range, &RangeImageView::fillRequested, this,
+      [this](int row, int col, Qt::KeyboardModifiers modifiers) {
+        if (!current_) return;
+        // Neighbours join while their ranges differ by at most 0.3 m (RegionFillOptions).
+        Result<std::vector<int>> pixels =
+            regionFillPixels(current_->image, row, col, RegionFillOptions());
+        if (!pixels) return;
+        editing_->applyToPoints(
+            strokeModeFor(modifiers),
+            editablePointsOfPixels(current_->image, pixels.value(),
+                                   HiddenPointOptions().includeHidden(include_hidden_), editable_));
+      });
+  connect(range, &RangeImageView::brushRadiusWheel, this,
+          [this](int steps) { setBrushRadius(brush_radius_ + steps); });
+}
+
+void MainWindow::beginCloudStroke() {
+  stroke_projection_ = cloud_view_->projectDrawnPoints();
+  stroke_eligible_.clear();
+  if (visible_only_) {
+    stroke_eligible_ = depthVisiblePoints(stroke_projection_, cloud_view_->renderedDepth());
+  }
+}
+
+void MainWindow::connectCloudTools() {
+  auto brush_at = [this](QPointF pos) {
+    const float ratio = static_cast<float>(cloud_view_->devicePixelRatioOfView());
+    return pointsInScreenCircle(
+        stroke_projection_, stroke_eligible_, static_cast<float>(pos.x()) * ratio,
+        static_cast<float>(pos.y()) * ratio, kCloudBrushScale * brush_radius_ * ratio);
+  };
+  connect(cloud_view_, &PointCloudView::brushPressed, this,
+          [this, brush_at](QPointF pos, Qt::KeyboardModifiers modifiers) {
+            beginCloudStroke();
+            editing_->beginStroke(strokeModeFor(modifiers));
+            editing_->strokePoints(brush_at(pos));
+          });
+  connect(cloud_view_, &PointCloudView::brushMoved, this, [this, brush_at](QPointF pos) {
+    if (editing_->inStroke()) editing_->strokePoints(brush_at(pos));
+  });
+  connect(cloud_view_, &PointCloudView::brushReleased, editing_, &AnnotationController::endStroke);
+  connect(cloud_view_, &PointCloudView::lassoFinished, this,
+          [this](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
+            beginCloudStroke();
+            const float ratio = static_cast<float>(cloud_view_->devicePixelRatioOfView());
+            for (float& x : xs) x *= ratio;
+            for (float& y : ys) y *= ratio;
+            editing_->applyToPoints(
+                strokeModeFor(modifiers),
+                pointsInScreenPolygon(stroke_projection_, stroke_eligible_, xs, ys));
+          });
+  connect(cloud_view_, &PointCloudView::boxFinished, this,
+          [this](QRectF box, Qt::KeyboardModifiers modifiers) {
+            beginCloudStroke();
+            const double r = cloud_view_->devicePixelRatioOfView();
+            editing_->applyToPoints(
+                strokeModeFor(modifiers),
+                pointsInScreenBox(stroke_projection_, stroke_eligible_, box.left() * r,
+                                  box.top() * r, box.right() * r, box.bottom() * r));
+          });
+  connect(cloud_view_, &PointCloudView::brushRadiusWheel, this,
+          [this](int steps) { setBrushRadius(brush_radius_ + steps); });
+}
+
+void MainWindow::openDocument() {
+  if (!current_) return;
+  if (!current_->hasLabels() && !current_->hasPrediction()) {
+    // Nothing labelled yet: the views colour by the (empty) labels being made.
+    auto unlabelled = std::make_shared<ViewedScan>(*current_);
+    unlabelled->labels = PanopticLabels(std::vector<uint32_t>(current_->pointCount(), 0u));
+    current_ = unlabelled;
+    loader_->replace(current_index_, current_);
+  }
+  editing_->open(current_, current_->entry.label_path);
+  refreshEditingPanels();
+}
+
+bool MainWindow::resolveUnsavedChanges() {
+  if (!editing_->isDirty()) return true;
+  QString answer = options_.unsaved_answer;
+  if (answer.isEmpty() && !options_.error_dialogs) answer = "cancel";  // nobody to ask: keep
+  if (answer.isEmpty()) {
+    const auto choice = QMessageBox::warning(
+        this, tr("Unsaved changes"),
+        tr("%1 has unsaved edits.").arg(QString::fromStdString(editing_->document()->labelPath())),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    answer = choice == QMessageBox::Save      ? "save"
+             : choice == QMessageBox::Discard ? "discard"
+                                              : "cancel";
+  }
+  if (answer == "save") return saveLabels();
+  if (answer == "discard") {
+    editing_->close(true);
+    return true;
+  }
+  return false;
+}
+
+bool MainWindow::saveLabels() {
+  if (!editing_->save()) return false;
+  const AnnotationDocument* doc = editing_->document();
+  // The cache must show the saved labels when the user comes back to this scan.
+  auto saved = std::make_shared<ViewedScan>(*current_);
+  saved->labels = doc->labels();
+  current_ = saved;
+  if (current_index_ >= 0) {
+    loader_->replace(current_index_, current_);
+    edited_scans_[current_index_] = doc->labelPath();
+    if (catalogue_)
+      catalogue_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kSaved);
+    navigator_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kSaved);
+  }
+  status_->setWarning(tr("saved %1").arg(QString::fromStdString(doc->labelPath())));
+  return true;
+}
+
+bool MainWindow::saveLabelsToDataset(const QString& dataset_folder) {
+  if (!current_ || !editing_->hasDocument()) return false;
+  const ScanEntry& entry = current_->entry;
+  const QString folder =
+      QDir(dataset_folder)
+          .filePath(QString("sequences/%1/labels").arg(QString::fromStdString(entry.sequence)));
+  if (!QDir().mkpath(folder)) {
+    errors_->report(folder, tr("cannot create the folder; the edits are kept"));
+    return false;
+  }
+  const std::string path =
+      QDir(folder).filePath(QString::fromStdString(entry.frame) + ".label").toStdString();
+  if (!editing_->saveAs(path)) return false;
+  if (current_index_ >= 0) edited_scans_[current_index_] = path;
+  status_->setWarning(tr("saved %1").arg(QString::fromStdString(path)));
+  return true;
+}
+
+bool MainWindow::exportRunning() const { return export_watcher_->isRunning(); }
+
+bool MainWindow::exportEditedScans(const QString& folder) {
+  if (exportRunning() || !catalogue_ || !current_) return false;
+  std::vector<ExportItem> items;
+  const std::string sequence = current_->entry.sequence;
+  for (const auto& [index, label_path] : edited_scans_) {
+    const ScanEntry& entry = catalogue_->entries()[static_cast<std::size_t>(index)];
+    if (entry.sequence != sequence) continue;
+    items.push_back({entry.sequence, entry.frame, entry.scan_path, label_path});
+  }
+  if (items.empty()) {
+    errors_->report(
+        folder,
+        tr("no saved edits in sequence %1 to export").arg(QString::fromStdString(sequence)));
+    return false;
+  }
+  auto* progress = new QProgressDialog(tr("Exporting %1 scan(s)...").arg(items.size()),
+                                       tr("Cancel"), 0, static_cast<int>(items.size()), this);
+  progress->setAttribute(Qt::WA_DeleteOnClose);
+  progress->setMinimumDuration(500);
+  auto cancelled = std::make_shared<std::atomic<bool>>(false);
+  connect(progress, &QProgressDialog::canceled, this, [cancelled] { *cancelled = true; });
+  connect(export_watcher_, &QFutureWatcher<Status>::finished, progress, &QProgressDialog::close);
+  QPointer<QProgressDialog> bar(progress);
+  status_->setLoading(tr("exporting to %1").arg(folder));
+  export_watcher_->setFuture(QtConcurrent::run([items, out = folder.toStdString(), bar, cancelled] {
+    return exportScans(items, out, [bar, cancelled](std::size_t done, std::size_t) {
+      QMetaObject::invokeMethod(
+          qApp,
+          [bar, done] {
+            if (bar) bar->setValue(static_cast<int>(done));
+          },
+          Qt::QueuedConnection);
+      return !*cancelled;
+    });
+  }));
+  return true;
+}
+
+void MainWindow::onLabelsChanged(const std::vector<uint32_t>& points) {
+  const AnnotationDocument* doc = editing_->document();
+  if (!current_ || !doc || point_colours_.size() != current_->pointCount()) return;
+  if (display_labels_ || !display_mask_.empty()) {
+    recolour();  // an overlay (prediction preview) decides the colours: redraw it whole
+    panel_refresh_->start();
+    return;
+  }
+  const ColourPatch patch =
+      patchColours(mode_, *current_, doc->labels(), points, schema_, colouring_,
+                   class_panel_->visibility(), edit_filters_->filters(), point_colours_, editable_);
+  cloud_view_->updatePointColours(patch.points, patch.point_colours);
+  if (patch.visibility_changed) {
+    cloud_view_->setVisiblePoints(editable_);
+    editing_->setEditable(editable_);
+  }
+  rangeView()->setPixelColours(patch.pixels, patch.pixel_colours);
+  cloud_view_->requestRender();
+  panel_refresh_->start();
+}
+
+void MainWindow::refreshEditingPanels() {
+  const AnnotationDocument* doc = editing_->document();
+  if (!doc || !current_) {
+    instance_panel_->clear();
+    return;
+  }
+  class_panel_->setCounts(countPointsPerClass(doc->labels()));
+  cloud_view_->setInstanceBoxes(instanceBoxes(current_->scan, doc->labels(), schema_), schema_);
+  instance_panel_->setInstances(doc->labels(), doc->provenance(), current_->confidence);
+  cloud_view_->requestRender();
+}
+
+void MainWindow::updateHistoryActions() {
+  const AnnotationDocument* doc = editing_->document();
+  const bool can_undo = doc && doc->canUndo(), can_redo = doc && doc->canRedo();
+  undo_->setEnabled(can_undo);
+  redo_->setEnabled(can_redo);
+  undo_->setText(can_undo ? tr("&Undo %1").arg(QString::fromStdString(doc->undoName()))
+                          : tr("&Undo"));
+  redo_->setText(can_redo ? tr("&Redo %1").arg(QString::fromStdString(doc->redoName()))
+                          : tr("&Redo"));
+  save_->setEnabled(doc != nullptr);
+  save_as_->setEnabled(doc != nullptr);
+  setWindowModified(doc && doc->isDirty());
+}
+
+void MainWindow::frameInstance(const InstanceRef& instance) {
+  const AnnotationDocument* doc = editing_->document();
+  if (!doc) return;
+  const std::vector<uint32_t> members = instanceMembers(doc->labels(), instance);
+  if (members.empty()) return;
+  double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
+  for (uint32_t p : members) {
+    const LidarPoint& q = doc->scan().points[p];
+    const double v[3] = {q.x, q.y, q.z};
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+  }
+  double centre[3], extent = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    centre[a] = 0.5 * (lo[a] + hi[a]);
+    extent = std::max(extent, hi[a] - lo[a]);
+  }
+  // Keep the viewing direction, move so that the instance fills about a third of the view.
+  vtkCamera* camera = cloud_view_->renderer()->GetActiveCamera();
+  double position[3], focal[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  double dir[3], norm = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    dir[a] = position[a] - focal[a];
+    norm += dir[a] * dir[a];
+  }
+  norm = std::sqrt(std::max(norm, 1e-12));
+  const double distance = std::max(4.0, 3.0 * extent);
+  for (int a = 0; a < 3; ++a) position[a] = centre[a] + dir[a] / norm * distance;
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(position);
+  cloud_view_->requestRender();
+}
+
+}  // namespace lps
