@@ -1,0 +1,280 @@
+// The aggregated view on a simulated sequence: load a window of scans, draw a box with the 3D
+// view's box tool, save, and check every scan's .label on disk against the points the box
+// covered (expanded from drawn voxels to all their original points); then a new instance over
+// several scans, undo, and the files back to their original bytes.
+
+#include <gtest/gtest.h>
+
+#include <QMenu>
+#include <QMenuBar>
+#include <QSignalSpy>
+#include <QTest>
+#include <filesystem>
+#include <set>
+
+#include "model/io/LabelFile.h"
+#include "tests/aggregation/SimulatedSequenceFiles.h"
+#include "tests/support/ScanFiles.h"
+#include "tests/support/TestData.h"
+#include "tests/widgets/StudioTestSupport.h"
+#include "widgets/aggregation/AggregateWindow.h"
+#include "widgets/cloudview/PointCloudView.h"
+
+namespace lps {
+namespace {
+
+constexpr std::size_t kScans = 5;
+
+// A simulated sequence 00 in a temporary dataset folder.
+struct SimulatedDataset {
+  test::TempDir dir;
+  SimulatedDataset(int scans, uint64_t seed) {
+    test::writeSimulatedTestSequence(folder(), scans, seed);
+  }
+  std::string root() const { return dir.path(); }
+  std::string folder() const { return dir.file("sequences/00"); }
+  std::string labelPath(std::size_t scan) const {
+    std::string frame = std::to_string(scan);
+    return folder() + "/labels/" + std::string(6 - frame.size(), '0') + frame + ".label";
+  }
+};
+
+class AggregateWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    LPS_REQUIRE_DISPLAY();
+    for (std::size_t s = 0; s < kScans; ++s) {
+      original_bytes_.push_back(test::readWholeFileForTest(sim.labelPath(s)));
+      auto labels = readLabelFile(sim.labelPath(s));
+      ASSERT_TRUE(labels) << labels.message();
+      original_.push_back(*labels);
+    }
+    window_ = std::make_unique<AggregateWindow>(test::studioSchema(),
+                                                AggregateWindowOptions().unsavedAnswer("discard"));
+    window_->resize(900, 700);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    QSignalSpy loaded(window_.get(), &AggregateWindow::loaded);
+    window_->openWindow(QString::fromStdString(sim.root()), "00", 0, kScans - 1);
+    ASSERT_TRUE(loaded.wait(60000));
+    ASSERT_TRUE(loaded.front().at(0).toBool()) << loaded.front().at(1).toString().toStdString();
+    // Layout and the first render settle the view's size and camera before strokes.
+    QTest::qWait(300);
+    window_->view()->renderNow();
+    window_->setTool(CloudTool::kBox);
+  }
+
+  // Draws a box with the 3D view's box tool, holding `modifiers`.
+  void dragBox(const QRect& box, Qt::KeyboardModifiers modifiers) {
+    PointCloudView* view = window_->view();
+    QTest::mousePress(view, Qt::LeftButton, modifiers, box.topLeft());
+    QMouseEvent move(QEvent::MouseMove, box.bottomRight(), Qt::NoButton, Qt::LeftButton, modifiers);
+    QApplication::sendEvent(view, &move);
+    QTest::mouseRelease(view, Qt::LeftButton, modifiers, box.bottomRight());
+  }
+
+  // Original points per scan under a box of the view (what a box stroke edits).
+  std::vector<std::vector<uint32_t>> pointsUnder(const QRect& box) const {
+    // The tool's box runs from the press to the release position (QRect::bottomRight).
+    const auto drawn = window_->displayPointsInBox(QRectF(box.topLeft(), box.bottomRight()));
+    return window_->aggregate()->splitByScan(window_->displaySubset().expand(drawn));
+  }
+
+  SimulatedDataset sim{static_cast<int>(kScans), 17};
+  std::vector<std::string> original_bytes_;
+  std::vector<PanopticLabels> original_;
+  std::unique_ptr<AggregateWindow> window_;
+};
+
+TEST_F(AggregateWindowTest, BoxStrokeAssignsClassInEveryScanAndSavesEachLabelFile) {
+  const QRect box(380, 300, 140, 100);
+  const auto expected = pointsUnder(box);
+  std::size_t scans_hit = 0;
+  for (const auto& points : expected) scans_hit += points.empty() ? 0 : 1;
+  ASSERT_GE(scans_hit, 2u) << "the box should cover points of several scans";
+
+  window_->setCurrentClass(72);  // terrain
+  QSignalSpy edited(window_.get(), &AggregateWindow::edited);
+  dragBox(box, Qt::NoModifier);
+  ASSERT_EQ(edited.count(), 1);
+  auto saved = window_->save();
+  ASSERT_TRUE(saved) << saved.message();
+  EXPECT_EQ(*saved, scans_hit);
+
+  for (std::size_t s = 0; s < kScans; ++s) {
+    auto on_disk = readLabelFile(sim.labelPath(s));
+    ASSERT_TRUE(on_disk) << on_disk.message();
+    const std::set<uint32_t> covered(expected[s].begin(), expected[s].end());
+    for (uint32_t i = 0; i < on_disk->size(); ++i) {
+      ASSERT_EQ(on_disk->raw(i),
+                covered.count(i) ? PanopticLabels::compose(72, 0) : original_[s].raw(i))
+          << "scan " << s << " point " << i;
+    }
+  }
+
+  // One undo, save: the files are the original bytes again.
+  ASSERT_TRUE(window_->undo());
+  ASSERT_TRUE(window_->save());
+  for (std::size_t s = 0; s < kScans; ++s) {
+    EXPECT_EQ(test::readWholeFileForTest(sim.labelPath(s)), original_bytes_[s]) << "scan " << s;
+  }
+}
+
+TEST_F(AggregateWindowTest, ShiftBoxMakesOneInstanceAcrossScans) {
+  const QRect box(300, 250, 300, 200);
+  const auto expected = pointsUnder(box);
+  window_->setCurrentClass(10);  // car
+  dragBox(box, Qt::ShiftModifier);
+  ASSERT_TRUE(window_->save());
+  std::set<uint32_t> ids;
+  std::size_t scans_hit = 0;
+  for (std::size_t s = 0; s < kScans; ++s) {
+    auto on_disk = readLabelFile(sim.labelPath(s));
+    ASSERT_TRUE(on_disk) << on_disk.message();
+    scans_hit += expected[s].empty() ? 0 : 1;
+    for (uint32_t i : expected[s]) {
+      ASSERT_EQ(on_disk->semantic(i), 10u);
+      ids.insert(on_disk->instance(i));
+    }
+  }
+  ASSERT_GE(scans_hit, 2u);
+  EXPECT_EQ(ids.size(), 1u) << "one sequence id in every scan";
+  EXPECT_NE(*ids.begin(), 0u);
+  window_->setColouring(AggregateColouring::kInstance);
+  EXPECT_EQ(window_->colouring(), AggregateColouring::kInstance);
+}
+
+TEST_F(AggregateWindowTest, BrushStrokeIsOneEditOverEveryScan) {
+  window_->setTool(CloudTool::kBrush);
+  PointCloudView* view = window_->view();
+  const QPoint from(420, 330), to(480, 350);
+  // Drawn points within the brush radius (20 px) of the two samples, expanded to their voxels.
+  const ScreenProjection projection = view->projectDrawnPoints();
+  std::vector<uint32_t> drawn = pointsInScreenCircle(projection, {}, from.x(), from.y(), 20.f);
+  const auto more = pointsInScreenCircle(projection, {}, to.x(), to.y(), 20.f);
+  drawn.insert(drawn.end(), more.begin(), more.end());
+  const auto expected = window_->aggregate()->splitByScan(window_->displaySubset().expand(drawn));
+
+  std::size_t scans_hit = 0;
+  for (const auto& points : expected) scans_hit += points.empty() ? 0 : 1;
+  ASSERT_GE(scans_hit, 2u);
+  window_->setCurrentClass(48);  // sidewalk
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, from);
+  QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, to);
+  ASSERT_TRUE(window_->annotation()->canUndo());
+  for (std::size_t s = 0; s < kScans; ++s) {
+    const std::set<uint32_t> covered(expected[s].begin(), expected[s].end());
+    const PanopticLabels& labels = window_->annotation()->document(s).labels();
+    for (uint32_t i = 0; i < labels.size(); ++i) {
+      ASSERT_EQ(labels.raw(i),
+                covered.count(i) ? PanopticLabels::compose(48, 0) : original_[s].raw(i));
+    }
+  }
+  ASSERT_TRUE(window_->undo());
+  EXPECT_FALSE(window_->annotation()->canUndo());
+}
+
+TEST_F(AggregateWindowTest, LassoStrokeEditsThePointsInsideThePolygon) {
+  window_->setTool(CloudTool::kLasso);
+  PointCloudView* view = window_->view();
+  const std::vector<QPoint> corners = {{400, 280}, {560, 300}, {470, 420}};
+  const std::vector<float> xs = {400.f, 560.f, 470.f}, ys = {280.f, 300.f, 420.f};
+  const auto drawn = pointsInScreenPolygon(view->projectDrawnPoints(), {}, xs, ys);
+  const auto expected = window_->aggregate()->splitByScan(window_->displaySubset().expand(drawn));
+  ASSERT_FALSE(drawn.empty());
+
+  window_->setCurrentClass(70);  // vegetation
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, corners[0]);
+  for (std::size_t k = 1; k < corners.size(); ++k) {
+    QMouseEvent move(QEvent::MouseMove, corners[k], Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+  }
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, corners.back());
+  for (std::size_t s = 0; s < kScans; ++s) {
+    const std::set<uint32_t> covered(expected[s].begin(), expected[s].end());
+    const PanopticLabels& labels = window_->annotation()->document(s).labels();
+    for (uint32_t i = 0; i < labels.size(); ++i) {
+      ASSERT_EQ(labels.raw(i),
+                covered.count(i) ? PanopticLabels::compose(70, 0) : original_[s].raw(i));
+    }
+  }
+}
+
+TEST_F(AggregateWindowTest, PickedInstanceGetsTheClassInEveryScan) {
+  // A drawn point of a thing instance that the window shows in several scans.
+  const AggregateAnnotation& annotation = *window_->annotation();
+  const auto& shown = window_->displaySubset().displayPoints();
+  uint32_t id = 0;
+  for (uint32_t v = 0; v < shown.size() && id == 0; ++v) {
+    const uint32_t label = annotation.labelOf(shown[v]);
+    const uint32_t semantic = PanopticLabels::semanticOf(label);
+    if (PanopticLabels::instanceOf(label) == 0 || (semantic != 10 && semantic != 252)) continue;
+    if (annotation.scansWithInstance(PanopticLabels::instanceOf(label)).size() < 2) continue;
+    id = window_->pickInstance(v);
+    EXPECT_EQ(id, PanopticLabels::instanceOf(label));
+  }
+  ASSERT_NE(id, 0u) << "the simulated window shows a car in two scans";
+  window_->setCurrentClass(18);  // truck
+  ASSERT_TRUE(window_->propagateClassToPickedInstance());
+  ASSERT_TRUE(window_->save());
+  for (std::size_t s = 0; s < kScans; ++s) {
+    auto on_disk = readLabelFile(sim.labelPath(s));
+    ASSERT_TRUE(on_disk) << on_disk.message();
+    for (uint32_t i = 0; i < on_disk->size(); ++i) {
+      const uint32_t before = original_[s].raw(i);
+      const uint32_t semantic = PanopticLabels::semanticOf(before);
+      if (PanopticLabels::instanceOf(before) == id && (semantic == 10 || semantic == 252)) {
+        ASSERT_EQ(on_disk->raw(i), PanopticLabels::compose(semantic == 252 ? 258 : 18, id));
+      } else {
+        ASSERT_EQ(on_disk->raw(i), before);
+      }
+    }
+  }
+  ASSERT_TRUE(window_->markPickedInstanceMoving(true));
+  for (std::size_t s : window_->annotation()->scansWithInstance(id)) {
+    const PanopticLabels& labels = window_->annotation()->document(s).labels();
+    for (uint32_t i = 0; i < labels.size(); ++i) {
+      if (labels.instance(i) == id) {
+        ASSERT_EQ(labels.semantic(i), 258u);
+      }
+    }
+  }
+}
+
+TEST(AggregateWindowLoading, MissingPosesIsReported) {
+  LPS_REQUIRE_DISPLAY();
+  SimulatedDataset sim(2, 3);
+  std::filesystem::remove(sim.folder() + "/poses.txt");
+  AggregateWindow window(test::studioSchema());
+  QSignalSpy loaded(&window, &AggregateWindow::loaded);
+  window.openWindow(QString::fromStdString(sim.root()), "00", 0, 1);
+  ASSERT_TRUE(loaded.wait(30000));
+  EXPECT_FALSE(loaded.front().at(0).toBool());
+  EXPECT_TRUE(loaded.front().at(1).toString().contains("no poses.txt"));
+  EXPECT_FALSE(window.hasAggregate());
+}
+
+TEST(AggregateWindowMenu, MainWindowOffersAggregateScansInTheViewMenu) {
+  LPS_REQUIRE_DISPLAY();
+  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  auto* action = window.findChild<QAction*>("AggregateScansAction");
+  ASSERT_NE(action, nullptr);
+  bool in_view_menu = false;
+  for (QMenu* menu : window.menuBar()->findChildren<QMenu*>()) {
+    if (menu->title() == QObject::tr("&View")) in_view_menu = menu->actions().contains(action);
+  }
+  EXPECT_TRUE(in_view_menu);
+}
+
+TEST(AggregateWindowRange, WindowStartingAtStaysInsideTheSequence) {
+  EXPECT_EQ(windowStartingAt(3, 5, 20).first, 3u);
+  EXPECT_EQ(windowStartingAt(3, 5, 20).last, 7u);
+  EXPECT_EQ(windowStartingAt(18, 5, 20).first, 15u);
+  EXPECT_EQ(windowStartingAt(18, 5, 20).last, 19u);
+  EXPECT_EQ(windowStartingAt(0, 50, 10).last, 9u);
+}
+
+}  // namespace
+}  // namespace lps

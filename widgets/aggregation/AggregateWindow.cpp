@@ -1,0 +1,401 @@
+#include "widgets/aggregation/AggregateWindow.h"
+
+#include <QVTKInteractor.h>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QtConcurrent>
+#include <algorithm>
+
+#include "model/viewing/ScreenSelection.h"
+#include "model/viewing/ViewedScan.h"
+#include "widgets/cloudview/PointCloudView.h"
+
+namespace lps {
+
+ScanRange windowStartingAt(std::size_t index, std::size_t size, std::size_t scan_count) {
+  if (scan_count == 0) return {};
+  size = std::clamp<std::size_t>(size, 1, scan_count);
+  const std::size_t first = std::min(index, scan_count - size);
+  return {first, first + size - 1};
+}
+
+// Everything the worker thread makes; the window takes it over on the UI thread.
+struct AggregateWindow::Loaded {
+  std::unique_ptr<SequenceAggregate> aggregate;
+  std::unique_ptr<AggregateAnnotation> annotation;
+  VoxelDisplaySubset subset;
+  ViewedScanPtr display;
+  QString error;
+};
+
+AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions options,
+                                 QWidget* parent)
+    : QMainWindow(parent), schema_(std::move(schema)), options_(std::move(options)) {
+  setWindowTitle(tr("Aggregated scans"));
+  view_ = new PointCloudView(this);
+  setCentralWidget(view_);
+  status_ = new QLabel(tr("No scans loaded"), this);
+  statusBar()->addWidget(status_, 1);
+  createActions();
+  connect(&watcher_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this,
+          &AggregateWindow::onLoaded);
+  connect(view_, &PointCloudView::lassoFinished, this,
+          [this](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
+            report(applyToDisplayPoints(displayPointsInPolygon(std::move(xs), std::move(ys)),
+                                        strokeModeFor(modifiers)),
+                   tr("Edited"));
+          });
+  connect(view_, &PointCloudView::boxFinished, this,
+          [this](QRectF box, Qt::KeyboardModifiers modifiers) {
+            report(applyToDisplayPoints(displayPointsInBox(box), strokeModeFor(modifiers)),
+                   tr("Edited"));
+          });
+  connectBrush();
+  connect(view_, &PointCloudView::pointPicked, this, [this](int point) {
+    if (point < 0) return;
+    const uint32_t id = pickInstance(static_cast<uint32_t>(point));
+    status_->setText(id ? tr("Picked instance %1 (in %2 scans)")
+                              .arg(id)
+                              .arg(annotation_->scansWithInstance(id).size())
+                        : tr("No instance under the click"));
+  });
+  resize(1200, 800);
+  updateActions();
+}
+
+void AggregateWindow::connectBrush() {
+  auto collect = [this](QPointF pos) {
+    const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
+    const auto points =
+        pointsInScreenCircle(stroke_projection_, {}, static_cast<float>(pos.x()) * ratio,
+                             static_cast<float>(pos.y()) * ratio, brush_radius_ * ratio);
+    stroke_points_.insert(stroke_points_.end(), points.begin(), points.end());
+  };
+  connect(view_, &PointCloudView::brushPressed, this,
+          [this, collect](QPointF pos, Qt::KeyboardModifiers modifiers) {
+            if (!annotation_) return;
+            stroke_projection_ = view_->projectDrawnPoints();
+            stroke_points_.clear();
+            stroke_mode_ = strokeModeFor(modifiers);
+            collect(pos);
+          });
+  connect(view_, &PointCloudView::brushMoved, this, [this, collect](QPointF pos) {
+    if (annotation_) collect(pos);
+  });
+  connect(view_, &PointCloudView::brushReleased, this, [this] {
+    if (!annotation_) return;
+    report(applyToDisplayPoints(stroke_points_, stroke_mode_), tr("Edited"));
+    stroke_points_.clear();
+  });
+  connect(view_, &PointCloudView::brushRadiusWheel, this, [this](int steps) {
+    brush_radius_ = std::clamp(brush_radius_ + 2.f * steps, 2.f, 200.f);
+  });
+}
+
+AggregateWindow::~AggregateWindow() { watcher_.waitForFinished(); }
+
+void AggregateWindow::createActions() {
+  QToolBar* bar = addToolBar(tr("Aggregate"));
+  bar->setObjectName("aggregate-tools");
+  auto* tools = new QActionGroup(this);
+  navigate_ = bar->addAction(tr("Navigate"));
+  brush_ = bar->addAction(tr("Brush"));
+  lasso_ = bar->addAction(tr("Lasso"));
+  box_ = bar->addAction(tr("Box"));
+  for (QAction* a : {navigate_, brush_, lasso_, box_}) {
+    a->setCheckable(true);
+    tools->addAction(a);
+  }
+  navigate_->setChecked(true);
+  connect(navigate_, &QAction::triggered, this, [this] { setTool(CloudTool::kNone); });
+  connect(brush_, &QAction::triggered, this, [this] { setTool(CloudTool::kBrush); });
+  connect(lasso_, &QAction::triggered, this, [this] { setTool(CloudTool::kLasso); });
+  connect(box_, &QAction::triggered, this, [this] { setTool(CloudTool::kBox); });
+  bar->addSeparator();
+
+  class_box_ = new QComboBox(this);
+  for (const auto& [raw, name] : schema_.rawNames()) {
+    const Rgb c = schema_.rawColor(raw);
+    QPixmap swatch(12, 12);
+    swatch.fill(QColor(c.r, c.g, c.b));
+    class_box_->addItem(QIcon(swatch), QString::fromStdString(name), raw);
+  }
+  class_box_->setToolTip(tr("Class a stroke assigns (Shift: a new instance of it)"));
+  bar->addWidget(class_box_);
+  colouring_box_ = new QComboBox(this);
+  colouring_box_->addItem(tr("Colour by scan"), static_cast<int>(AggregateColouring::kScan));
+  colouring_box_->addItem(tr("Colour by class"), static_cast<int>(AggregateColouring::kClass));
+  colouring_box_->addItem(tr("Colour by instance"),
+                          static_cast<int>(AggregateColouring::kInstance));
+  connect(colouring_box_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
+    setColouring(static_cast<AggregateColouring>(colouring_box_->currentData().toInt()));
+  });
+  bar->addWidget(colouring_box_);
+  bar->addSeparator();
+
+  undo_ = bar->addAction(tr("Undo"));
+  undo_->setShortcut(QKeySequence::Undo);
+  connect(undo_, &QAction::triggered, this, [this] { report(undo(), tr("Undone")); });
+  redo_ = bar->addAction(tr("Redo"));
+  redo_->setShortcut(QKeySequence::Redo);
+  connect(redo_, &QAction::triggered, this, [this] { report(redo(), tr("Redone")); });
+  save_ = bar->addAction(tr("Save all scans"));
+  save_->setShortcut(QKeySequence::Save);
+  connect(save_, &QAction::triggered, this, [this] {
+    auto saved = save();
+    report(saved.status(), tr("Saved %1 scans").arg(saved ? static_cast<int>(*saved) : 0));
+  });
+  link_ = bar->addAction(tr("Link instances"));
+  link_->setToolTip(tr("One instance id per object through the window (3D box overlap)"));
+  connect(link_, &QAction::triggered, this, [this] {
+    auto linked = linkInstances();
+    report(linked.status(),
+           tr("Linked: %1 scan instances renumbered").arg(linked ? static_cast<int>(*linked) : 0));
+  });
+  mark_moving_ = bar->addAction(tr("Mark moving"));
+  mark_moving_->setToolTip(tr("The last stroke's thing points become moving (raw 252-259)"));
+  connect(mark_moving_, &QAction::triggered, this, [this] {
+    if (!annotation_) return;
+    report(afterEdit(annotation_->setMoving(last_selection_, true)), tr("Marked moving"));
+  });
+  propagate_ = bar->addAction(tr("Propagate class"));
+  propagate_->setToolTip(tr("The chosen class to the picked instance in every scan"));
+  connect(propagate_, &QAction::triggered, this,
+          [this] { report(propagateClassToPickedInstance(), tr("Class propagated")); });
+  instance_moving_ = bar->addAction(tr("Instance moving"));
+  instance_moving_->setToolTip(tr("The picked instance becomes moving in every scan"));
+  connect(instance_moving_, &QAction::triggered, this,
+          [this] { report(markPickedInstanceMoving(true), tr("Instance marked moving")); });
+}
+
+void AggregateWindow::openWindow(const QString& dataset_root, const QString& sequence,
+                                 std::size_t first, std::size_t last) {
+  if (watcher_.isRunning()) return;
+  status_->setText(tr("Loading scans %1-%2 of sequence %3...").arg(first).arg(last).arg(sequence));
+  const std::string root = dataset_root.toStdString(), seq = sequence.toStdString();
+  const LabelSchema schema = schema_;
+  const VoxelDisplayOptions display = options_.display;
+  watcher_.setFuture(QtConcurrent::run([root, seq, first, last, schema, display] {
+    auto out = std::make_shared<Loaded>();
+    auto failed = [&out](const std::string& message) {
+      out->error = QString::fromStdString(message);
+      return out;
+    };
+    auto dataset = SemanticKittiDataset::open(root, {seq});
+    if (!dataset) return failed(dataset.message());
+    auto aggregate = SequenceAggregate::build(*dataset, seq, first, last);
+    if (!aggregate) return failed(aggregate.message());
+    out->aggregate = std::make_unique<SequenceAggregate>(std::move(*aggregate));
+    auto annotation = AggregateAnnotation::open(*out->aggregate, schema);
+    if (!annotation) return failed(annotation.message());
+    out->annotation = std::make_unique<AggregateAnnotation>(std::move(*annotation));
+    out->subset = VoxelDisplaySubset::build(out->aggregate->positions(), display);
+    ScanEntry entry = out->aggregate->entry(0);
+    out->display = std::make_shared<const ViewedScan>(
+        makeViewedScan(entry, displayScan(*out->aggregate, out->subset), std::nullopt));
+    return out;
+  }));
+}
+
+void AggregateWindow::onLoaded() {
+  std::shared_ptr<Loaded> result = watcher_.result();
+  if (!result->error.isEmpty()) {
+    status_->setText(result->error);
+    emit loaded(false, result->error);
+    return;
+  }
+  annotation_.reset();
+  aggregate_ = std::move(result->aggregate);
+  annotation_ = std::move(result->annotation);
+  subset_ = std::move(result->subset);
+  last_selection_.clear();
+  picked_instance_ = 0;
+  view_->setScan(result->display);
+  view_->applyCameraPreset(CameraPreset::kBirdsEye);
+  recolour();
+  const RegisteredWindow& window = aggregate_->window();
+  const QString message = tr("Sequence %1, scans %2-%3: %4 points, %5 drawn")
+                              .arg(QString::fromStdString(window.sequence))
+                              .arg(window.first)
+                              .arg(window.last)
+                              .arg(aggregate_->size())
+                              .arg(subset_.voxelCount());
+  setWindowTitle(tr("Aggregated scans - %1").arg(message));
+  status_->setText(message);
+  updateActions();
+  emit loaded(true, message);
+}
+
+void AggregateWindow::setTool(CloudTool tool) {
+  view_->setTool(tool);
+  // QVTKOpenGLNativeWidget hands mouse events to VTK before the widget's own handlers run.
+  if (QVTKInteractor* interactor = view_->interactor()) {
+    if (tool == CloudTool::kNone) {
+      interactor->Enable();
+    } else {
+      interactor->Disable();
+    }
+  }
+  QAction* action = tool == CloudTool::kBrush   ? brush_
+                    : tool == CloudTool::kLasso ? lasso_
+                    : tool == CloudTool::kBox   ? box_
+                                                : navigate_;
+  action->setChecked(true);
+}
+
+void AggregateWindow::setCurrentClass(uint32_t raw) {
+  const int index = class_box_->findData(raw);
+  if (index >= 0) class_box_->setCurrentIndex(index);
+}
+
+uint32_t AggregateWindow::currentClass() const { return class_box_->currentData().toUInt(); }
+
+void AggregateWindow::setColouring(AggregateColouring colouring) {
+  colouring_ = colouring;
+  const int index = colouring_box_->findData(static_cast<int>(colouring));
+  if (index >= 0 && index != colouring_box_->currentIndex()) {
+    colouring_box_->setCurrentIndex(index);  // comes back here through the signal
+    return;
+  }
+  recolour();
+}
+
+void AggregateWindow::recolour() {
+  if (!annotation_) return;
+  view_->setPointColours(displayColours(*annotation_, subset_, colouring_));
+  view_->requestRender();
+}
+
+std::vector<uint32_t> AggregateWindow::displayPointsInBox(const QRectF& box) const {
+  if (!annotation_) return {};
+  const ScreenProjection projection = view_->projectDrawnPoints();
+  const double r = view_->devicePixelRatioOfView();
+  return pointsInScreenBox(projection, {}, static_cast<float>(box.left() * r),
+                           static_cast<float>(box.top() * r), static_cast<float>(box.right() * r),
+                           static_cast<float>(box.bottom() * r));
+}
+
+std::vector<uint32_t> AggregateWindow::displayPointsInPolygon(std::vector<float> xs,
+                                                              std::vector<float> ys) const {
+  if (!annotation_) return {};
+  const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
+  for (float& x : xs) x *= ratio;
+  for (float& y : ys) y *= ratio;
+  return pointsInScreenPolygon(view_->projectDrawnPoints(), {}, xs, ys);
+}
+
+Status AggregateWindow::applyToDisplayPoints(const std::vector<uint32_t>& display_points,
+                                             StrokeMode mode) {
+  if (!annotation_) return badInput("no scans are aggregated");
+  if (display_points.empty()) return badInput("the stroke covers no points");
+  last_selection_ = subset_.expand(display_points);
+  const uint32_t semantic = currentClass();
+  Status status;
+  if (mode == StrokeMode::kNewInstance) {
+    auto id = annotation_->createInstance(last_selection_, semantic);
+    status = id.status();
+  } else {
+    status = annotation_->assignClass(last_selection_, semantic);
+  }
+  if (status) emit edited();
+  return afterEdit(status);
+}
+
+Status AggregateWindow::afterEdit(Status status) {
+  recolour();
+  updateActions();
+  return status;
+}
+
+uint32_t AggregateWindow::pickInstance(uint32_t display_point) {
+  picked_instance_ = 0;
+  if (annotation_ && display_point < subset_.voxelCount()) {
+    const uint32_t label = annotation_->labelOf(subset_.displayPoints()[display_point]);
+    const uint32_t semantic = PanopticLabels::semanticOf(label);
+    if (schema_.isThing(schema_.toLearning(semantic))) {
+      picked_instance_ = PanopticLabels::instanceOf(label);
+    }
+  }
+  updateActions();
+  return picked_instance_;
+}
+
+Status AggregateWindow::propagateClassToPickedInstance() {
+  if (!annotation_ || picked_instance_ == 0) return badInput("pick an instance first");
+  return afterEdit(annotation_->propagateInstanceClass(picked_instance_, currentClass()));
+}
+
+Status AggregateWindow::markPickedInstanceMoving(bool moving) {
+  if (!annotation_ || picked_instance_ == 0) return badInput("pick an instance first");
+  return afterEdit(annotation_->markInstanceMoving(picked_instance_, moving));
+}
+
+Status AggregateWindow::undo() { return moveInHistory(false); }
+Status AggregateWindow::redo() { return moveInHistory(true); }
+
+Status AggregateWindow::moveInHistory(bool forward) {
+  if (!annotation_) return badInput("no scans are aggregated");
+  return afterEdit(forward ? annotation_->redo() : annotation_->undo());
+}
+
+Result<std::size_t> AggregateWindow::save() {
+  if (!annotation_) return badInput("no scans are aggregated");
+  auto saved = annotation_->save();
+  updateActions();
+  return saved;
+}
+
+Result<std::size_t> AggregateWindow::linkInstances() {
+  if (!annotation_) return badInput("no scans are aggregated");
+  auto linked = annotation_->linkInstances();
+  afterEdit(linked.status());
+  return linked;
+}
+
+void AggregateWindow::report(const Status& status, const QString& done) {
+  status_->setText(status ? done : QString::fromStdString(status.message()));
+}
+
+void AggregateWindow::updateActions() {
+  const bool ready = annotation_ != nullptr;
+  undo_->setEnabled(ready && annotation_->canUndo());
+  undo_->setText(ready && annotation_->canUndo()
+                     ? tr("Undo %1").arg(QString::fromStdString(annotation_->undoName()))
+                     : tr("Undo"));
+  redo_->setEnabled(ready && annotation_->canRedo());
+  save_->setEnabled(ready && annotation_->isDirty());
+  link_->setEnabled(ready);
+  mark_moving_->setEnabled(ready && !last_selection_.empty());
+  propagate_->setEnabled(ready && picked_instance_ != 0);
+  instance_moving_->setEnabled(ready && picked_instance_ != 0);
+}
+
+void AggregateWindow::closeEvent(QCloseEvent* event) {
+  if (!annotation_ || !annotation_->isDirty()) return event->accept();
+  QString answer = options_.unsaved_answer;
+  if (answer.isEmpty()) {
+    const auto button = QMessageBox::question(
+        this, tr("Unsaved changes"),
+        tr("%1 scans have unsaved changes. Save them?").arg(annotation_->dirtyScans().size()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    answer = button == QMessageBox::Save      ? "save"
+             : button == QMessageBox::Discard ? "discard"
+                                              : "cancel";
+  }
+  if (answer == "cancel") return event->ignore();
+  if (answer == "save") {
+    auto saved = save();
+    if (!saved) {
+      status_->setText(QString::fromStdString(saved.message()));
+      return event->ignore();
+    }
+  }
+  event->accept();
+}
+
+}  // namespace lps

@@ -1,0 +1,62 @@
+#include "widgets/aggregation/AggregationMenu.h"
+
+#include <QAction>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMessageBox>
+
+#include "widgets/aggregation/AggregateWindow.h"
+#include "widgets/studio/MainWindow.h"
+
+namespace lps {
+namespace {
+
+constexpr int kDefaultWindowSize = 20;
+
+void openAggregate(MainWindow* window) {
+  const ScanCatalogue* catalogue = window->catalogue();
+  if (!catalogue || !catalogue->isDataset() || window->currentIndex() < 0) {
+    QMessageBox::information(window, QObject::tr("Aggregate scans"),
+                             QObject::tr("Open a dataset with poses.txt and show a scan first."));
+    return;
+  }
+  const ScanEntry& current = catalogue->entry(static_cast<std::size_t>(window->currentIndex()));
+  std::size_t index = 0, count = 0;
+  for (const ScanEntry& entry : catalogue->entries()) {
+    if (entry.sequence != current.sequence) continue;
+    if (entry.frame < current.frame) ++index;
+    ++count;
+  }
+  bool ok = false;
+  const int size = QInputDialog::getInt(
+      window, QObject::tr("Aggregate scans"),
+      QObject::tr("Scans from %1/%2 on (the sequence has %3):")
+          .arg(QString::fromStdString(current.sequence), QString::fromStdString(current.frame))
+          .arg(count),
+      std::min<int>(kDefaultWindowSize, static_cast<int>(count)), 1, static_cast<int>(count), 1,
+      &ok);
+  if (!ok) return;
+  const ScanRange range = windowStartingAt(index, static_cast<std::size_t>(size), count);
+  auto* aggregate = new AggregateWindow(window->schema(), AggregateWindowOptions(), window);
+  aggregate->setObjectName("AggregateWindow");
+  aggregate->setWindowFlag(Qt::Window);
+  aggregate->setAttribute(Qt::WA_DeleteOnClose);
+  aggregate->show();
+  aggregate->openWindow(QString::fromStdString(catalogue->path()),
+                        QString::fromStdString(current.sequence), range.first, range.last);
+}
+
+}  // namespace
+
+QAction* installAggregationAction(MainWindow* window, QMenu* view_menu) {
+  auto* action = new QAction(QObject::tr("&Aggregate scans..."), window);
+  action->setObjectName("AggregateScansAction");
+  action->setShortcut(QKeySequence(QObject::tr("Ctrl+Shift+A")));
+  action->setToolTip(QObject::tr("Label a window of registered scans at once"));
+  QObject::connect(action, &QAction::triggered, window, [window] { openAggregate(window); });
+  view_menu->addSeparator();
+  view_menu->addAction(action);
+  return action;
+}
+
+}  // namespace lps
