@@ -6,7 +6,15 @@ find_package(VTK REQUIRED COMPONENTS
 set(CMAKE_AUTOMOC ON)
 file(GLOB_RECURSE LPS_WIDGET_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# Pre-labelling runs the network: built only where lps_inference is (its facade has no torch).
+if(NOT TARGET lps_inference)
+  list(FILTER LPS_WIDGET_SOURCES EXCLUDE REGEX "/prelabel/")
+endif()
 add_library(lps_widgets STATIC ${LPS_WIDGET_SOURCES})
+if(TARGET lps_inference)
+  target_link_libraries(lps_widgets PUBLIC lps_inference)
+  target_compile_definitions(lps_widgets PUBLIC LPS_WITH_INFERENCE=1)
+endif()
 target_include_directories(lps_widgets PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lps_widgets PUBLIC lps_model Qt5::Widgets Qt5::Concurrent
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::RenderingCore VTK::RenderingFreeType

@@ -1,0 +1,105 @@
+#pragma once
+// A failure review: ground truth plus one prediction folder and optionally a baseline folder,
+// both in the benchmark layout that `lps eval` reads (PREDICTIONS/sequences/NN/predictions/).
+// Every figure comes from the metrics module (PanopticEvaluator, scoreScan, BorderIoUEvaluator)
+// the same way `lps eval` computes it, so the review and the command line agree to the bit.
+// Per-point error maps are read on demand, one scan at a time.
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/core/Result.h"
+#include "model/metrics/BenchmarkLayout.h"
+#include "model/metrics/BorderIoU.h"
+#include "model/metrics/PanopticEvaluator.h"
+#include "model/metrics/ScanScores.h"
+#include "model/review/PointErrorMap.h"
+#include "model/schema/LabelSchema.h"
+
+namespace lps {
+
+struct ReviewOptions {
+  std::string dataset;                 // DATASET with sequences/NN/labels/
+  std::string predictions;             // PREDICTIONS with sequences/NN/predictions/
+  std::string baseline;                // a second PREDICTIONS folder; empty = none
+  std::vector<std::string> sequences;  // empty = every sequence with labels/
+  int min_points = PanopticEvaluatorOptions().min_points;
+  bool border_iou = true;  // needs DATASET/sequences/NN/velodyne/FRAME.bin for every scan
+  ReviewOptions& datasetPath(std::string v) {
+    dataset = std::move(v);
+    return *this;
+  }
+  ReviewOptions& predictionsPath(std::string v) {
+    predictions = std::move(v);
+    return *this;
+  }
+  ReviewOptions& baselinePath(std::string v) {
+    baseline = std::move(v);
+    return *this;
+  }
+  ReviewOptions& onlySequences(std::vector<std::string> v) {
+    sequences = std::move(v);
+    return *this;
+  }
+  ReviewOptions& minPoints(int v) {
+    min_points = v;
+    return *this;
+  }
+  ReviewOptions& borderIoU(bool v) {
+    border_iou = v;
+    return *this;
+  }
+};
+
+struct ReviewedScan {
+  EvaluationPair pair;        // GT and prediction paths
+  std::string baseline_path;  // empty without a baseline
+  std::string scan_path;      // DATASET/sequences/NN/velodyne/FRAME.bin
+  ScanScore score;
+  std::optional<ScanScore> baseline_score;
+};
+
+// What one model scored over the whole review.
+struct ReviewedModel {
+  PanopticScores scores;
+  std::optional<BorderIoUScores> border;  // absent when border IoU was off or scans are missing
+};
+
+using ReviewProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+class ReviewSession {
+ public:
+  // Reads and scores every scan. `cancel` (may be null) stops it early with an error.
+  static Result<ReviewSession> open(const ReviewOptions& options, const LabelSchema& schema,
+                                    const ReviewProgress& progress = {},
+                                    const std::atomic<bool>* cancel = nullptr);
+
+  const ReviewOptions& options() const { return options_; }
+  const LabelSchema& schema() const { return schema_; }
+  const std::vector<ReviewedScan>& scans() const { return scans_; }
+  const ReviewedModel& prediction() const { return prediction_; }
+  const ReviewedModel* baseline() const { return baseline_ ? &*baseline_ : nullptr; }
+  bool hasBaseline() const { return baseline_.has_value(); }
+
+  // Index of the scan, or -1.
+  int find(const std::string& sequence, const std::string& frame) const;
+  // Scan indices, lowest PQ first (ties by mIoU), as `lps eval --per-scan` orders them.
+  std::vector<std::size_t> worstFirst() const;
+  // Per-point error classes of one scan (the labels are read again).
+  Result<PointErrorMap> errorMap(std::size_t index) const;
+
+ private:
+  ReviewSession(ReviewOptions options, LabelSchema schema)
+      : options_(std::move(options)), schema_(std::move(schema)) {}
+
+  ReviewOptions options_;
+  LabelSchema schema_;
+  std::vector<ReviewedScan> scans_;
+  ReviewedModel prediction_;
+  std::optional<ReviewedModel> baseline_;
+};
+
+}  // namespace lps

@@ -1,0 +1,292 @@
+// Pre-labelling in the lps-studio window (run under xvfb-run): a simulated sequence (`lps
+// simulate`) predicted with a small random-weight model file. The expected values come from
+// running the Predictor facade directly and from the labels before each acceptance, point by
+// point, not from the acceptance code.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTest>
+#include <QToolButton>
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "inference/ModelFile.h"
+#include "inference/Predictor.h"
+#include "model/annotation/MovingClasses.h"
+#include "model/io/SemanticKittiDataset.h"
+#include "tests/support/RunCommand.h"
+#include "tests/support/TestData.h"
+#include "tests/support/TinyArchitecture.h"
+#include "tests/widgets/StudioTestSupport.h"
+#include "widgets/editing/InstancePanelDock.h"
+#include "widgets/prelabel/PredictionProgress.h"
+#include "widgets/prelabel/PredictionRun.h"
+#include "widgets/prelabel/Prelabelling.h"
+#include "widgets/studio/ErrorReporter.h"
+
+namespace lps {
+namespace {
+
+constexpr int kScans = 5;
+
+class PrelabelWindow : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<test::TempDir>();
+    const test::CommandResult sim =
+        test::runCommand(test::lpsBinary() + " simulate --out " + dir_->file("data") +
+                         " --sequences 00 --scans " + std::to_string(kScans) + " --seed 11");
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+    const Status made = inference::createRandomModel(test::tinyArchitecture(), test::studioSchema(),
+                                                     5, modelPath());
+    ASSERT_TRUE(made) << made.message();
+  }
+  static void TearDownTestSuite() { dir_.reset(); }
+  static std::string modelPath() { return dir_->file("tiny.h5"); }
+  static std::string datasetPath() { return dir_->file("data"); }
+
+  void SetUp() override {
+    LPS_REQUIRE_DISPLAY();
+    window_ = std::make_unique<MainWindow>(
+        test::studioSchema(),
+        StudioOptions().useSettings(false).errorDialogs(false).unsavedAnswer("discard"));
+    window_->resize(1400, 900);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    QSignalSpy shown(window_.get(), &MainWindow::scanShown);
+    ASSERT_TRUE(window_->openPath(QString::fromStdString(datasetPath())));
+    ASSERT_TRUE(test::waitForScan(*window_, shown, 0));
+    prelabel_ = Prelabelling::of(window_.get());
+    ASSERT_NE(prelabel_, nullptr);
+    prelabel_->setModelPath(QString::fromStdString(modelPath()));
+  }
+
+  // Predicts the scan on screen and waits for the run to end.
+  void predictCurrent() {
+    QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
+    ASSERT_TRUE(prelabel_->predictCurrentScan());
+    ASSERT_TRUE(finished.wait(60000));
+    ASSERT_EQ(finished.front().at(1).toString(), QString());
+  }
+
+  // What the facade predicts for scan `index`, with the options the window's run uses.
+  inference::Prediction directPrediction(int index) {
+    auto predictor = inference::Predictor::load(modelPath(), window_->schema(),
+                                                prelabel_->run()->predictorOptions());
+    EXPECT_TRUE(predictor) << (predictor ? "" : predictor.message());
+    auto scan = SemanticKittiDataset::loadScan(window_->catalogue()->entry(index));
+    EXPECT_TRUE(scan);
+    auto prediction = predictor->predict(*scan);
+    EXPECT_TRUE(prediction) << (prediction ? "" : prediction.message());
+    return std::move(prediction.value());
+  }
+
+  AnnotationDocument& document() { return *window_->editing()->document(); }
+
+  static std::unique_ptr<test::TempDir> dir_;
+  std::unique_ptr<MainWindow> window_;
+  Prelabelling* prelabel_ = nullptr;
+};
+
+std::unique_ptr<test::TempDir> PrelabelWindow::dir_;
+
+// Checks that exactly `changed` points took the prediction and every other point kept its label
+// from `before`. A predicted instance id may be renamed when a kept point uses it; the renaming
+// must then be one-to-one per predicted instance and use an id no kept point has.
+void expectAccepted(const std::vector<uint32_t>& before, const PanopticLabels& after,
+                    const PanopticLabels& predicted, const std::vector<uint8_t>& changed) {
+  ASSERT_EQ(after.size(), before.size());
+  std::set<std::pair<uint32_t, uint32_t>> kept_ids;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (!changed[i] && (before[i] >> 16) != 0) {
+      kept_ids.insert({instanceSpaceOf(before[i] & 0xFFFFu), before[i] >> 16});
+    }
+  }
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> renamed;
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (!changed[i]) {
+      mismatches += after.raw(i) != before[i];
+      continue;
+    }
+    mismatches += after.semantic(i) != predicted.semantic(i);
+    if (predicted.instance(i) == 0) {
+      mismatches += after.instance(i) != 0;
+      continue;
+    }
+    const std::pair<uint32_t, uint32_t> key{instanceSpaceOf(predicted.semantic(i)),
+                                            predicted.instance(i)};
+    auto [it, fresh] = renamed.insert({key, after.instance(i)});
+    mismatches += it->second != after.instance(i);
+    if (after.instance(i) != predicted.instance(i)) {
+      mismatches += kept_ids.count({key.first, after.instance(i)}) != 0;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+}
+
+TEST_F(PrelabelWindow, PredictingTheScanFillsTheLayerAsThePredictorDoes) {
+  predictCurrent();
+  ScanPredictionPtr layer = prelabel_->layer().find(0);
+  ASSERT_NE(layer, nullptr);
+  const std::size_t n = window_->currentScan()->pointCount();
+  ASSERT_EQ(layer->size(), n);
+  const inference::Prediction direct = directPrediction(0);
+  EXPECT_EQ(layer->labels.values(), direct.labels.values());
+  EXPECT_EQ(layer->confidence, direct.confidence);
+  // The scan on screen carries it: confidence mode (Alt+5) shows the layer's confidence.
+  ASSERT_TRUE(window_->currentScan()->hasPrediction());
+  EXPECT_EQ(window_->currentScan()->confidence, direct.confidence);
+  EXPECT_TRUE(window_->isColourModeEnabled(ColourMode::kConfidence));
+  EXPECT_TRUE(window_->isColourModeEnabled(ColourMode::kError));
+  // Predicting does not touch the labels being edited.
+  EXPECT_FALSE(document().isDirty());
+}
+
+TEST_F(PrelabelWindow, AcceptingForUnlabelledPointsChangesExactlyThoseAndUndoes) {
+  predictCurrent();
+  ScanPredictionPtr layer = prelabel_->layer().find(0);
+  ASSERT_NE(layer, nullptr);
+  // Every third point unlabelled, as if the annotator had only done part of the scan.
+  std::vector<uint32_t> cleared;
+  for (uint32_t i = 0; i < document().size(); i += 3) cleared.push_back(i);
+  ASSERT_TRUE(document().assignClass(cleared, 0));
+  const std::vector<uint32_t> before = document().labels().values();
+  std::vector<uint8_t> changed(before.size(), 0);
+  for (std::size_t i = 0; i < before.size(); ++i) changed[i] = (before[i] & 0xFFFFu) == 0;
+  const std::size_t steps = document().history().size();
+
+  ASSERT_TRUE(prelabel_->acceptUnlabelled());
+  expectAccepted(before, document().labels(), layer->labels, changed);
+  EXPECT_EQ(document().history().size(), steps + 1);
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (changed[i] && layer->labels.semantic(i) != 0) {
+      ASSERT_EQ(document().provenance()[i], Provenance::kPredicted) << i;
+    }
+  }
+  ASSERT_TRUE(window_->undoAction()->isEnabled());
+  window_->undoAction()->trigger();
+  EXPECT_EQ(document().labels().values(), before);  // byte for byte
+}
+
+TEST_F(PrelabelWindow, AcceptAllAndPerInstanceAreOneStepEach) {
+  predictCurrent();
+  ScanPredictionPtr layer = prelabel_->layer().find(0);
+  ASSERT_NE(layer, nullptr);
+  const std::vector<uint32_t> original = document().labels().values();
+  const std::size_t steps = document().history().size();
+
+  ASSERT_TRUE(prelabel_->acceptAll());
+  EXPECT_EQ(document().labels().values(), layer->labels.values());
+  EXPECT_EQ(document().history().size(), steps + 1);
+  window_->undoAction()->trigger();
+  EXPECT_EQ(document().labels().values(), original);
+
+  // Per instance: the instance panel's selection; its points take the prediction, no others.
+  const std::vector<InstanceSummary> instances = listInstances(document().labels());
+  ASSERT_FALSE(instances.empty()) << "the simulated scan has thing instances";
+  const InstanceRef target = instances.front().ref;
+  window_->instancePanel()->selectInstances({target});
+  ASSERT_EQ(window_->instancePanel()->selectedInstances(), std::vector<InstanceRef>{target});
+  std::vector<uint8_t> changed(original.size(), 0);
+  for (uint32_t p : instanceMembers(document().labels(), target)) changed[p] = 1;
+  bool differs = false;  // a random model does not predict this instance exactly
+  for (std::size_t i = 0; i < original.size(); ++i) {
+    differs |= changed[i] && layer->labels.raw(i) != original[i];
+  }
+  ASSERT_TRUE(differs);
+  ASSERT_TRUE(prelabel_->acceptSelectedInstances());
+  EXPECT_EQ(document().undoName(), "Accept prediction (instances)");
+  EXPECT_FALSE(document().canRedo());
+  expectAccepted(original, document().labels(), layer->labels, changed);
+  window_->undoAction()->trigger();
+  EXPECT_EQ(document().labels().values(), original);
+}
+
+TEST_F(PrelabelWindow, LowConfidenceFilterLeavesOnlyUncertainPointsEditable) {
+  predictCurrent();
+  ScanPredictionPtr layer = prelabel_->layer().find(0);
+  ASSERT_NE(layer, nullptr);
+  // A threshold halfway between the lowest and highest confidence splits the scan.
+  const auto [lo, hi] = std::minmax_element(layer->confidence.begin(), layer->confidence.end());
+  ASSERT_LT(*lo, *hi);
+  const float threshold = 0.5f * (*lo + *hi);
+  prelabel_->setThreshold(threshold);
+  prelabel_->setLowConfidenceOnly(true);
+  const std::vector<uint8_t>& editable = window_->editing()->editable();
+  ASSERT_EQ(editable.size(), layer->size());
+  std::size_t wrong = 0, low = 0;
+  for (std::size_t i = 0; i < editable.size(); ++i) {
+    const bool expected = layer->confidence[i] < threshold;
+    low += expected;
+    wrong += (editable[i] != 0) != expected;
+  }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(low, 0u);
+  EXPECT_LT(low, editable.size());
+  // LPS_README_SCREENSHOTS=DIR keeps a picture of this state for the README.
+  if (const char* shots = std::getenv("LPS_README_SCREENSHOTS")) {
+    window_->setColourMode(ColourMode::kConfidence);
+    QTest::qWait(200);
+    window_->screenshot().save(QString(shots) + "/prelabel-low-confidence.png");
+  }
+  // Accepting all now touches only the low-confidence points.
+  const std::vector<uint32_t> before = document().labels().values();
+  std::vector<uint8_t> changed(editable.begin(), editable.end());
+  prelabel_->acceptAll();
+  expectAccepted(before, document().labels(), layer->labels, changed);
+  prelabel_->setLowConfidenceOnly(false);
+  for (uint8_t e : window_->editing()->editable()) ASSERT_EQ(e, 1);
+}
+
+TEST_F(PrelabelWindow, CancelStopsASequencePredictionWithinASecond) {
+  QSignalSpy predicted(prelabel_, &Prelabelling::scanPredicted);
+  QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
+  ASSERT_TRUE(prelabel_->predictSequence());
+  EXPECT_TRUE(prelabel_->progress()->isVisible());
+  ASSERT_TRUE(predicted.wait(60000));
+  // The UI thread is free while the worker predicts: events are processed right away.
+  QElapsedTimer responsive;
+  responsive.start();
+  QApplication::processEvents();
+  EXPECT_LT(responsive.elapsed(), 500);
+  QElapsedTimer timer;
+  timer.start();
+  prelabel_->progress()->cancelButton()->click();
+  ASSERT_TRUE(finished.count() > 0 || finished.wait(5000));
+  EXPECT_LT(timer.elapsed(), 1000);
+  EXPECT_TRUE(finished.front().at(0).toBool());  // cancelled
+  EXPECT_LT(prelabel_->layer().size(), static_cast<std::size_t>(kScans));
+  EXPECT_FALSE(prelabel_->progress()->isVisible());
+
+  // Next uncertain scan (Ctrl+U) goes to the most uncertain predicted scan other than this one.
+  const std::vector<std::size_t> order = prelabel_->layer().byUncertainty(prelabel_->threshold());
+  ASSERT_FALSE(order.empty());
+  QSignalSpy shown(window_.get(), &MainWindow::scanShown);
+  ASSERT_TRUE(prelabel_->showNextUncertain());
+  const auto expected = prelabel_->layer().nextUncertain(std::size_t{0}, prelabel_->threshold());
+  ASSERT_TRUE(expected);
+  ASSERT_TRUE(test::waitForScan(*window_, shown, static_cast<int>(*expected)));
+  EXPECT_TRUE(window_->currentScan()->hasPrediction());  // the layer follows the scan
+}
+
+TEST_F(PrelabelWindow, AMissingModelIsReportedAndNothingRuns) {
+  QSignalSpy errors(window_->errors(), &ErrorReporter::errorOccurred);
+  prelabel_->setModelPath(QString::fromStdString(dir_->file("absent.h5")));
+  QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
+  ASSERT_TRUE(prelabel_->predictCurrentScan());
+  ASSERT_TRUE(finished.wait(30000));
+  EXPECT_FALSE(finished.front().at(1).toString().isEmpty());
+  EXPECT_GE(errors.count(), 1);
+  EXPECT_TRUE(prelabel_->layer().empty());
+  EXPECT_FALSE(window_->currentScan()->hasPrediction());
+}
+
+}  // namespace
+}  // namespace lps
