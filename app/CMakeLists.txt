@@ -1,5 +1,16 @@
-add_library(lps_cli_support STATIC lps/CliSupport.cpp lps/ScanInput.cpp)
+add_library(lps_cli_support STATIC lps/CliSupport.cpp lps/ScanInput.cpp lps/ProcessGroup.cpp
+            lps/BatchSharding.cpp)
 target_link_libraries(lps_cli_support PUBLIC lps_model CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MPI (Debian's OpenMPI): `mpirun -np N lps predict|eval ...` shards by rank and gathers figures
+# on rank 0 (lps/ProcessGroup.cpp). Without it --shard K/N still splits the work. VTK's config
+# may have run FindMPI already; asking again for C reuses its cached result.
+find_package(MPI COMPONENTS C QUIET)
+option(LPS_WITH_MPI "Build lps with MPI (default: when MPI is found)" ${MPI_C_FOUND})
+if(LPS_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_link_libraries(lps_cli_support PRIVATE MPI::MPI_C)
+  target_compile_definitions(lps_cli_support PRIVATE LPS_WITH_MPI=1)
+endif()
 
 # Every lps/*Command.cpp registers one subcommand (see lps/Subcommands.h).
 file(GLOB LPS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lps/*Command.cpp)

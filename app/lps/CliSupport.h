@@ -13,9 +13,13 @@ namespace lps::cli {
 // 0 success, 2 bad input (the message names the file and the problem), 1 internal error.
 enum ExitCode : int { kSuccess = 0, kInternalError = 1, kBadInput = 2 };
 
+inline int exitCode(const Error& error) {
+  return error.kind == ErrorKind::kBadInput ? kBadInput : kInternalError;
+}
+
 inline int fail(const Error& error) {
   std::cerr << "lps: error: " << error.message << "\n";
-  return error.kind == ErrorKind::kBadInput ? kBadInput : kInternalError;
+  return exitCode(error);
 }
 
 inline void warn(const std::string& message) { std::cerr << "lps: warning: " << message << "\n"; }

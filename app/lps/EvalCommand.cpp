@@ -1,5 +1,8 @@
 // `lps eval`: panoptic quality of predictions against ground truth, the SemanticKITTI
 // benchmark's figures (evaluate_panoptic.py), plus per-scan ranking and border IoU.
+// Batch use: --shard K/N evaluates part of the sorted scan list and --tallies-out keeps its
+// tallies; `lps eval --merge-tallies a b ...` combines the parts. Under mpirun, rank 0 gathers
+// the ranks' tallies. Either way the figures equal a single process's exactly.
 
 #include <algorithm>
 #include <atomic>
@@ -9,11 +12,15 @@
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
+#include "app/lps/BatchSharding.h"
 #include "app/lps/CliSupport.h"
+#include "app/lps/ProcessGroup.h"
 #include "app/lps/Subcommands.h"
+#include "model/batch/PanopticTallyFile.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
@@ -37,6 +44,9 @@ struct EvalOptions {
   std::string per_scan_csv;
   int threads = 1;
   bool border_iou = false;
+  BatchShardOptions batch;
+  std::string tallies_out;
+  std::vector<std::string> merge_tallies;
 };
 
 // What the workers share; each thread keeps its own tallies, every scan added at its index, and
@@ -45,6 +55,7 @@ struct EvalRun {
   const EvalOptions& options;
   const LabelSchema& schema;
   const std::vector<EvaluationPair>& pairs;
+  const std::vector<std::size_t>& positions;  // the scans of this shard, indices into pairs
   std::vector<ScanScore> scan_scores;
   std::vector<std::string> errors;  // per scan, empty when fine
   std::atomic<std::size_t> next{0};
@@ -90,8 +101,9 @@ std::string evaluateScan(EvalRun& run, std::size_t index, PanopticEvaluator& pan
 
 void worker(EvalRun& run, PanopticEvaluator& panoptic, BorderIoUEvaluator& border) {
   while (!run.failed) {
-    const std::size_t i = run.next++;
-    if (i >= run.pairs.size()) return;
+    const std::size_t k = run.next++;
+    if (k >= run.positions.size()) return;
+    const std::size_t i = run.positions[k];
     run.errors[i] = evaluateScan(run, i, panoptic, border);
     if (!run.errors[i].empty()) run.failed = true;
   }
@@ -180,22 +192,90 @@ void warnUnknownIds(const std::map<uint32_t, int64_t>& ids, const std::string& w
   }
 }
 
-int runEval(const EvalOptions& o) {
+// Figures, warnings, per-scan CSV and border IoU of a finished evaluation.
+int report(const EvalOptions& o, const LabelSchema& schema, const PanopticTallies& tallies,
+           const BorderIoUScores* border, const std::vector<EvaluationPair>* pairs,
+           const std::vector<ScanScore>* scan_scores) {
+  if (!o.tallies_out.empty()) {
+    const std::string text = serialisePanopticTallies(tallies);
+    const Status written = writeFileAtomically(o.tallies_out, text.data(), text.size());
+    if (!written) return fail(written.error());
+  }
+  if (!tallies.complete()) {
+    warn("figures of part of the evaluation only (" + std::to_string(tallies.counts.scans) +
+         " of " + std::to_string(tallies.evaluation_scans) +
+         " scans); combine every shard's --tallies-out with `lps eval --merge-tallies`");
+  }
+  warnUnknownIds(tallies.counts.unknown_gt_ids, "ground truth");
+  warnUnknownIds(tallies.counts.unknown_pred_ids, "predictions");
+  const PanopticScores scores = panopticScores(tallies.counts, schema);
+  if (!o.per_scan_csv.empty() && pairs && scan_scores) {
+    const Status written = writePerScanCsv(o.per_scan_csv, *pairs, *scan_scores);
+    if (!written) return fail(written.error());
+  }
+  if (o.json) {
+    std::cout << toJson(scores, border).dump(2) << "\n";
+  } else {
+    printTable(scores, border);
+  }
+  return kSuccess;
+}
+
+// `lps eval --merge-tallies a b ...`: the figures of shards evaluated separately.
+int runMergeTallies(const EvalOptions& o) {
   auto schema = loadSchema(o.schema_path);
   if (!schema) return fail(schema.error());
-  if (o.min_points < 1) return fail(badInput("--min-points must be at least 1"));
-  auto pairs = pairBenchmarkFiles(o.dataset, o.predictions, parseSequenceList(o.sequences));
-  if (!pairs) return fail(pairs.error());
+  std::optional<PanopticTallies> whole;
+  for (const std::string& path : o.merge_tallies) {
+    auto text = readWholeFile(path);
+    if (!text) return fail(text.error());
+    auto part = parsePanopticTallies(*text, path);
+    if (!part) return fail(part.error());
+    if (!whole) {
+      if (part->schema_name != schema->name() ||
+          part->counts.num_classes != schema->numLearningClasses()) {
+        return fail(badInput(path + ": tallies of schema '" + part->schema_name + "' (" +
+                             std::to_string(part->counts.num_classes) +
+                             " classes), but the schema given is '" + schema->name() +
+                             "'; pass the same --schema as the evaluation"));
+      }
+      whole = std::move(*part);
+    } else if (Status s = mergePanopticTallies(*whole, *part, path); !s) {
+      return fail(s.error());
+    }
+  }
+  if (!whole->complete()) {
+    return fail(badInput("the tallies hold " + std::to_string(whole->counts.scan_iou_sums.size()) +
+                         " of the " + std::to_string(whole->evaluation_scans) +
+                         " scans of the evaluation: a shard is missing"));
+  }
+  return report(o, *schema, *whole, nullptr, nullptr, nullptr);
+}
 
+// This process's part of the evaluation (all of it without sharding).
+struct ShardEvaluation {
+  std::optional<PanopticTallies> tallies;
+  std::vector<ScanScore> scan_scores;
+  std::optional<BorderIoUScores> border;
+};
+
+Result<ShardEvaluation> evaluateShard(const EvalOptions& o, const LabelSchema& schema,
+                                      const std::vector<EvaluationPair>& pairs,
+                                      const ShardSpec& shard) {
+  const std::vector<std::size_t> positions = shardPositions(pairs.size(), shard);
   const PanopticEvaluatorOptions eval_options = PanopticEvaluatorOptions().minPoints(o.min_points);
-  EvalRun run{o, *schema, *pairs, std::vector<ScanScore>(pairs->size()),
-              std::vector<std::string>(pairs->size())};
-  const int threads = std::max(1, std::min<int>(o.threads, static_cast<int>(pairs->size())));
+  EvalRun run{o,
+              schema,
+              pairs,
+              positions,
+              std::vector<ScanScore>(pairs.size()),
+              std::vector<std::string>(pairs.size())};
+  const int threads = std::max(1, std::min<int>(o.threads, static_cast<int>(positions.size())));
   std::vector<std::unique_ptr<PanopticEvaluator>> panoptic;
   std::vector<std::unique_ptr<BorderIoUEvaluator>> border;
   for (int t = 0; t < threads; ++t) {
-    panoptic.push_back(std::make_unique<PanopticEvaluator>(*schema, eval_options));
-    border.push_back(std::make_unique<BorderIoUEvaluator>(*schema));
+    panoptic.push_back(std::make_unique<PanopticEvaluator>(schema, eval_options));
+    border.push_back(std::make_unique<BorderIoUEvaluator>(schema));
   }
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) {
@@ -204,29 +284,81 @@ int runEval(const EvalOptions& o) {
   worker(run, *panoptic[0], *border[0]);
   for (auto& th : pool) th.join();
   for (const std::string& e : run.errors) {
-    if (!e.empty()) return fail(badInput(e));
+    if (!e.empty()) return badInput(e);
   }
   for (int t = 1; t < threads; ++t) {
     const Status merged = panoptic[0]->merge(*panoptic[t]);
-    if (!merged) return fail(internalError(merged.message()));
+    if (!merged) return internalError(merged.message());
     border[0]->merge(*border[t]);
   }
+  ShardEvaluation result;
+  result.tallies = PanopticTallies{schema.name(), o.min_points, static_cast<int64_t>(pairs.size()),
+                                   panoptic[0]->counts()};
+  result.scan_scores = std::move(run.scan_scores);
+  if (o.border_iou) result.border = border[0]->results();
+  return result;
+}
 
-  warnUnknownIds(panoptic[0]->counts().unknown_gt_ids, "ground truth");
-  warnUnknownIds(panoptic[0]->counts().unknown_pred_ids, "predictions");
-  const PanopticScores scores = panoptic[0]->results();
-  const BorderIoUScores border_scores = border[0]->results();
-  const BorderIoUScores* border_shown = o.border_iou ? &border_scores : nullptr;
-  if (!o.per_scan_csv.empty()) {
-    const Status written = writePerScanCsv(o.per_scan_csv, *pairs, run.scan_scores);
-    if (!written) return fail(written.error());
+int runEval(const EvalOptions& o) {
+  if (!o.merge_tallies.empty()) return runMergeTallies(o);
+  ProcessGroup group;
+  // Every rank reaches the gather, errors included, so none waits forever.
+  Status status = Status::ok();
+  auto shard = o.batch.resolveGathered(group, "`lps eval --merge-tallies`");
+  if (!shard) status = shard.error();
+  if (status && (o.dataset.empty() || o.predictions.empty())) {
+    status = badInput("--dataset and --predictions are required (or --merge-tallies)");
   }
-  if (o.json) {
-    std::cout << toJson(scores, border_shown).dump(2) << "\n";
-  } else {
-    printTable(scores, border_shown);
+  if (status && o.min_points < 1) status = badInput("--min-points must be at least 1");
+  if (status && !shard->isWhole() && (o.border_iou || !o.per_scan_csv.empty())) {
+    status = badInput(
+        "--border-iou and --per-scan need the whole evaluation in one process "
+        "(not with --shard or several MPI ranks)");
   }
-  return kSuccess;
+  auto schema = loadSchema(o.schema_path);
+  if (status && !schema) status = schema.error();
+  std::vector<EvaluationPair> pairs;
+  if (status) {
+    auto paired = pairBenchmarkFiles(o.dataset, o.predictions, parseSequenceList(o.sequences));
+    if (paired) {
+      pairs = std::move(*paired);
+    } else {
+      status = paired.error();
+    }
+  }
+  ShardEvaluation mine;
+  if (status) {
+    auto evaluated = evaluateShard(o, *schema, pairs, *shard);
+    if (evaluated) {
+      mine = std::move(*evaluated);
+    } else {
+      status = evaluated.error();
+    }
+  }
+  if (group.size() == 1) {
+    if (!status) return fail(status.error());
+    return report(o, *schema, *mine.tallies, mine.border ? &*mine.border : nullptr, &pairs,
+                  &mine.scan_scores);
+  }
+
+  const std::string body = status ? serialisePanopticTallies(*mine.tallies) : "";
+  const std::vector<std::string> reports =
+      group.gatherOnRoot(encodeRankReport({status ? "" : status.message(), body}));
+  // Rank 0 reports every rank's error; the others only exit with theirs.
+  if (!group.isRoot()) return status ? kSuccess : exitCode(status.error());
+  std::optional<PanopticTallies> whole;
+  const Status combined =
+      combineRankReports(reports, [&](const std::string& who, const std::string& body) -> Status {
+        auto part = parsePanopticTallies(body, who);
+        if (!part) return internalError(part.message());
+        if (!whole) {
+          whole = std::move(*part);
+          return Status::ok();
+        }
+        return mergePanopticTallies(*whole, *part, who);
+      });
+  if (!combined) return fail(combined.error());
+  return report(o, *schema, *whole, nullptr, nullptr, nullptr);
 }
 
 }  // namespace
@@ -235,11 +367,11 @@ void addEvalCommand(CLI::App& app, Runner& run) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand(
       "eval", "Panoptic quality of predictions against ground truth (SemanticKITTI benchmark)");
-  cmd->add_option("--dataset", options->dataset, "DATASET with sequences/NN/labels/*.label")
-      ->required();
+  cmd->add_option("--dataset", options->dataset,
+                  "DATASET with sequences/NN/labels/*.label (required unless --merge-tallies)");
   cmd->add_option("--predictions", options->predictions,
-                  "PREDICTIONS with sequences/NN/predictions/*.label")
-      ->required();
+                  "PREDICTIONS with sequences/NN/predictions/*.label (required unless "
+                  "--merge-tallies)");
   cmd->add_option("--sequences", options->sequences,
                   "Comma-separated sequences, e.g. 08 (default: all with labels/)");
   cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
@@ -251,6 +383,12 @@ void addEvalCommand(CLI::App& app, Runner& run) {
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--border-iou", options->border_iou,
                 "Also IoU within 2 px of instance borders (reads DATASET velodyne scans)");
+  options->batch.addOptions(*cmd, /*resumable=*/false);
+  cmd->add_option("--tallies-out", options->tallies_out,
+                  "Write the evaluation tallies (of this shard, or merged on rank 0) to FILE");
+  cmd->add_option("--merge-tallies", options->merge_tallies,
+                  "Figures of --tallies-out files of every shard, combined exactly")
+      ->expected(1, -1);
   cmd->callback([options, &run] { run = [options] { return runEval(*options); }; });
 }
 

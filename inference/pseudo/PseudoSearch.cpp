@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
 #include "inference/pseudo/ControlParameterTable.h"
 #include "inference/pseudo/PseudoLabelGenerator.h"
+#include "inference/pseudo/Sha256.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "model/metrics/PanopticEvaluator.h"
 
@@ -21,9 +23,21 @@ double secondsSince(Clock::time_point start) {
 
 }  // namespace
 
-Result<PseudoSearchReport> runPseudoSearch(const PseudoSearchOptions& o, const ControlGrid& grid,
-                                           const LabelSchema& schema) {
-  const auto start = Clock::now();
+std::string controlGridKey(const std::vector<ControlParameters>& points) {
+  std::string text;
+  char buffer[64];
+  for (const ControlParameters& p : points) {
+    for (const auto& field : controlParameterFields()) {
+      std::snprintf(buffer, sizeof buffer, "%a ", field.get(p));
+      text += buffer;
+    }
+    text += "\n";
+  }
+  return sha256Hex(text);
+}
+
+Result<PseudoSearchTallies> searchShard(const PseudoSearchOptions& o, const ControlGrid& grid,
+                                        const LabelSchema& schema) {
   if (grid.size() == 0) return badInput("pseudo search: the grid is empty");
   auto dataset = SemanticKittiDataset::open(o.dataset, o.sequences);
   if (!dataset) return dataset.error();
@@ -40,10 +54,15 @@ Result<PseudoSearchReport> runPseudoSearch(const PseudoSearchOptions& o, const C
 
   const std::vector<ControlParameters> points = grid.points();
   const PanopticEvaluator evaluator(schema, PanopticEvaluatorOptions().minPoints(o.min_points));
-  std::vector<PanopticCounts> counts(points.size(), PanopticCounts(schema.numLearningClasses()));
-  std::vector<double> seconds(points.size(), 0.0);
-  PseudoSearchReport report;
-  for (const ScanEntry& entry : scans) {
+  PseudoSearchTallies tallies;
+  tallies.schema_name = schema.name();
+  tallies.min_points = o.min_points;
+  tallies.search_scans = static_cast<int64_t>(scans.size());
+  tallies.grid_key = controlGridKey(points);
+  tallies.counts.assign(points.size(), PanopticCounts(schema.numLearningClasses()));
+  tallies.seconds.assign(points.size(), 0.0);
+  for (std::size_t position : shardPositions(scans.size(), o.shard)) {
+    const ScanEntry& entry = scans[position];
     auto scan = SemanticKittiDataset::loadScan(entry);
     if (!scan) return scan.error();
     auto gt = SemanticKittiDataset::loadLabels(entry, scan->size());
@@ -56,22 +75,44 @@ Result<PseudoSearchReport> runPseudoSearch(const PseudoSearchOptions& o, const C
       const Prediction prediction = cached->predict(points[i]);
       auto scan_counts = evaluator.countScan(*gt, prediction.labels);
       if (!scan_counts) return badInput(entry.label_path + ": " + scan_counts.message());
-      counts[i].merge(*scan_counts);
+      // At the scan's place in the whole list: merged shards add IoUs in one process's order.
+      const Status merged =
+          tallies.counts[i].merge(scan_counts->atScanPosition(static_cast<int64_t>(position)));
+      if (!merged) return internalError(merged.message());
       const double spent = secondsSince(point_start);
-      seconds[i] += spent;
-      report.post_processing_seconds += spent - (cached->networkSeconds() - network_before);
+      tallies.seconds[i] += spent;
+      tallies.post_processing_seconds += spent - (cached->networkSeconds() - network_before);
     }
-    report.detection_runs += cached->detectionRuns();
-    report.network_seconds += cached->networkSeconds();
+    tallies.detection_runs += cached->detectionRuns();
+    tallies.network_seconds += cached->networkSeconds();
   }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    report.points.push_back(scoreGridPoint(points[i], counts[i], schema, o.pq_cutoff));
-    report.points.back().seconds = seconds[i];
+  return tallies;
+}
+
+PseudoSearchReport scorePseudoSearch(const ControlGrid& grid, const PseudoSearchTallies& tallies,
+                                     const LabelSchema& schema, double pq_cutoff,
+                                     double total_seconds) {
+  const std::vector<ControlParameters> points = grid.points();
+  PseudoSearchReport report;
+  for (std::size_t i = 0; i < points.size() && i < tallies.counts.size(); ++i) {
+    report.points.push_back(scoreGridPoint(points[i], tallies.counts[i], schema, pq_cutoff));
+    report.points.back().seconds = tallies.seconds[i];
   }
   report.best = bestGridPoint(report.points);
-  report.scans = scans.size();
-  report.total_seconds = secondsSince(start);
+  report.scans = tallies.counts.empty() ? 0 : static_cast<std::size_t>(tallies.counts[0].scans);
+  report.detection_runs = static_cast<int>(tallies.detection_runs);
+  report.network_seconds = tallies.network_seconds;
+  report.post_processing_seconds = tallies.post_processing_seconds;
+  report.total_seconds = total_seconds;
   return report;
+}
+
+Result<PseudoSearchReport> runPseudoSearch(const PseudoSearchOptions& o, const ControlGrid& grid,
+                                           const LabelSchema& schema) {
+  const auto start = Clock::now();
+  auto tallies = searchShard(o, grid, schema);
+  if (!tallies) return tallies.error();
+  return scorePseudoSearch(grid, *tallies, schema, o.pq_cutoff, secondsSince(start));
 }
 
 std::string gridSearchCsv(const PseudoSearchReport& report) {

@@ -2,6 +2,11 @@
 // `lps pseudo search`: the grid search on labelled validation scans. Scans are the outer loop,
 // so only one scan's network outputs are held at a time; the backbone runs once per scan and
 // detection once per scan and set of instance-head parameters.
+//
+// Batch use: searchShard evaluates the scans of one shard (or MPI rank) for every setting and
+// keeps each scan's tallies at its position in the whole list; the shards' tallies merge
+// exactly (PseudoSearchTallies.h), so scoring the merged tallies gives the settings' scores and
+// the best setting of one process, bit for bit.
 
 #include <string>
 #include <vector>
@@ -9,7 +14,9 @@
 #include "inference/pseudo/ControlGrid.h"
 #include "inference/pseudo/GridSearch.h"
 #include "model/backprojection/KnnBackProjector.h"
+#include "model/batch/ShardSpec.h"
 #include "model/core/Result.h"
+#include "model/metrics/PanopticCounts.h"
 #include "model/schema/LabelSchema.h"
 
 namespace lps::inference {
@@ -23,6 +30,21 @@ struct PseudoSearchOptions {
   std::size_t max_scans = 0;  // 0 = every labelled scan of the sequences
   int min_points = 50;        // the evaluator's FP/FN segment size (SemanticKITTI 50)
   KnnBackProjectionOptions knn;
+  ShardSpec shard;  // the scans of the list this process evaluates
+};
+
+// What one shard of the search accumulated: per grid point, the panoptic tallies of its scans
+// (at their positions in the whole list) and the seconds spent on the point.
+struct PseudoSearchTallies {
+  std::string schema_name;
+  int min_points = 0;
+  int64_t search_scans = 0;  // scans of the whole search, over all shards
+  std::string grid_key;      // the grid's settings, hashed: shards of other grids do not merge
+  std::vector<PanopticCounts> counts;
+  std::vector<double> seconds;
+  int64_t detection_runs = 0;
+  double network_seconds = 0;
+  double post_processing_seconds = 0;
 };
 
 struct PseudoSearchReport {
@@ -38,6 +60,20 @@ struct PseudoSearchReport {
   }
 };
 
+// The hash of a grid's settings, in order (exact: hexadecimal floats).
+std::string controlGridKey(const std::vector<ControlParameters>& points);
+
+// The tallies of options.shard's scans for every point of the grid.
+Result<PseudoSearchTallies> searchShard(const PseudoSearchOptions& options, const ControlGrid& grid,
+                                        const LabelSchema& schema);
+
+// Scores of every point and the best one, from tallies of the whole search (or of a shard:
+// then scores of its scans only). `total_seconds` is the wall time to report.
+PseudoSearchReport scorePseudoSearch(const ControlGrid& grid, const PseudoSearchTallies& tallies,
+                                     const LabelSchema& schema, double pq_cutoff,
+                                     double total_seconds);
+
+// searchShard then scorePseudoSearch.
 Result<PseudoSearchReport> runPseudoSearch(const PseudoSearchOptions& options,
                                            const ControlGrid& grid, const LabelSchema& schema);
 

@@ -1,21 +1,29 @@
 // `lps predict`: run a model over a SemanticKITTI-layout dataset and write the benchmark layout
 // PREDDIR/sequences/NN/predictions/NNNNNN.label that `lps eval` reads.
+// Batch use: --shard K/N (or the MPI rank under mpirun) does only part of the sorted scan list;
+// scans whose outputs are already complete are skipped unless --force; rank 0 gathers every
+// rank's per-scan timings for the summary.
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <numeric>
+#include <optional>
 
+#include "app/lps/BatchSharding.h"
 #include "app/lps/CliSupport.h"
+#include "app/lps/ProcessGroup.h"
 #include "app/lps/Subcommands.h"
 #include "inference/Predictor.h"
+#include "model/batch/OutputCompleteness.h"
+#include "model/batch/ScanTimings.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/SemanticKittiDataset.h"
 
 namespace lps::cli {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 struct PredictOptions {
   std::string model;
@@ -25,20 +33,12 @@ struct PredictOptions {
   std::string schema_path;
   int threads = 1;
   bool json = false;
+  BatchShardOptions batch;
 };
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // Per point: float32 semantic softmax max, then float32 kNN vote share (8 bytes per point).
+constexpr std::size_t kConfidenceBytesPerPoint = 8;
+
 Status writeConfidenceFile(const std::string& path, const inference::Prediction& p) {
   std::vector<float> values;
   values.reserve(2 * p.confidence.size());
@@ -56,73 +56,180 @@ Status ensureFolder(const std::string& folder) {
   return Status::ok();
 }
 
-int runPredict(const PredictOptions& o) {
-  if (o.threads < 1) return fail(badInput("--threads must be at least 1"));
-  auto schema = loadSchema(o.schema_path);
-  if (!schema) return fail(schema.error());
-  auto predictor = inference::Predictor::load(o.model, *schema,
-                                              inference::PredictorOptions().setThreads(o.threads));
-  if (!predictor) return fail(predictor.error());
-  auto dataset = SemanticKittiDataset::open(
-      o.dataset, o.sequences.empty() ? std::vector<std::string>{} : parseSequenceList(o.sequences));
-  if (!dataset) return fail(dataset.error());
+struct ScanOutputs {
+  std::string labels, confidence;
+};
 
-  const std::vector<ScanEntry> scans = dataset->allScans();
-  std::vector<double> per_scan, projection, network, fusion, backprojection;
-  for (std::size_t i = 0; i < scans.size(); ++i) {
-    const ScanEntry& entry = scans[i];
+ScanOutputs outputsOf(const PredictOptions& o, const ScanEntry& entry) {
+  const std::string sequence_dir = o.out + "/sequences/" + entry.sequence;
+  return {sequence_dir + "/predictions/" + entry.frame + ".label",
+          sequence_dir + "/confidence/" + entry.frame + ".bin"};
+}
+
+// Both files there with the sizes the scan's point count gives: an earlier run finished it. The
+// count comes from the scan's file size where the format allows, so a resumed job reads no scan
+// it skips.
+bool outputsComplete(const PredictOptions& o, const ScanEntry& entry) {
+  auto points = scanPointCountFromSize(entry.scan_path);
+  if (!points) {
     auto scan = SemanticKittiDataset::loadScan(entry);
-    if (!scan) return fail(scan.error());
-    const auto start = std::chrono::steady_clock::now();
-    auto prediction = predictor->predict(*scan);
-    if (!prediction) return fail(prediction.error());
-    per_scan.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
+    if (!scan) return false;  // predicting it reports the error
+    points = scan->size();
+  }
+  const ScanOutputs files = outputsOf(o, entry);
+  return labelFileComplete(files.labels, *points) &&
+         fileHasSize(files.confidence, kConfidenceBytesPerPoint * *points);
+}
+
+// What one rank did; rank 0 gathers these.
+struct PredictShardReport {
+  std::size_t skipped = 0;
+  std::vector<ScanTiming> timings;  // scans predicted in this run
+};
+
+Status predictShard(const PredictOptions& o, const inference::Predictor& predictor,
+                    const std::vector<ScanEntry>& scans, const ShardSpec& shard,
+                    const std::string& prefix, PredictShardReport& report) {
+  const std::vector<std::size_t> positions = shardPositions(scans.size(), shard);
+  std::size_t done = 0;
+  for (std::size_t i : positions) {
+    const ScanEntry& entry = scans[i];
+    ++done;
+    if (!o.batch.force && outputsComplete(o, entry)) {
+      ++report.skipped;
+      continue;
+    }
+    auto scan = SemanticKittiDataset::loadScan(entry);
+    if (!scan) return scan.error();
+    const auto start = Clock::now();
+    auto prediction = predictor.predict(*scan);
+    if (!prediction) return prediction.error();
     const auto& t = prediction->timings;
-    projection.push_back(t.projection_ms);
-    network.push_back(t.network_ms);
-    fusion.push_back(t.fusion_ms);
-    backprojection.push_back(t.backprojection_ms);
+    report.timings.push_back(
+        {std::chrono::duration<double, std::milli>(Clock::now() - start).count(), t.projection_ms,
+         t.network_ms, t.fusion_ms, t.backprojection_ms});
 
     const std::string sequence_dir = o.out + "/sequences/" + entry.sequence;
     for (const char* sub : {"/predictions", "/confidence"}) {
-      if (Status s = ensureFolder(sequence_dir + sub); !s) return fail(s.error());
+      if (Status s = ensureFolder(sequence_dir + sub); !s) return s;
     }
-    if (Status s = writeLabelFile(sequence_dir + "/predictions/" + entry.frame + ".label",
-                                  prediction->labels);
-        !s) {
-      return fail(s.error());
-    }
-    if (Status s =
-            writeConfidenceFile(sequence_dir + "/confidence/" + entry.frame + ".bin", *prediction);
-        !s) {
-      return fail(s.error());
-    }
-    std::cerr << "lps: predict " << entry.sequence << "/" << entry.frame << " (" << i + 1 << "/"
-              << scans.size() << ") " << static_cast<int>(per_scan.back()) << " ms, "
+    const ScanOutputs files = outputsOf(o, entry);
+    if (Status s = writeConfidenceFile(files.confidence, *prediction); !s) return s;
+    if (Status s = writeLabelFile(files.labels, prediction->labels); !s) return s;
+    std::cerr << "lps: " << prefix << "predict " << entry.sequence << "/" << entry.frame << " ("
+              << done << "/" << positions.size() << ") "
+              << static_cast<int>(report.timings.back().total_ms) << " ms, "
               << prediction->instances.size() << " instances\n";
   }
+  return Status::ok();
+}
 
+std::string encodeShardReport(const Status& status, const PredictShardReport& report) {
+  return encodeRankReport({status ? "" : status.message(), std::to_string(report.skipped) + "\n" +
+                                                               serialiseTimings(report.timings)});
+}
+
+// Adds one rank's report body (skipped count, then its timings) to `into`.
+Status addShardReport(const std::string& who, const std::string& body, PredictShardReport& into) {
+  const std::size_t newline = body.find('\n');
+  if (newline == std::string::npos) return internalError(who + ": malformed timing report");
+  into.skipped += std::stoull(body.substr(0, newline));
+  auto timings = parseTimings(body.substr(newline + 1));
+  if (!timings) return internalError(who + ": " + timings.message());
+  into.timings.insert(into.timings.end(), timings->begin(), timings->end());
+  return Status::ok();
+}
+
+void printSummary(const PredictOptions& o, std::size_t scans_in_list, const ShardSpec& shard,
+                  int ranks, const PredictShardReport& all, double wall_seconds) {
+  const TimingSummary t = summariseTimings(all.timings);
+  const double per_second = wall_seconds > 0 ? t.scans / wall_seconds : 0.0;
   if (o.json) {
     nlohmann::json j;
-    j["scans"] = scans.size();
-    j["ms_per_scan_mean"] = mean(per_scan);
-    j["ms_per_scan_median"] = median(per_scan);
-    j["ms_projection"] = mean(projection);
-    j["ms_network"] = mean(network);
-    j["ms_fusion"] = mean(fusion);
-    j["ms_backprojection"] = mean(backprojection);
+    j["scans"] = t.scans;
+    j["scans_in_list"] = scans_in_list;
+    j["scans_skipped"] = all.skipped;
+    j["shard"] = ranks > 1 ? "all ranks" : shard.text();
+    j["ranks"] = ranks;
+    j["wall_seconds"] = wall_seconds;
+    j["scans_per_second"] = per_second;
+    j["ms_per_scan_mean"] = t.total_mean_ms;
+    j["ms_per_scan_median"] = t.total_median_ms;
+    j["ms_projection"] = t.projection_mean_ms;
+    j["ms_network"] = t.network_mean_ms;
+    j["ms_fusion"] = t.fusion_mean_ms;
+    j["ms_backprojection"] = t.backprojection_mean_ms;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "scans               " << scans.size() << "\n"
-              << "ms per scan         " << mean(per_scan) << " mean, " << median(per_scan)
+    std::cout << "scans               " << t.scans << " predicted, " << all.skipped
+              << " already complete, of " << scans_in_list << " in the list";
+    if (!shard.isWhole() && ranks == 1) std::cout << " (shard " << shard.text() << ")";
+    std::cout << "\n"
+              << "throughput          " << per_second << " scans/s over " << wall_seconds << " s, "
+              << ranks << (ranks == 1 ? " process" : " ranks") << "\n"
+              << "ms per scan         " << t.total_mean_ms << " mean, " << t.total_median_ms
               << " median\n"
-              << "stages (mean ms)    projection " << mean(projection) << ", network "
-              << mean(network) << ", fusion " << mean(fusion) << ", back-projection "
-              << mean(backprojection) << "\n"
+              << "stages (mean ms)    projection " << t.projection_mean_ms << ", network "
+              << t.network_mean_ms << ", fusion " << t.fusion_mean_ms << ", back-projection "
+              << t.backprojection_mean_ms << "\n"
               << "predictions in      " << o.out << "/sequences/NN/predictions\n";
   }
+}
+
+int runPredict(const PredictOptions& o) {
+  ProcessGroup group;
+  // Every rank reaches the barrier and the gather, errors included, so none waits forever.
+  Status status = Status::ok();
+  auto shard = o.batch.resolve(group);
+  if (!shard) status = shard.error();
+  if (status && o.threads < 1) status = badInput("--threads must be at least 1");
+  auto schema = loadSchema(o.schema_path);
+  if (status && !schema) status = schema.error();
+  std::optional<inference::Predictor> predictor;
+  if (status) {
+    auto loaded = inference::Predictor::load(o.model, *schema,
+                                             inference::PredictorOptions().setThreads(o.threads));
+    if (loaded) {
+      predictor.emplace(std::move(*loaded));
+    } else {
+      status = loaded.error();
+    }
+  }
+  std::vector<ScanEntry> scans;
+  if (status) {
+    auto dataset =
+        SemanticKittiDataset::open(o.dataset, o.sequences.empty() ? std::vector<std::string>{}
+                                                                  : parseSequenceList(o.sequences));
+    if (dataset) {
+      scans = dataset->allScans();  // sequence, then frame order: the same list on every rank
+    } else {
+      status = dataset.error();
+    }
+  }
+
+  group.barrier();  // the throughput clock starts when every rank has its model
+  const auto start = Clock::now();
+  PredictShardReport mine;
+  if (status) status = predictShard(o, *predictor, scans, *shard, rankPrefix(group), mine);
+  if (!group.communicates()) {
+    // Ranks from the environment without MPI: each reports its own part.
+    if (!status) return fail(status.error());
+    printSummary(o, scans.size(), *shard, 1, mine,
+                 std::chrono::duration<double>(Clock::now() - start).count());
+    return kSuccess;
+  }
+  const std::vector<std::string> reports = group.gatherOnRoot(encodeShardReport(status, mine));
+  const double wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  // Rank 0 reports every rank's error; the others only exit with theirs.
+  if (!group.isRoot()) return status ? kSuccess : exitCode(status.error());
+
+  PredictShardReport all;
+  const Status combined =
+      combineRankReports(reports, [&](const std::string& who, const std::string& body) {
+        return addShardReport(who, body, all);
+      });
+  if (!combined) return fail(combined.error());
+  printSummary(o, scans.size(), *shard, group.size(), all, wall_seconds);
   return kSuccess;
 }
 
@@ -140,6 +247,7 @@ void addPredictCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--threads", o->threads, "CPU threads for the network (default 1)");
   cmd->add_option("--schema", o->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_flag("--json", o->json, "Print timings as one JSON object");
+  o->batch.addOptions(*cmd, /*resumable=*/true);
   cmd->callback([o, &run] { run = [o] { return runPredict(*o); }; });
 }
 

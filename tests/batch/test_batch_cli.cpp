@@ -1,0 +1,230 @@
+// Sharded batch work end to end with the built `lps`: --shard covers every scan once and gives
+// the bytes of one process, mpirun -np 2 gives the same predictions and `lps eval` figures, a
+// killed job re-run completes the set, --force redoes, and eval tallies merge exactly.
+// A simulated dataset (lps simulate) and a tiny random-weight model keep it fast.
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "inference/ModelFile.h"
+#include "model/io/LabelFile.h"
+#include "model/io/ResourcePaths.h"
+#include "model/io/SemanticKittiDataset.h"
+#include "tests/batch/BatchCliSupport.h"
+#include "tests/support/TestData.h"
+#include "tests/support/TinyArchitecture.h"
+
+namespace lps {
+namespace {
+
+namespace fs = std::filesystem;
+
+using test::FileSet;
+using test::filesUnder;
+using test::lps;
+using test::mpirun2;
+using test::parseJson;
+
+std::size_t labelFilesIn(const FileSet& files) { return test::filesEndingIn(files, ".label"); }
+
+// One simulated dataset, a tiny model and its single-process predictions, for all tests.
+class BatchCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<test::TempDir>();
+    const test::CommandResult sim =
+        lps("simulate --out " + dataset() + " --sequences 00,03 --scans 2 --seed 4");
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+    auto schema = LabelSchema::load(defaultSchemaPath());
+    ASSERT_TRUE(schema) << schema.message();
+    const Status made = inference::createRandomModel(test::tinyArchitecture(), *schema, 7, model());
+    ASSERT_TRUE(made) << made.message();
+    const test::CommandResult single = lps(predictArgs(reference()));
+    ASSERT_EQ(single.exit_code, 0) << single.err;
+    reference_files_ = new FileSet(filesUnder(reference()));
+  }
+  static void TearDownTestSuite() {
+    delete reference_files_;
+    reference_files_ = nullptr;
+    dir_.reset();
+  }
+
+  static std::string dataset() { return dir_->file("sim"); }
+  static std::string model() { return dir_->file("tiny.h5"); }
+  static std::string reference() { return dir_->file("reference"); }
+  static std::string predictArgs(const std::string& out) {
+    return "predict --model " + model() + " --dataset " + dataset() + " --out " + out;
+  }
+  static const FileSet& referenceFiles() { return *reference_files_; }
+  static constexpr std::size_t kScans = 4;
+
+  // Fresh output folder for one test.
+  std::string out(const std::string& name) const { return dir_->file(name); }
+
+  static std::unique_ptr<test::TempDir> dir_;
+  static FileSet* reference_files_;
+};
+
+std::unique_ptr<test::TempDir> BatchCli::dir_;
+FileSet* BatchCli::reference_files_ = nullptr;
+
+TEST_F(BatchCli, ShardsCoverEveryScanOnceAndTogetherEqualOneProcess) {
+  ASSERT_EQ(labelFilesIn(referenceFiles()), kScans);
+  ASSERT_EQ(referenceFiles().size(), 2 * kScans);  // labels and confidence
+  const test::CommandResult bad = lps(predictArgs(out("bad")) + " --shard 4/4");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("K/N"), std::string::npos) << bad.err;
+
+  const std::string folder = out("shards");
+  auto scans = SemanticKittiDataset::open(dataset());
+  ASSERT_TRUE(scans);
+  const std::vector<ScanEntry> list = scans->allScans();
+  std::size_t before = 0;
+  for (int k = 0; k < 3; ++k) {
+    const nlohmann::json j =
+        parseJson(lps(predictArgs(folder) + " --shard " + std::to_string(k) + "/3 --json"));
+    // Round-robin over the sorted list: shard k of 3 writes positions k, k + 3, ...
+    std::size_t expected = 0;
+    for (std::size_t i = k; i < list.size(); i += 3) {
+      ++expected;
+      const fs::path label = fs::path(folder) / "sequences" / list[i].sequence / "predictions" /
+                             (list[i].frame + ".label");
+      EXPECT_TRUE(fs::exists(label)) << label;
+    }
+    EXPECT_EQ(j["scans"], expected);
+    EXPECT_EQ(j["scans_skipped"], 0);
+    const std::size_t now = labelFilesIn(filesUnder(folder));
+    EXPECT_EQ(now, before + expected) << "shard " << k << " wrote scans of another shard";
+    before = now;
+  }
+  EXPECT_EQ(filesUnder(folder), referenceFiles());
+}
+
+TEST_F(BatchCli, KilledJobRerunCompletesTheSetWithoutTruncatedFiles) {
+  const std::string folder = out("killed");
+  // SIGKILL as soon as the first label file appears.
+  ASSERT_TRUE(test::killWhen(
+      {test::lpsBinary(), "predict", "--model", model(), "--dataset", dataset(), "--out", folder},
+      [&] { return labelFilesIn(filesUnder(folder)) > 0; }))
+      << "the job ended before it was killed";
+
+  const FileSet partial = filesUnder(folder);
+  const std::size_t done = labelFilesIn(partial);
+  ASSERT_GE(done, 1u);
+  ASSERT_LT(done, kScans) << "killed too late to test a resume";
+  // Whatever is there is whole: the bytes of the complete run.
+  for (const auto& [path, bytes] : partial) {
+    ASSERT_TRUE(referenceFiles().count(path)) << path;
+    EXPECT_EQ(bytes, referenceFiles().at(path)) << path << " is truncated or differs";
+  }
+
+  const nlohmann::json j = parseJson(lps(predictArgs(folder) + " --json"));
+  // A scan with both its files is skipped; one killed between its two files is redone.
+  EXPECT_EQ(j["scans"].get<std::size_t>() + j["scans_skipped"].get<std::size_t>(), kScans);
+  EXPECT_GE(j["scans"].get<std::size_t>(), kScans - done);
+  EXPECT_LE(j["scans"].get<std::size_t>(), kScans - done + 1);
+  EXPECT_EQ(filesUnder(folder), referenceFiles());
+}
+
+TEST_F(BatchCli, CompleteOutputsAreSkippedWrongSizedOnesRedoneAndForceRedoesAll) {
+  const std::string folder = out("resume");
+  fs::copy(reference(), folder, fs::copy_options::recursive);
+  nlohmann::json j = parseJson(lps(predictArgs(folder) + " --json"));
+  EXPECT_EQ(j["scans"], 0);
+  EXPECT_EQ(j["scans_skipped"], kScans);
+
+  // A label file of the wrong size (not one of ours, or an older scan) is done again.
+  const std::string damaged = folder + "/sequences/03/predictions/000001.label";
+  const uint32_t one = 10;
+  test::writeRawFile(damaged, &one, sizeof one);
+  j = parseJson(lps(predictArgs(folder) + " --json"));
+  EXPECT_EQ(j["scans"], 1);
+  EXPECT_EQ(j["scans_skipped"], kScans - 1);
+  EXPECT_EQ(filesUnder(folder), referenceFiles());
+
+  const auto before = fs::last_write_time(folder + "/sequences/00/predictions/000000.label");
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  j = parseJson(lps(predictArgs(folder) + " --force --json"));
+  EXPECT_EQ(j["scans"], kScans);
+  EXPECT_EQ(j["scans_skipped"], 0);
+  EXPECT_GT(fs::last_write_time(folder + "/sequences/00/predictions/000000.label"), before);
+  EXPECT_EQ(filesUnder(folder), referenceFiles());
+}
+
+// Predictions that overlap the GT only in part, so TP IoUs are fractions that differ per scan.
+std::string perturbedPredictions(const std::string& dataset, const std::string& root) {
+  auto ds = SemanticKittiDataset::open(dataset);
+  EXPECT_TRUE(ds);
+  std::size_t scan_index = 0;
+  for (const ScanEntry& e : ds->allScans()) {
+    auto gt = readLabelFile(e.label_path);
+    EXPECT_TRUE(gt) << gt.message();
+    PanopticLabels pred = *gt;
+    const uint32_t share = 10 + 7 * static_cast<uint32_t>(scan_index++);
+    for (std::size_t i = 0; i < pred.size(); ++i) {
+      const uint32_t h = static_cast<uint32_t>(i * 2654435761u) >> 24;  // 0..255
+      if (h % 100 < share) pred.set(i, (h % 2) ? 40u : pred.semantic(i), (h % 2) ? 0u : 77u);
+    }
+    const fs::path folder = fs::path(root) / "sequences" / e.sequence / "predictions";
+    fs::create_directories(folder);
+    EXPECT_TRUE(writeLabelFile((folder / (e.frame + ".label")).string(), pred));
+  }
+  return root;
+}
+
+TEST_F(BatchCli, MpirunTwoRanksGiveByteIdenticalPredictionsAndEqualEvalFigures) {
+  REQUIRE_MPIRUN();
+  const std::string folder = out("mpi");
+  const test::CommandResult r = mpirun2(predictArgs(folder) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(filesUnder(folder), referenceFiles());
+  if (!LPS_TEST_LPS_WITH_MPI) GTEST_SKIP() << "lps built without MPI: ranks do not gather";
+  const nlohmann::json j = nlohmann::json::parse(r.out);  // rank 0 alone prints
+  EXPECT_EQ(j["ranks"], 2);
+  EXPECT_EQ(j["scans"], kScans);  // every rank's timings gathered
+
+  const std::string eval = "eval --json --dataset " + dataset() + " --predictions ";
+  const nlohmann::json single = parseJson(lps(eval + reference()));
+  EXPECT_EQ(parseJson(mpirun2(eval + folder)), single);
+
+  // Figures with fractional TP IoUs: rank 0's merge of gathered tallies equals one process.
+  const std::string preds = perturbedPredictions(dataset(), out("mpi-perturbed"));
+  const std::string perturbed = eval + preds;
+  const std::string whole = out("mpi.tallies");
+  EXPECT_EQ(parseJson(mpirun2(perturbed + " --tallies-out " + whole)), parseJson(lps(perturbed)));
+  EXPECT_NE(test::readWholeFileForTest(whole).find("evaluation_scans 4"), std::string::npos);
+  EXPECT_NE(mpirun2(perturbed + " --shard 0/2").exit_code, 0);
+}
+
+TEST_F(BatchCli, EvalShardTalliesMergeToTheSingleRunFigures) {
+  const std::string preds = perturbedPredictions(dataset(), out("perturbed"));
+  const std::string eval = "eval --json --dataset " + dataset() + " --predictions " + preds;
+  const nlohmann::json single = parseJson(lps(eval));
+  ASSERT_GT(single["sq_mean"].get<double>(), 0.0) << "the test needs true positives";
+  std::vector<std::string> tallies;
+  for (int k = 0; k < 3; ++k) {
+    tallies.push_back(out("shard" + std::to_string(k) + ".tallies"));
+    const test::CommandResult r =
+        lps(eval + " --shard " + std::to_string(k) + "/3 --tallies-out " + tallies.back());
+    const nlohmann::json part = parseJson(r);
+    EXPECT_EQ(part["scans"], k == 0 ? 2 : 1);  // 4 scans over 3 shards: 0 and 3, 1, 2
+    EXPECT_NE(r.err.find("part of the evaluation"), std::string::npos) << r.err;
+  }
+  const nlohmann::json merged = parseJson(
+      lps("eval --json --merge-tallies " + tallies[2] + " " + tallies[0] + " " + tallies[1]));
+  EXPECT_EQ(merged, single);
+
+  const test::CommandResult missing =
+      lps("eval --json --merge-tallies " + tallies[0] + " " + tallies[1]);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("missing"), std::string::npos) << missing.err;
+  // (The same shard given twice is refused too: test_batch's PanopticTallyFile tests.)
+  // Shard-local outputs that need the whole evaluation are refused.
+  EXPECT_EQ(lps(eval + " --shard 0/3 --border-iou").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace lps
