@@ -58,7 +58,7 @@ SimulatedScan simulateSweep(const RayCaster& caster, const LidarSensorModel& sen
       const double dt = (turned - 0.5) * period;
       const GroundPose at = pose.advanced(options.speed, options.yaw_rate, dt);
       const double a = yaw * kDegree + at.heading;
-      Ray ray;
+      SceneRay ray;
       ray.origin = Eigen::Vector3d(at.x, at.y, sensor.mount_height);
       ray.direction = Eigen::Vector3d(ce * std::cos(a), ce * std::sin(a), se);
       RayHit hit;

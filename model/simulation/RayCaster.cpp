@@ -99,7 +99,7 @@ void RayCaster::fillHit(const ScenePrimitive& p, double distance, const Eigen::V
   hit.reflectivity = p.reflectivity;
 }
 
-bool RayCaster::groundHit(const Ray& ray, double min_distance, double max_distance,
+bool RayCaster::groundHit(const SceneRay& ray, double min_distance, double max_distance,
                           RayHit& hit) const {
   if (!ground_ || ray.direction.z() >= -1e-12) return false;
   const double t = -ray.origin.z() / ray.direction.z();
@@ -114,7 +114,8 @@ bool RayCaster::groundHit(const Ray& ray, double min_distance, double max_distan
   return true;
 }
 
-bool RayCaster::cast(const Ray& ray, double min_distance, double max_distance, RayHit& hit) const {
+bool RayCaster::cast(const SceneRay& ray, double min_distance, double max_distance,
+                     RayHit& hit) const {
   const Eigen::Vector3d& o = ray.origin;
   const Eigen::Vector3d& d = ray.direction;
   double t_end = max_distance;
@@ -195,7 +196,7 @@ bool RayCaster::cast(const Ray& ray, double min_distance, double max_distance, R
   return groundHit(ray, min_distance, max_distance, hit);
 }
 
-bool RayCaster::castBruteForce(const Ray& ray, double min_distance, double max_distance,
+bool RayCaster::castBruteForce(const SceneRay& ray, double min_distance, double max_distance,
                                RayHit& hit) const {
   double best = max_distance;
   bool found = groundHit(ray, min_distance, max_distance, hit);

@@ -26,15 +26,16 @@ class RayCaster {
             const RayCasterOptions& options = {});
 
   // Nearest surface along the ray within (min_distance, max_distance).
-  bool cast(const Ray& ray, double min_distance, double max_distance, RayHit& hit) const;
+  bool cast(const SceneRay& ray, double min_distance, double max_distance, RayHit& hit) const;
 
   // Same answer by testing every solid; for tests.
-  bool castBruteForce(const Ray& ray, double min_distance, double max_distance, RayHit& hit) const;
+  bool castBruteForce(const SceneRay& ray, double min_distance, double max_distance,
+                      RayHit& hit) const;
 
   const std::vector<ScenePrimitive>& primitives() const { return primitives_; }
 
  private:
-  bool groundHit(const Ray& ray, double min_distance, double max_distance, RayHit& hit) const;
+  bool groundHit(const SceneRay& ray, double min_distance, double max_distance, RayHit& hit) const;
   void fillHit(const ScenePrimitive& p, double distance, const Eigen::Vector3d& normal,
                RayHit& hit) const;
 

@@ -15,7 +15,7 @@ Eigen::Vector3d toWorld(const Eigen::Vector3d& v, double cos_yaw, double sin_yaw
   return {cos_yaw * v.x() - sin_yaw * v.y(), sin_yaw * v.x() + cos_yaw * v.y(), v.z()};
 }
 
-bool intersectBox(const ScenePrimitive& p, const Ray& ray, double t_min, double t_max,
+bool intersectBox(const ScenePrimitive& p, const SceneRay& ray, double t_min, double t_max,
                   double& distance, Eigen::Vector3d& normal) {
   const double c = std::cos(p.yaw), s = std::sin(p.yaw);
   const Eigen::Vector3d o = toLocal(ray.origin - p.center, c, s);
@@ -47,7 +47,7 @@ bool intersectBox(const ScenePrimitive& p, const Ray& ray, double t_min, double 
   return true;
 }
 
-bool intersectCylinder(const ScenePrimitive& p, const Ray& ray, double t_min, double t_max,
+bool intersectCylinder(const ScenePrimitive& p, const SceneRay& ray, double t_min, double t_max,
                        double& distance, Eigen::Vector3d& normal) {
   const double r = p.half_size.x();
   const double z0 = p.center.z() - p.half_size.z(), z1 = p.center.z() + p.half_size.z();
@@ -88,7 +88,7 @@ bool intersectCylinder(const ScenePrimitive& p, const Ray& ray, double t_min, do
   return found;
 }
 
-bool intersectEllipsoid(const ScenePrimitive& p, const Ray& ray, double t_min, double t_max,
+bool intersectEllipsoid(const ScenePrimitive& p, const SceneRay& ray, double t_min, double t_max,
                         double& distance, Eigen::Vector3d& normal) {
   const double c = std::cos(p.yaw), s = std::sin(p.yaw);
   const Eigen::Vector3d o = toLocal(ray.origin - p.center, c, s).cwiseQuotient(p.half_size);
@@ -134,7 +134,7 @@ ScenePrimitive ScenePrimitive::ellipsoid(const Eigen::Vector3d& center,
   return {PrimitiveShape::kEllipsoid, center, radii, yaw, label, material, reflectivity};
 }
 
-bool ScenePrimitive::intersect(const Ray& ray, double min_distance, double max_distance,
+bool ScenePrimitive::intersect(const SceneRay& ray, double min_distance, double max_distance,
                                double& distance, Eigen::Vector3d& normal) const {
   switch (shape) {
     case PrimitiveShape::kBox:

@@ -10,7 +10,7 @@
 
 namespace lps {
 
-struct Ray {
+struct SceneRay {
   Eigen::Vector3d origin;
   Eigen::Vector3d direction;  // unit length
 };
@@ -46,7 +46,7 @@ struct ScenePrimitive {
 
   // Smallest distance in (min_distance, max_distance) at which the ray enters the solid.
   // Rays starting inside a solid do not hit it.
-  bool intersect(const Ray& ray, double min_distance, double max_distance, double& distance,
+  bool intersect(const SceneRay& ray, double min_distance, double max_distance, double& distance,
                  Eigen::Vector3d& normal) const;
 
   // Axis-aligned bounds in the world frame.

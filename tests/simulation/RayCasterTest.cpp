@@ -13,7 +13,7 @@ namespace {
 using V = Eigen::Vector3d;
 constexpr double kPi = 3.14159265358979323846;
 
-Ray ray(const V& origin, const V& direction) { return {origin, direction.normalized()}; }
+SceneRay ray(const V& origin, const V& direction) { return {origin, direction.normalized()}; }
 
 TEST(ScenePrimitive, BoxFaceDistanceAndNormal) {
   const auto box = ScenePrimitive::box(V(10, 0, 1), V(1, 2, 1), 0.0, 50, Material::kFacade, 0.4f);
@@ -109,7 +109,7 @@ TEST(RayCaster, GridAnswersLikeTestingEverySolid) {
     for (int r = 0; r < 3000; ++r) {
       const V origin(rng.uniform(-80, 80), rng.uniform(-80, 80), rng.uniform(0.5, 6));
       const V dir(rng.normal(), rng.normal(), 0.3 * rng.normal());
-      const Ray q = ray(origin, dir);
+      const SceneRay q = ray(origin, dir);
       RayHit fast, slow;
       const bool a = caster.cast(q, 0.1, 90.0, fast);
       const bool b = caster.castBruteForce(q, 0.1, 90.0, slow);
