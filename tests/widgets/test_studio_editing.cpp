@@ -345,15 +345,20 @@ TEST(StudioEditing, ExportWritesTheSavedScansInSemanticKittiLayout) {
   EXPECT_EQ(exported.values(), window->editing()->document()->labels().values());
   EXPECT_EQ(exported.semantic(101), 30u);
   EXPECT_GT(exported.instance(101), 0u);
-  // The instance panel lists the new person instance.
-  bool listed = false;
+  // The instance panel lists the new person instance (it refreshes on a short timer after edits,
+  // which the export may outrun).
   InstancePanelDock* panel = window->instancePanel();
-  for (int r = 0; r < panel->rowCount(); ++r) {
-    listed = listed ||
-             (panel->instanceAt(r).semantic == 30 &&
-              panel->instanceAt(r).id == exported.instance(101) && panel->cellText(r, 2) == "3");
-  }
-  EXPECT_TRUE(listed);
+  auto listed = [&] {
+    for (int r = 0; r < panel->rowCount(); ++r) {
+      if (panel->instanceAt(r).semantic == 30 &&
+          panel->instanceAt(r).id == exported.instance(101) && panel->cellText(r, 2) == "3") {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (int waited_ms = 0; !listed() && waited_ms < 5000; waited_ms += 20) QTest::qWait(20);
+  EXPECT_TRUE(listed());
 }
 
 TEST(StudioEditing, FiltersKeepToolsOffHiddenPointsAndHiddenOptionReachesBehindPixels) {
