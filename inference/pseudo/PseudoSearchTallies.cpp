@@ -1,6 +1,5 @@
 #include "inference/pseudo/PseudoSearchTallies.h"
 
-#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -8,12 +7,6 @@ namespace lps::inference {
 namespace {
 
 constexpr const char* kMagic = "lps-pseudo-search-tallies 1";
-
-std::string hexDouble(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%a", v);
-  return buffer;
-}
 
 PanopticTallies talliesOfPoint(const PseudoSearchTallies& t, std::size_t point) {
   return {t.schema_name, t.min_points, t.search_scans, t.counts[point]};

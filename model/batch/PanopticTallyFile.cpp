@@ -10,12 +10,6 @@ namespace {
 
 constexpr const char* kMagic = "lps-panoptic-tallies 1";
 
-std::string hexDouble(double v) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%a", v);
-  return buffer;
-}
-
 // Reads whitespace-separated tokens, with the line of the current one for messages.
 class TokenReader {
  public:
@@ -159,6 +153,12 @@ bool PanopticTallies::complete() const {
   return counts.scan_iou_sums.empty() ||
          (counts.scan_iou_sums.begin()->first == 0 &&
           counts.scan_iou_sums.rbegin()->first == evaluation_scans - 1);
+}
+
+std::string hexDouble(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%a", v);
+  return buffer;
 }
 
 std::string serialisePanopticTallies(const PanopticTallies& t) {

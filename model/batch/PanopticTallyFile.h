@@ -31,6 +31,10 @@ struct PanopticTallies {
   bool complete() const;
 };
 
+// A double as C99 hexadecimal text ("%a"): strtod reads it back bit for bit, which is what makes
+// gathered tallies equal a single pass.
+std::string hexDouble(double v);
+
 std::string serialisePanopticTallies(const PanopticTallies& tallies);
 // `source` names the file (or rank) in error messages.
 Result<PanopticTallies> parsePanopticTallies(const std::string& text, const std::string& source);

@@ -177,21 +177,39 @@ std::vector<LidarPoint> twoWalls(std::size_t& front_count) {
   return points;
 }
 
-TEST(StudioEditing, BrushIn3DVisibleOnlySparesOccludedPointsAndThroughModeReachesThem) {
-  LPS_REQUIRE_DISPLAY();
+// The two-walls scan in a window whose 3D camera sits at the origin looking down +x, so the
+// front wall hides the back one.
+struct TwoWallsWindow {
   test::TempDir dir;
-  fs::create_directories(dir.file("sequences/00/velodyne"));
   std::size_t front = 0;
-  const std::vector<LidarPoint> points = twoWalls(front);
-  test::writeKittiBin(dir.file("sequences/00/velodyne/000000.bin"), points);
-  auto window = openWindow(dir.path(), StudioOptions());
-  PointCloudView* cloud = window->cloudView();
-  cloud->setPointSize(4.0);
-  vtkCamera* camera = cloud->renderer()->GetActiveCamera();
+  std::vector<LidarPoint> points;
+  std::unique_ptr<MainWindow> window;
+  PointCloudView* cloud = nullptr;
+};
+
+std::unique_ptr<TwoWallsWindow> openTwoWallsWindow() {
+  auto w = std::make_unique<TwoWallsWindow>();
+  fs::create_directories(w->dir.file("sequences/00/velodyne"));
+  w->points = twoWalls(w->front);
+  test::writeKittiBin(w->dir.file("sequences/00/velodyne/000000.bin"), w->points);
+  w->window = openWindow(w->dir.path(), StudioOptions());
+  w->cloud = w->window->cloudView();
+  w->cloud->setPointSize(4.0);
+  vtkCamera* camera = w->cloud->renderer()->GetActiveCamera();
   camera->SetPosition(0, 0, 0);
   camera->SetFocalPoint(1, 0, 0);
   camera->SetViewUp(0, 0, 1);
-  cloud->renderNow();
+  w->cloud->renderNow();
+  return w;
+}
+
+TEST(StudioEditing, BrushIn3DVisibleOnlySparesOccludedPointsAndThroughModeReachesThem) {
+  LPS_REQUIRE_DISPLAY();
+  auto walls = openTwoWallsWindow();
+  const std::size_t front = walls->front;
+  const std::vector<LidarPoint>& points = walls->points;
+  auto& window = walls->window;
+  PointCloudView* cloud = walls->cloud;
 
   QTest::keyClick(window.get(), Qt::Key_1);
   ASSERT_EQ(window->editTool(), MainWindow::EditTool::kBrush);
@@ -239,19 +257,11 @@ TEST(StudioEditing, BrushIn3DVisibleOnlySparesOccludedPointsAndThroughModeReache
 
 TEST(StudioEditing, BoxAndLassoIn3DSelectWhatTheRectangleCovers) {
   LPS_REQUIRE_DISPLAY();
-  test::TempDir dir;
-  fs::create_directories(dir.file("sequences/00/velodyne"));
-  std::size_t front = 0;
-  const std::vector<LidarPoint> points = twoWalls(front);
-  test::writeKittiBin(dir.file("sequences/00/velodyne/000000.bin"), points);
-  auto window = openWindow(dir.path(), StudioOptions());
-  PointCloudView* cloud = window->cloudView();
-  cloud->setPointSize(4.0);
-  vtkCamera* camera = cloud->renderer()->GetActiveCamera();
-  camera->SetPosition(0, 0, 0);
-  camera->SetFocalPoint(1, 0, 0);
-  camera->SetViewUp(0, 0, 1);
-  cloud->renderNow();
+  auto walls = openTwoWallsWindow();
+  const std::size_t front = walls->front;
+  const std::vector<LidarPoint>& points = walls->points;
+  auto& window = walls->window;
+  PointCloudView* cloud = walls->cloud;
   const AnnotationDocument* doc = window->editing()->document();
   QTest::keyClick(window.get(), Qt::Key_3);
   ASSERT_EQ(window->editTool(), MainWindow::EditTool::kBox);
