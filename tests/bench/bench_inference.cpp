@@ -38,17 +38,25 @@ const lps::LabelSchema& schema() {
   return s;
 }
 
-// One model file per preset, made once per process.
+// One model file per preset, made once per process and removed when it exits.
+struct TemporaryModels {
+  std::map<std::string, std::string> files;
+  ~TemporaryModels() {
+    std::error_code ignored;
+    for (const auto& entry : files) std::filesystem::remove(entry.second, ignored);
+  }
+};
+
 const std::string& modelFile(const std::string& preset) {
-  static std::map<std::string, std::string> files;
-  auto it = files.find(preset);
-  if (it != files.end()) return it->second;
+  static TemporaryModels models;
+  auto it = models.files.find(preset);
+  if (it != models.files.end()) return it->second;
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("lps-bench-" + preset + "-" + std::to_string(::getpid()) + ".h5"))
                                .string();
   auto config = EfficientLpsConfig::fromPreset(preset);
   lps::inference::createRandomModel(*config, schema(), 0, path);
-  return files[preset] = path;
+  return models.files[preset] = path;
 }
 
 double peakRssMb() {
