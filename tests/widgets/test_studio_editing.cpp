@@ -28,6 +28,7 @@
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/cloudview/ToolOutlineOverlay.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditFilterDock.h"
 #include "widgets/editing/InstancePanelDock.h"
@@ -304,6 +305,77 @@ TEST(StudioEditing, BoxAndLassoIn3DSelectWhatTheRectangleCovers) {
   }
   sendMouse(cloud, QEvent::MouseButtonRelease, outline.back(), Qt::LeftButton, Qt::NoButton);
   expectInside(70, false);
+}
+
+// Whether the rendered 3D view shows the outline's white near widget position `at`.
+bool outlineDrawnNear(PointCloudView* cloud, QPointF at) {
+  cloud->renderNow();
+  const QImage frame = cloud->grabFramebuffer();
+  const double ratio = cloud->devicePixelRatioOfView();
+  for (int dy = -2; dy <= 2; ++dy) {
+    for (int dx = -2; dx <= 2; ++dx) {
+      const QPoint p(static_cast<int>(at.x() * ratio) + dx, static_cast<int>(at.y() * ratio) + dy);
+      if (frame.valid(p) && frame.pixelColor(p) == QColor(255, 255, 255)) return true;
+    }
+  }
+  return false;
+}
+
+TEST(StudioEditing, ThreeDToolsDrawTheirOutlineWhileDragging) {
+  LPS_REQUIRE_DISPLAY();
+  auto walls = openTwoWallsWindow();
+  auto& window = walls->window;
+  PointCloudView* cloud = walls->cloud;
+  const ToolOutlineOverlay& outline = cloud->toolOutline();
+  const QPointF centre = cloud->widgetPositionOf(10 * 21 + 10);
+  const QPointF corner = cloud->widgetPositionOf(20 * 21 + 20);
+
+  // Box: the rectangle from the press to the cursor, gone at release.
+  QTest::keyClick(window.get(), Qt::Key_3);
+  EXPECT_FALSE(outline.visible());
+  sendMouse(cloud, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(cloud, QEvent::MouseMove, corner, Qt::NoButton, Qt::LeftButton);
+  ASSERT_TRUE(outline.visible());
+  const QRectF box = QRectF(centre, corner).normalized();
+  ASSERT_EQ(outline.vertices().size(), 5u);
+  for (const QPointF& v : outline.vertices()) {
+    EXPECT_TRUE(std::abs(v.x() - box.left()) < 1e-9 || std::abs(v.x() - box.right()) < 1e-9);
+    EXPECT_TRUE(std::abs(v.y() - box.top()) < 1e-9 || std::abs(v.y() - box.bottom()) < 1e-9);
+  }
+  const QPointF top_middle((box.left() + box.right()) / 2, box.top());
+  EXPECT_TRUE(outlineDrawnNear(cloud, top_middle));
+  sendMouse(cloud, QEvent::MouseButtonRelease, corner, Qt::LeftButton, Qt::NoButton);
+  EXPECT_FALSE(outline.visible());
+  EXPECT_FALSE(outlineDrawnNear(cloud, top_middle));
+
+  // Lasso: the polygon so far, closed back to its first vertex.
+  QTest::keyClick(window.get(), Qt::Key_2);
+  sendMouse(cloud, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(cloud, QEvent::MouseMove, QPointF(corner.x(), centre.y()), Qt::NoButton, Qt::LeftButton);
+  sendMouse(cloud, QEvent::MouseMove, corner, Qt::NoButton, Qt::LeftButton);
+  ASSERT_EQ(outline.vertices().size(), 4u);
+  EXPECT_EQ(outline.vertices().front(), outline.vertices().back());
+  EXPECT_NEAR(outline.vertices()[2].x(), corner.x(), 1e-3);  // the lasso keeps floats
+  EXPECT_NEAR(outline.vertices()[2].y(), corner.y(), 1e-3);
+  sendMouse(cloud, QEvent::MouseButtonRelease, corner, Qt::LeftButton, Qt::NoButton);
+  EXPECT_FALSE(outline.visible());
+
+  // Brush: a circle of the 3D brush radius (4 screen pixels per range-image pixel) around the
+  // hovering cursor, following the [ and ] keys.
+  QTest::keyClick(window.get(), Qt::Key_1);
+  window->setBrushRadius(10.f);
+  sendMouse(cloud, QEvent::MouseMove, centre, Qt::NoButton, Qt::NoButton);
+  ASSERT_TRUE(outline.visible());
+  auto radius = [&] {
+    const QPointF v = outline.vertices().front() - centre;
+    return std::hypot(v.x(), v.y());
+  };
+  EXPECT_NEAR(radius(), 40.0, 1e-9);
+  EXPECT_TRUE(outlineDrawnNear(cloud, centre + QPointF(40, 0)));
+  QTest::keyClick(window.get(), Qt::Key_BracketLeft);
+  EXPECT_NEAR(radius(), 36.0, 1e-9);
+  QTest::keyClick(window.get(), Qt::Key_0);  // navigate: no outline
+  EXPECT_FALSE(outline.visible());
 }
 
 TEST(StudioEditing, SavingWhereTheLabelsFolderIsAFileReportsAndKeepsTheEdits) {

@@ -94,7 +94,9 @@ void AggregateWindow::connectBrush() {
   });
   connect(view_, &PointCloudView::brushRadiusWheel, this, [this](int steps) {
     brush_radius_ = std::clamp(brush_radius_ + 2.f * steps, 2.f, 200.f);
+    view_->setBrushOutlineRadius(brush_radius_);
   });
+  view_->setBrushOutlineRadius(brush_radius_);
 }
 
 AggregateWindow::~AggregateWindow() { watcher_.waitForFinished(); }

@@ -25,6 +25,7 @@
 #include <cstring>
 
 #include "widgets/cloudview/InstanceBoxOverlay.h"
+#include "widgets/cloudview/ToolOutlineOverlay.h"
 #include "widgets/cloudview/VtkActors.h"
 
 namespace lps {
@@ -71,6 +72,7 @@ PointCloudView::PointCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
     renderer_->AddActor(actor);
   }
   boxes_ = std::make_unique<InstanceBoxOverlay>(renderer_);
+  outline_ = std::make_unique<ToolOutlineOverlay>(renderer_, devicePixelRatioF());
   setPointSize(point_size_);
   applyCameraPreset(CameraPreset::kOrbit, 0.0);
 
@@ -337,6 +339,8 @@ QPointF PointCloudView::widgetPositionOf(int32_t point) const {
 void PointCloudView::setTool(CloudTool tool) {
   tool_ = tool;
   drawing_ = false;
+  outline_->hide();
+  requestRender();
   setCursor(tool == CloudTool::kNone ? Qt::ArrowCursor : Qt::CrossCursor);
 }
 
@@ -390,6 +394,15 @@ bool PointCloudView::event(QEvent* event) {
           toolMove(*static_cast<QMouseEvent*>(event));
           return true;
         }
+        if (tool_ == CloudTool::kBrush) {  // the brush outline follows the hovering cursor
+          showToolOutline(static_cast<QMouseEvent*>(event)->localPos());
+        }
+        break;
+      case QEvent::Leave:
+        if (!drawing_ && outline_->visible()) {
+          outline_->hide();
+          requestRender();
+        }
         break;
       case QEvent::MouseButtonRelease: {
         auto* mouse = static_cast<QMouseEvent*>(event);
@@ -420,6 +433,7 @@ void PointCloudView::toolPress(const QMouseEvent& event) {
   const QPointF pos = event.localPos();
   lasso_xs_.assign(1, static_cast<float>(pos.x()));
   lasso_ys_.assign(1, static_cast<float>(pos.y()));
+  showToolOutline(pos);
   if (tool_ == CloudTool::kBrush) emit brushPressed(pos, event.modifiers());
 }
 
@@ -431,10 +445,39 @@ void PointCloudView::toolMove(const QMouseEvent& event) {
     lasso_xs_.push_back(static_cast<float>(pos.x()));
     lasso_ys_.push_back(static_cast<float>(pos.y()));
   }
+  showToolOutline(pos);
+}
+
+void PointCloudView::setBrushOutlineRadius(double widget_pixels) {
+  brush_outline_radius_ = widget_pixels;
+  if (tool_ == CloudTool::kBrush && outline_->visible()) {
+    const std::vector<QPointF>& v = outline_->vertices();
+    QPointF centre;
+    for (std::size_t i = 0; i + 1 < v.size(); ++i) centre += v[i] / double(v.size() - 1);
+    showToolOutline(centre);
+  }
+}
+
+void PointCloudView::showToolOutline(QPointF pos) {
+  outline_->setDevicePixelRatio(devicePixelRatioF());
+  if (tool_ == CloudTool::kBrush) {
+    outline_->showCircle(pos, brush_outline_radius_);
+  } else if (tool_ == CloudTool::kBox) {
+    outline_->showBox(QRectF(QPointF(lasso_xs_.front(), lasso_ys_.front()), pos));
+  } else if (tool_ == CloudTool::kLasso) {
+    outline_->showPolygon(lasso_xs_, lasso_ys_);
+  }
+  requestRender();
 }
 
 void PointCloudView::toolRelease(const QMouseEvent& event) {
   drawing_ = false;
+  if (tool_ == CloudTool::kBrush) {
+    showToolOutline(event.localPos());  // stays as the hover outline
+  } else {
+    outline_->hide();
+    requestRender();
+  }
   const QPointF pos = event.localPos();
   if (tool_ == CloudTool::kBrush) {
     emit brushReleased();

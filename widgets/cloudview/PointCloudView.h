@@ -30,6 +30,7 @@ class vtkRenderer;
 namespace lps {
 
 class InstanceBoxOverlay;
+class ToolOutlineOverlay;
 
 // What the left button does; the camera keeps the middle and right buttons (pan, zoom).
 enum class CloudTool { kNone, kBrush, kLasso, kBox };
@@ -85,6 +86,9 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
 
   void setTool(CloudTool tool);
   CloudTool tool() const { return tool_; }
+  // Radius of the brush outline drawn around the cursor, in widget pixels.
+  void setBrushOutlineRadius(double widget_pixels);
+  const ToolOutlineOverlay& toolOutline() const { return *outline_; }
   // Where the drawn points appear now, in device pixels (origin top-left).
   ScreenProjection projectDrawnPoints() const;
   // Renders and reads back the depth buffer the points were drawn with.
@@ -112,6 +116,7 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   void toolPress(const QMouseEvent& event);
   void toolMove(const QMouseEvent& event);
   void toolRelease(const QMouseEvent& event);
+  void showToolOutline(QPointF pos);
   void orbitStep();
   void rebuildCells();
   void onStartInteraction();
@@ -126,6 +131,8 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   vtkSmartPointer<vtkPolyData> selection_;
   vtkSmartPointer<vtkActor> selection_actor_;
   std::unique_ptr<InstanceBoxOverlay> boxes_;
+  std::unique_ptr<ToolOutlineOverlay> outline_;
+  double brush_outline_radius_ = 10.0;
   vtkSmartPointer<vtkActor> origin_actor_;
 
   ViewedScanPtr scan_;

@@ -295,6 +295,7 @@ void MainWindow::setEditTool(EditTool tool) {
 void MainWindow::setBrushRadius(float pixels) {
   brush_radius_ = std::clamp(pixels, 0.f, 50.f);
   rangeView()->setBrushRadius(brush_radius_);
+  cloud_view_->setBrushOutlineRadius(kCloudBrushScale * brush_radius_);
   status_->setCursorInfo(tr("brush radius %1").arg(double(brush_radius_)));
 }
 
@@ -371,6 +372,7 @@ void MainWindow::beginCloudStroke() {
 }
 
 void MainWindow::connectCloudTools() {
+  cloud_view_->setBrushOutlineRadius(kCloudBrushScale * brush_radius_);
   auto brush_at = [this](QPointF pos) {
     const float ratio = static_cast<float>(cloud_view_->devicePixelRatioOfView());
     return pointsInScreenCircle(
