@@ -11,6 +11,7 @@
 
 #include "model/annotation/JournalChecksum.h"
 #include "model/io/AtomicFile.h"
+#include "model/io/ByteStreams.h"
 
 namespace lps {
 namespace fs = std::filesystem;
@@ -20,45 +21,6 @@ constexpr char kMagic[8] = {'L', 'P', 'S', 'J', 'R', 'N', 'L', '1'};
 constexpr uint32_t kVersion = 1;
 constexpr std::size_t kChangeBytes = 14;
 constexpr uint32_t kMaxPathBytes = 1u << 16;
-
-class ByteWriter {
- public:
-  template <class T>
-  void put(T value) {
-    const auto* p = reinterpret_cast<const char*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
-  }
-  void putBytes(const std::string& s) { bytes_.insert(bytes_.end(), s.begin(), s.end()); }
-  std::string& bytes() { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-class ByteReader {
- public:
-  ByteReader(const char* data, std::size_t size) : data_(data), size_(size) {}
-  template <class T>
-  bool get(T& value) {
-    if (size_ - pos_ < sizeof(T)) return false;
-    std::memcpy(&value, data_ + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return true;
-  }
-  bool getBytes(std::size_t n, std::string& out) {
-    if (size_ - pos_ < n) return false;
-    out.assign(data_ + pos_, n);
-    pos_ += n;
-    return true;
-  }
-  std::size_t position() const { return pos_; }
-  std::size_t remaining() const { return size_ - pos_; }
-
- private:
-  const char* data_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
-};
 
 Error journalError(const std::string& path, const std::string& what) {
   return badInput("autosave journal " + path + ": " + what + " (" + std::strerror(errno) + ")");
