@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "model/annotation/ProvenanceFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
 
@@ -23,6 +24,15 @@ Result<AnnotationDocument> AnnotationDocument::create(std::shared_ptr<const Scan
     return badInput(label_path + ": " + std::to_string(provenance.size()) +
                     " provenance entries for " + std::to_string(labels.size()) + " points");
   }
+  std::string provenance_note;
+  if (provenance.empty() && !label_path.empty()) {
+    auto kept = readProvenanceFile(label_path, labels);
+    if (kept) {
+      provenance = std::move(*kept);
+    } else {
+      provenance_note = kept.message() + "; provenance starts from the labels";
+    }
+  }
   if (provenance.empty()) {
     provenance.resize(labels.size());
     for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -35,6 +45,7 @@ Result<AnnotationDocument> AnnotationDocument::create(std::shared_ptr<const Scan
   doc.labels_ = std::move(labels);
   doc.provenance_ = std::move(provenance);
   doc.label_path_ = std::move(label_path);
+  doc.provenance_note_ = std::move(provenance_note);
   return doc;
 }
 
@@ -108,6 +119,13 @@ Status AnnotationDocument::save() { return saveAs(label_path_); }
 
 Status AnnotationDocument::saveAs(const std::string& label_path) {
   if (label_path.empty()) return badInput("no label file path to save to");
+  // The provenance first: if the label file then fails, the new sidecar does not match the
+  // labels left on disk and is ignored when they are opened.
+  if (auto s = writeProvenanceFile(label_path, labels_, provenance_); !s) {
+    Error e = s.error();
+    e.message = "cannot save " + label_path + ": " + e.message;
+    return e;
+  }
   if (auto s = writeLabelFile(label_path, labels_, AtomicWriteOptions().keepBackup(true)); !s) {
     return s;
   }

@@ -57,7 +57,9 @@ struct RecoveryReport {
 
 class AnnotationDocument {
  public:
-  // `provenance` empty: points with a class get `loaded_as`, the others "unlabelled".
+  // `provenance` empty: the provenance saved beside `label_path` when it matches `labels`
+  // (model/annotation/ProvenanceFile.h), else points with a class get `loaded_as`, the others
+  // "unlabelled" (provenanceNote() then says why a sidecar was not used).
   static Result<AnnotationDocument> create(std::shared_ptr<const Scan> scan, PanopticLabels labels,
                                            LabelSchema schema, std::string label_path,
                                            std::vector<Provenance> provenance = {},
@@ -74,6 +76,8 @@ class AnnotationDocument {
   const LabelSchema& schema() const { return schema_; }
   const PanopticLabels& labels() const { return labels_; }
   const std::vector<Provenance>& provenance() const { return provenance_; }
+  // Why a provenance file beside the labels was not used; empty when none was refused.
+  const std::string& provenanceNote() const { return provenance_note_; }
   std::size_t size() const { return labels_.size(); }
   const std::string& labelPath() const { return label_path_; }
   bool isDirty() const { return !history_.isClean(); }
@@ -119,8 +123,8 @@ class AnnotationDocument {
   const UndoHistory& history() const { return history_; }
 
   // --- saving -------------------------------------------------------------------------------
-  // Atomic write to the label path (keeping `.bak`); clears dirty and deletes the journal. On
-  // failure nothing changes: the old file, the edits and the journal stay.
+  // Atomic write to the label path (keeping `.bak`) and of the provenance beside it; clears
+  // dirty and deletes the journal. On failure the old label file, the edits and the journal stay.
   Status save();
   // Same, to another path, which becomes the document's label path.
   Status saveAs(const std::string& label_path);
@@ -172,6 +176,7 @@ class AnnotationDocument {
   LabelSchema schema_;
   PanopticLabels labels_;
   std::vector<Provenance> provenance_;
+  std::string provenance_note_;
   std::string label_path_;
   UndoHistory history_;
   uint64_t revision_ = 0;

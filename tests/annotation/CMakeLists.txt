@@ -8,4 +8,5 @@ lps_add_gtest(test_annotation
     test_document_saving.cpp
     test_history_and_classes.cpp
     test_scan_export.cpp
+    test_provenance_file.cpp
   LIBS lps_model)

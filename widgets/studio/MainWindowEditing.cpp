@@ -422,6 +422,9 @@ void MainWindow::openDocument() {
     loader_->replace(current_index_, current_);
   }
   editing_->open(current_, current_->entry.label_path);
+  if (const AnnotationDocument* doc = editing_->document(); doc && !doc->provenanceNote().empty()) {
+    status_->setWarning(QString::fromStdString(doc->provenanceNote()));
+  }
   refreshEditingPanels();
 }
 
