@@ -1,0 +1,95 @@
+// The bundled model and its card (resources/models/README.md) belong together: the card names
+// the file's SHA-256, and `lps predict` + `lps eval` with the file give the card's figures,
+// digit for digit, on the held-out simulated sequence (regenerated: same seed, same bytes) and on
+// the real labelled scans.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+
+#include "inference/pseudo/Sha256.h"
+#include "model/io/ResourcePaths.h"
+#include "tests/support/RunCommand.h"
+#include "tests/support/TestData.h"
+
+namespace lps {
+namespace {
+
+std::string card() {
+  std::ifstream in(resourcePath("models/README.md"));
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The seven headline figures of `lps eval`'s text output, as printed (one decimal).
+std::vector<std::string> headline(const std::string& eval_text) {
+  std::vector<std::string> out;
+  for (const char* pattern :
+       {R"(PQ +([0-9.]+) +PQ-dagger +([0-9.]+))", R"(SQ +([0-9.]+) +RQ +([0-9.]+))",
+        R"(PQ th +([0-9.]+))", R"(PQ st +([0-9.]+))", R"(mIoU +([0-9.]+))"}) {
+    std::smatch m;
+    if (!std::regex_search(eval_text, m, std::regex(pattern))) return {};
+    for (std::size_t g = 1; g < m.size(); ++g) out.push_back(m[g]);
+  }
+  return out;
+}
+
+// The card's row for a data set: PQ, PQ-dagger, SQ, RQ, PQ things, PQ stuff, mIoU.
+std::vector<std::string> cardRow(const std::string& row_start) {
+  const std::string text = card();
+  const auto at = text.find("| " + row_start);
+  if (at == std::string::npos) return {};
+  std::istringstream row(text.substr(at, text.find('\n', at) - at));
+  std::vector<std::string> cells;
+  for (std::string cell; std::getline(row, cell, '|');) {
+    cell.erase(0, cell.find_first_not_of(' '));
+    cell.erase(cell.find_last_not_of(' ') + 1);
+    if (!cell.empty()) cells.push_back(cell);
+  }
+  if (cells.size() != 8) return {};
+  return std::vector<std::string>(cells.begin() + 1, cells.end());
+}
+
+std::vector<std::string> predictAndEvaluate(const test::TempDir& dir, const std::string& dataset) {
+  const std::string model = resourcePath("models/efficientlps-lite.h5");
+  const auto predicted = test::runCommand(test::lpsBinary() + " predict --model " + model +
+                                          " --dataset " + dataset + " --out " + dir.file("pred") +
+                                          " --threads 1");
+  EXPECT_EQ(predicted.exit_code, 0) << predicted.err;
+  const auto evaluated = test::runCommand(test::lpsBinary() + " eval --dataset " + dataset +
+                                          " --predictions " + dir.file("pred"));
+  EXPECT_EQ(evaluated.exit_code, 0) << evaluated.err;
+  return headline(evaluated.out);
+}
+
+TEST(BundledModel, TheCardNamesTheFilesSha256) {
+  std::smatch m;
+  const std::string text = card();
+  ASSERT_TRUE(std::regex_search(text, m, std::regex("SHA-256 `([0-9a-f]{64})`")));
+  auto digest = inference::sha256OfFile(resourcePath("models/efficientlps-lite.h5"));
+  ASSERT_TRUE(digest) << digest.message();
+  EXPECT_EQ(*digest, m[1].str());
+}
+
+TEST(BundledModel, ReproducesTheCardsHeldOutSimulatedFigures) {
+  test::TempDir dir;
+  const auto sim = test::runCommand(test::lpsBinary() + " simulate --out " + dir.file("heldout") +
+                                    " --sequences 08 --scans 50 --seed 99");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const auto expected = cardRow("held-out simulated sequence 08");
+  ASSERT_EQ(expected.size(), 7u);
+  EXPECT_EQ(predictAndEvaluate(dir, dir.file("heldout")), expected);
+}
+
+TEST(BundledModel, ReproducesTheCardsRealScanFigures) {
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  const auto expected = cardRow("real SemanticKITTI 00/000000-000002");
+  ASSERT_EQ(expected.size(), 7u);
+  EXPECT_EQ(predictAndEvaluate(dir, test::sharedData("semantickitti")), expected);
+}
+
+}  // namespace
+}  // namespace lps
