@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
 #include "model/annotation/AnnotationDocument.h"
+#include "model/io/LabelFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
+#include "tests/support/ScanFiles.h"
+#include "tests/support/TestData.h"
 
 namespace lps::test {
 
@@ -67,5 +71,18 @@ inline std::vector<uint32_t> withChanges(std::vector<uint32_t> labels,
   for (const auto& [point, value] : set) labels[point] = value;
   return labels;
 }
+
+// The twenty-point scan and its labels as files in a temporary folder.
+struct TwentyPointScanOnDisk {
+  TempDir dir;
+  std::string scan_path = dir.file("000000.bin");
+  std::string label_folder = dir.file("labels");
+  std::string label_path = dir.file("labels/000000.label");
+  TwentyPointScanOnDisk() {
+    writeKittiBin(scan_path, TwentyPointScan::scan()->points);
+    std::filesystem::create_directories(label_folder);
+    EXPECT_TRUE(writeLabelFile(label_path, PanopticLabels(TwentyPointScan::labels())));
+  }
+};
 
 }  // namespace lps::test

@@ -21,17 +21,7 @@ namespace fs = std::filesystem;
 using test::L;
 using test::TwentyPointScan;
 
-struct Dataset {
-  test::TempDir dir;
-  std::string scan_path = dir.file("000000.bin");
-  std::string label_folder = dir.file("labels");
-  std::string label_path = dir.file("labels/000000.label");
-  Dataset() {
-    test::writeKittiBin(scan_path, TwentyPointScan::scan()->points);
-    fs::create_directories(label_folder);
-    EXPECT_TRUE(writeLabelFile(label_path, PanopticLabels(TwentyPointScan::labels())));
-  }
-};
+using Dataset = test::TwentyPointScanOnDisk;
 
 TEST(DocumentSaving, SaveWritesTheLabelsAndKeepsTheOldFileAsBackup) {
   Dataset data;

@@ -22,18 +22,12 @@ namespace fs = std::filesystem;
 using test::L;
 using test::TwentyPointScan;
 
-struct EditedScan {
-  test::TempDir dir;
-  std::string scan_path = dir.file("000000.bin");
-  std::string label_path = dir.file("labels/000000.label");
+struct EditedScan : test::TwentyPointScanOnDisk {
   std::vector<Provenance> saved;
 
   // Opens the twenty-point scan as network labels, accepts a prediction for two points, paints
   // two by hand, saves.
   EditedScan() {
-    test::writeKittiBin(scan_path, TwentyPointScan::scan()->points);
-    fs::create_directories(dir.file("labels"));
-    EXPECT_TRUE(writeLabelFile(label_path, PanopticLabels(TwentyPointScan::labels())));
     auto doc = open(Provenance::kPredicted);
     EXPECT_TRUE(doc->adoptLabels({4, 5}, {L(48, 0), L(48, 0)}, Provenance::kPseudo, "accept"));
     EXPECT_TRUE(doc->assignClass({0, 19}, 72));

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "inference/Predictor.h"
 #include "inference/Trainer.h"
@@ -43,17 +44,33 @@ namespace fs = std::filesystem;
 
 constexpr int kBeams = 64, kBeamStep = 4, kRows = kBeams / kBeamStep, kWidth = 128;
 
+// The first scan of sequence 00 and its labels; empty (and a test failure) when unreadable.
+std::pair<Scan, PanopticLabels> firstScanOf(const std::string& dataset) {
+  auto ds = SemanticKittiDataset::open(dataset, {"00"});
+  if (!ds) {
+    ADD_FAILURE() << ds.message();
+    return {};
+  }
+  const ScanEntry entry = ds->allScans().front();
+  auto scan = SemanticKittiDataset::loadScan(entry);
+  if (!scan) {
+    ADD_FAILURE() << scan.message();
+    return {};
+  }
+  auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
+  if (!labels) {
+    ADD_FAILURE() << labels.message();
+    return {};
+  }
+  return {std::move(*scan), std::move(*labels)};
+}
+
 // Every kBeamStep-th beam of the first simulated scan, closest point per pixel at kWidth
 // columns, in firing order (which the unfolding reads its rows from).
 void writeSparseBeamScan(const std::string& simulated, const std::string& root) {
-  auto ds = SemanticKittiDataset::open(simulated, {"00"});
-  ASSERT_TRUE(ds) << ds.message();
-  const ScanEntry entry = ds->allScans().front();
-  auto scan = SemanticKittiDataset::loadScan(entry);
-  ASSERT_TRUE(scan) << scan.message();
-  auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
-  ASSERT_TRUE(labels) << labels.message();
-  const auto projected = projectScan(*scan, ProjectionConfig().setRows(kBeams).setWidth(kWidth));
+  const auto [scan, labels] = firstScanOf(simulated);
+  ASSERT_GT(scan.size(), 0u);
+  const auto projected = projectScan(scan, ProjectionConfig().setRows(kBeams).setWidth(kWidth));
   ASSERT_EQ(projected.image.height(), kBeams);
   std::vector<int32_t> kept;
   for (int p = 0; p < projected.image.pixelCount(); ++p) {
@@ -64,8 +81,8 @@ void writeSparseBeamScan(const std::string& simulated, const std::string& root) 
   std::vector<LidarPoint> points;
   PanopticLabels kept_labels;
   for (int32_t i : kept) {
-    points.push_back(scan->points[i]);
-    kept_labels.values().push_back(labels->raw(i));
+    points.push_back(scan.points[i]);
+    kept_labels.values().push_back(labels.raw(i));
   }
   const fs::path seq = fs::path(root) / "sequences" / "00";
   fs::create_directories(seq / "velodyne");
@@ -127,19 +144,14 @@ TEST(TrainerOverfit, TinyModelLearnsToSegmentOneSimulatedScan) {
   options.setKnn(KnnBackProjectionOptions().setWindow(1).setK(1));
   auto predictor = Predictor::load(o.out, schema, options);
   ASSERT_TRUE(predictor) << predictor.message();
-  auto ds = SemanticKittiDataset::open(o.dataset, {"00"});
-  ASSERT_TRUE(ds) << ds.message();
-  const ScanEntry entry = ds->allScans().front();
-  auto scan = SemanticKittiDataset::loadScan(entry);
-  ASSERT_TRUE(scan) << scan.message();
-  auto gt = SemanticKittiDataset::loadLabels(entry, scan->size());
-  ASSERT_TRUE(gt) << gt.message();
-  auto prediction = predictor->predict(*scan);
+  const auto [scan, gt] = firstScanOf(o.dataset);
+  ASSERT_GT(scan.size(), 0u);
+  auto prediction = predictor->predict(scan);
   ASSERT_TRUE(prediction) << prediction.message();
   PanopticEvaluator evaluator(schema);
-  ASSERT_TRUE(evaluator.addScan(*gt, prediction->labels));
+  ASSERT_TRUE(evaluator.addScan(gt, prediction->labels));
   const double pq = meanPqOfCountedClasses(evaluator.results());
-  std::cout << "[ measured ] overfit PQ over counted classes " << pq << " (" << scan->size()
+  std::cout << "[ measured ] overfit PQ over counted classes " << pq << " (" << scan.size()
             << " points)\n";
   EXPECT_GE(pq, 0.9);
 }
