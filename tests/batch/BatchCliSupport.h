@@ -3,6 +3,7 @@
 // under `mpirun -np 2`), and a job killed as soon as a file appears.
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -17,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "model/io/SemanticKittiDataset.h"
 #include "tests/support/RunCommand.h"
 #include "tests/support/ScanFiles.h"
 
@@ -49,6 +51,22 @@ inline std::size_t filesEndingIn(const FileSet& files, const std::string& suffix
          path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   }
   return n;
+}
+
+// Checks that shard k of n wrote the label file of every scan at positions k, k + n, ... of the
+// sorted list (round robin) under OUT/sequences/NN/<labels_folder>/; returns how many it owns.
+inline std::size_t expectShardWroteItsScans(const std::string& out,
+                                            const std::vector<ScanEntry>& sorted, int k, int n,
+                                            const std::string& labels_folder) {
+  namespace fs = std::filesystem;
+  std::size_t owned = 0;
+  for (std::size_t i = k; i < sorted.size(); i += n) {
+    ++owned;
+    const fs::path label = fs::path(out) / "sequences" / sorted[i].sequence / labels_folder /
+                           (sorted[i].frame + ".label");
+    EXPECT_TRUE(fs::exists(label)) << label;
+  }
+  return owned;
 }
 
 inline CommandResult lps(const std::string& args) { return runCommand(lpsBinary() + " " + args); }

@@ -86,14 +86,7 @@ TEST_F(BatchCli, ShardsCoverEveryScanOnceAndTogetherEqualOneProcess) {
   for (int k = 0; k < 3; ++k) {
     const nlohmann::json j =
         parseJson(lps(predictArgs(folder) + " --shard " + std::to_string(k) + "/3 --json"));
-    // Round-robin over the sorted list: shard k of 3 writes positions k, k + 3, ...
-    std::size_t expected = 0;
-    for (std::size_t i = k; i < list.size(); i += 3) {
-      ++expected;
-      const fs::path label = fs::path(folder) / "sequences" / list[i].sequence / "predictions" /
-                             (list[i].frame + ".label");
-      EXPECT_TRUE(fs::exists(label)) << label;
-    }
+    const std::size_t expected = test::expectShardWroteItsScans(folder, list, k, 3, "predictions");
     EXPECT_EQ(j["scans"], expected);
     EXPECT_EQ(j["scans_skipped"], 0);
     const std::size_t now = labelFilesIn(filesUnder(folder));

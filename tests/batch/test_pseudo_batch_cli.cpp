@@ -122,13 +122,7 @@ TEST_F(PseudoBatchCli, GenerateShardsCoverEveryScanOnceAndTheLastAssemblesTheSet
   for (int k = 0; k < 3; ++k) {
     const nlohmann::json j =
         parseJson(lps(generateArgs(folder) + " --shard " + std::to_string(k) + "/3 --json"));
-    std::size_t expected = 0;
-    for (std::size_t i = k; i < list.size(); i += 3) {
-      ++expected;
-      const fs::path label =
-          fs::path(folder) / "sequences" / list[i].sequence / "labels" / (list[i].frame + ".label");
-      EXPECT_TRUE(fs::exists(label)) << label;
-    }
+    const std::size_t expected = test::expectShardWroteItsScans(folder, list, k, 3, "labels");
     EXPECT_EQ(j["scans_labelled"], expected);
     EXPECT_EQ(j["scans_skipped"], 0);
     const std::size_t now = test::filesEndingIn(filesUnder(folder), ".conf");

@@ -23,6 +23,7 @@
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "model/metrics/PanopticEvaluator.h"
+#include "tests/support/CsvFile.h"
 #include "tests/support/RunCommand.h"
 #include "tests/support/TestData.h"
 #include "tests/support/TinyArchitecture.h"
@@ -120,19 +121,7 @@ std::string simulatedDataset(const test::TempDir& dir) {
   return root;
 }
 
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
+using test::readCsv;
 
 std::size_t column(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t i = 0; i < header.size(); ++i) {

@@ -12,26 +12,14 @@
 #include "model/review/ReviewCsv.h"
 #include "model/review/ReviewSession.h"
 #include "tests/review/ReviewTestData.h"
+#include "tests/support/CsvFile.h"
 
 namespace lps {
 namespace {
 
 LabelSchema schema() { return *LabelSchema::load(defaultSchemaPath()); }
 
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.push_back("");
-    rows.push_back(cells);
-  }
-  return rows;
-}
+using test::readCsv;
 
 struct EvalOutput {
   nlohmann::json json;
