@@ -450,15 +450,11 @@ void PointCloudView::toolMove(const QMouseEvent& event) {
 
 void PointCloudView::setBrushOutlineRadius(double widget_pixels) {
   brush_outline_radius_ = widget_pixels;
-  if (tool_ == CloudTool::kBrush && outline_->visible()) {
-    const std::vector<QPointF>& v = outline_->vertices();
-    QPointF centre;
-    for (std::size_t i = 0; i + 1 < v.size(); ++i) centre += v[i] / double(v.size() - 1);
-    showToolOutline(centre);
-  }
+  if (tool_ == CloudTool::kBrush && outline_->visible()) showToolOutline(outline_cursor_);
 }
 
 void PointCloudView::showToolOutline(QPointF pos) {
+  outline_cursor_ = pos;
   outline_->setDevicePixelRatio(devicePixelRatioF());
   if (tool_ == CloudTool::kBrush) {
     outline_->showCircle(pos, brush_outline_radius_);

@@ -133,6 +133,7 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   std::unique_ptr<InstanceBoxOverlay> boxes_;
   std::unique_ptr<ToolOutlineOverlay> outline_;
   double brush_outline_radius_ = 10.0;
+  QPointF outline_cursor_;  // where the outline was last drawn for
   vtkSmartPointer<vtkActor> origin_actor_;
 
   ViewedScanPtr scan_;
