@@ -1,6 +1,7 @@
 // `lps simulate`: synthetic HDL-64E sequences with panoptic ground truth in SemanticKITTI layout.
 
 #include <chrono>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -24,6 +25,7 @@ struct SimulateOptions {
   double ego_speed = 8.0;
   double yaw_rate = 0.0;
   bool no_motion_correction = false;
+  std::string street = "any";
   bool json = false;
   std::string schema_path;
   std::string preview_path;
@@ -54,12 +56,23 @@ int runSimulate(const SimulateOptions& o) {
   }
   auto schema = loadSchema(o.schema_path);
   if (!schema) return fail(schema.error());
-  const SequenceSimulationOptions options = SequenceSimulationOptions()
-                                                .setScans(o.scans)
-                                                .setSeed(o.seed)
-                                                .egoSpeed(o.ego_speed)
-                                                .egoYawRate(o.yaw_rate)
-                                                .motionCorrection(!o.no_motion_correction);
+  const std::map<std::string, StreetKind> kinds = {{"any", StreetKind::kAny},
+                                                   {"residential", StreetKind::kResidential},
+                                                   {"avenue", StreetKind::kAvenue},
+                                                   {"country", StreetKind::kCountryRoad}};
+  const auto kind = kinds.find(o.street);
+  if (kind == kinds.end()) {
+    return fail(
+        badInput("--street: '" + o.street + "' is not one of any, residential, avenue, country"));
+  }
+  const SequenceSimulationOptions options =
+      SequenceSimulationOptions()
+          .setScene(StreetSceneOptions().streetKind(kind->second))
+          .setScans(o.scans)
+          .setSeed(o.seed)
+          .egoSpeed(o.ego_speed)
+          .egoYawRate(o.yaw_rate)
+          .motionCorrection(!o.no_motion_correction);
   const auto start = std::chrono::steady_clock::now();
   SequenceWriteStats total;
   for (std::size_t i = 0; i < sequences.size(); ++i) {
@@ -113,6 +126,8 @@ void addSimulateCommand(CLI::App& app, Runner& run) {
       ->check(CLI::Range(-1.0, 1.0));
   cmd->add_flag("--no-motion-correction", options->no_motion_correction,
                 "Keep each point in the frame of its own firing");
+  cmd->add_option("--street", options->street,
+                  "Street kind: any (drawn per sequence), residential, avenue, country");
   cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_flag("--json", options->json, "Print one JSON object");
   cmd->add_option("--preview", options->preview_path,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/simulation/SimRandom.h"
+#include "model/simulation/VehicleBodyMask.h"
 
 namespace lps {
 
@@ -35,6 +36,12 @@ bool LidarSensorModel::hoodBlocks(double elevation_degrees, double yaw_degrees) 
 
 int LidarSensorModel::firingsPerRevolution() const {
   return std::max(1, static_cast<int>(std::floor(360.0 / azimuth_step_degrees)));
+}
+
+double LidarSensorModel::bodyBlockedShare(int beam, double elevation_degrees,
+                                          double yaw_degrees) const {
+  if (kitti_body_mask && beams == 64) return kittiBodyBlockedShare(beam, yaw_degrees);
+  return hoodBlocks(elevation_degrees, yaw_degrees) ? 1.0 : 0.0;
 }
 
 }  // namespace lps

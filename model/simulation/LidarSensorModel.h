@@ -18,12 +18,23 @@ struct LidarSensorModel {
   double lower_step_degrees = 0.495;            // beams 32-63
   double beam_elevation_jitter_degrees = 0.05;  // per-laser calibration offsets
   double azimuth_step_degrees = 0.18;
+  // Share of the firings half way between two kept ones that a file keeps as well: in
+  // SemanticKITTI 00/000000, row 40 holds 2,155 points, 388 of them half a step from the last.
+  double kept_half_step_share = 0.1;
   double mount_height = 1.73;  // metres above the ground
   double min_range = 1.0;
   double max_range = 80.0;
   double range_noise_sigma = 0.02;  // metres
   double dropout_probability = 0.01;
+  // Far returns read remission 0 more and more often: none below `zero_remission_start_m`, all
+  // beyond `zero_remission_full_m` (fitted to SemanticKITTI 00/0-2: 32% zeros at 30-50 m, 77%
+  // at 50-80 m).
+  double zero_remission_start_m = 25.0;
+  double zero_remission_full_m = 65.0;
   double rotation_hz = 10.0;
+  // The recording car's body as measured on real KITTI scans (VehicleBodyMask.h): bonnet, boot,
+  // rear posts, mast. When off, only a simple hood model below blocks the lowest beams ahead.
+  bool kitti_body_mask = true;
   // Hood: beams below `hood_top_elevation` lose returns within a yaw half-width that grows by
   // `hood_widening` degrees per degree of elevation, up to `hood_max_half_width`.
   double hood_top_elevation_degrees = -20.5;
@@ -59,6 +70,10 @@ struct LidarSensorModel {
     azimuth_step_degrees = v;
     return *this;
   }
+  LidarSensorModel& keptHalfStepShare(double v) {
+    kept_half_step_share = v;
+    return *this;
+  }
   LidarSensorModel& mountHeight(double v) {
     mount_height = v;
     return *this;
@@ -83,6 +98,10 @@ struct LidarSensorModel {
     rotation_hz = v;
     return *this;
   }
+  LidarSensorModel& kittiBodyMask(bool v) {
+    kitti_body_mask = v;
+    return *this;
+  }
   LidarSensorModel& hoodTopElevationDegrees(double v) {
     hood_top_elevation_degrees = v;
     return *this;
@@ -92,6 +111,9 @@ struct LidarSensorModel {
   std::vector<double> beamElevationsDegrees() const;
   // Whether the car's hood blocks a beam at this elevation and yaw (degrees, 0 = ahead).
   bool hoodBlocks(double elevation_degrees, double yaw_degrees) const;
+  // Share of the firings of `beam` (at `elevation_degrees`) at `yaw_degrees` that the car's
+  // body blocks: the measured mask for 64 beams when it is on, else the hood model (0 or 1).
+  double bodyBlockedShare(int beam, double elevation_degrees, double yaw_degrees) const;
   // Firings per beam per revolution.
   int firingsPerRevolution() const;
 };

@@ -33,7 +33,7 @@ GroundPose GroundPose::advanced(double speed, double yaw_rate, double dt) const 
   return out;
 }
 
-SimulatedScan simulateSweep(const RayCaster& caster, const LidarSensorModel& sensor,
+SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& sensor,
                             const GroundPose& pose, const SweepOptions& options, uint64_t seed) {
   SimulatedScan out;
   out.scan.sensor = SensorHint::kHdl64;
@@ -44,42 +44,70 @@ SimulatedScan simulateSweep(const RayCaster& caster, const LidarSensorModel& sen
   out.scan.points.reserve(static_cast<std::size_t>(elevations.size()) * firings * 3 / 4);
   SimRandom calibration(0x415A'494Dull);  // per-laser azimuth offsets, fixed like the elevations
   const double ref_c = std::cos(pose.heading), ref_s = std::sin(pose.heading);
+  const Eigen::Vector3d reference(pose.x, pose.y,
+                                  target.groundHeight(pose.x, pose.y) + sensor.mount_height);
   for (std::size_t beam = 0; beam < elevations.size(); ++beam) {
     SimRandom rng(combineSeeds(seed, beam));
     const double azimuth_offset = calibration.uniform() * step;
     const double e = elevations[beam] * kDegree;
     const double ce = std::cos(e), se = std::sin(e);
-    for (int j = 0; j < firings; ++j) {
-      const double yaw = azimuth_offset + j * step;
+    // Half steps: the real files keep the firing between two kept ones now and then.
+    for (int j = 0; j < 2 * firings; ++j) {
+      const double yaw = azimuth_offset + 0.5 * j * step;
       if (yaw >= 360.0) break;
-      if (sensor.hoodBlocks(elevations[beam], yaw)) continue;
+      if (j % 2 == 1 && !(rng.uniform() < sensor.kept_half_step_share)) continue;
+      const double blocked = sensor.bodyBlockedShare(static_cast<int>(beam), elevations[beam], yaw);
+      if (blocked >= 1.0) continue;
       // Firing time: the head starts facing backwards, faces forward half a period later.
       const double turned = std::fmod(yaw + 180.0, 360.0) / 360.0;
       const double dt = (turned - 0.5) * period;
       const GroundPose at = pose.advanced(options.speed, options.yaw_rate, dt);
       const double a = yaw * kDegree + at.heading;
       SceneRay ray;
-      ray.origin = Eigen::Vector3d(at.x, at.y, sensor.mount_height);
+      ray.origin =
+          Eigen::Vector3d(at.x, at.y, target.groundHeight(at.x, at.y) + sensor.mount_height);
       ray.direction = Eigen::Vector3d(ce * std::cos(a), ce * std::sin(a), se);
-      RayHit hit;
-      if (!caster.cast(ray, sensor.min_range, sensor.max_range, hit)) continue;
-      const SurfaceMaterial& material = surfaceMaterial(hit.material);
-      // All four draws of a return happen before any is used, so a dropout does not change
-      // which numbers the following returns get.
+      // All draws of a firing happen before any is used, so a dropout or a pass-through does
+      // not change which numbers the following firings get.
       const double lost = rng.uniform();
       const double range_noise = rng.normal(0.0, sensor.range_noise_sigma);
-      const double roughness = rng.normal(0.0, material.range_jitter);
-      const double remission_noise = rng.normal(0.0, material.return_noise);
+      const double roughness = rng.normal(0.0, 1.0);
+      const double remission_noise = rng.normal(0.0, 1.0);
+      const double pass_draws[2] = {rng.uniform(), rng.uniform()};
+      const double depth_draw = 1.0 - rng.uniform();  // (0, 1]
+      const double body_draw = rng.uniform();
+      const double zero_draw = rng.uniform();
+      if (body_draw < blocked) continue;
+      RayHit hit;
+      if (!target.cast(ray, sensor.min_range, sensor.max_range, dt, hit)) continue;
+      // Porous surfaces let part of the beam through: it goes on to the next surface behind.
+      for (double pass : pass_draws) {
+        const SurfaceMaterial& m = surfaceMaterial(hit.material);
+        if (pass >= m.pass_through) break;
+        RayHit behind;
+        // Nothing behind within range: the beam meets leaves further in after all.
+        if (!target.cast(ray, hit.distance + 0.02, sensor.max_range, dt, behind)) break;
+        hit = behind;
+      }
+      const SurfaceMaterial& material = surfaceMaterial(hit.material);
       const double far = hit.distance / sensor.max_range;
       const double loss = sensor.dropout_probability + material.dropout +
                           0.3 * far * far * (1.0 - std::min(1.0, 2.0 * hit.reflectivity));
       if (lost < loss) continue;
-      const double range = hit.distance + range_noise + roughness;
+      // Porous surfaces return from somewhere inside them (exponential penetration depth).
+      double penetration = -material.penetration_depth * std::log(depth_draw);
+      // ... but not through the ground under a low bush.
+      if (penetration > 0.0) {
+        const Eigen::Vector3d deep = ray.origin + (hit.distance + penetration) * ray.direction;
+        if (deep.z() < target.groundHeight(deep.x(), deep.y())) penetration = 0.0;
+      }
+      const double range =
+          hit.distance + range_noise + material.range_jitter * roughness + penetration;
       if (range <= sensor.min_range || range >= sensor.max_range) continue;
       const Eigen::Vector3d world = ray.origin + range * ray.direction;
       Eigen::Vector3d local;
       if (options.motion_correction) {
-        const Eigen::Vector3d d = world - Eigen::Vector3d(pose.x, pose.y, sensor.mount_height);
+        const Eigen::Vector3d d = world - reference;
         local =
             Eigen::Vector3d(ref_c * d.x() + ref_s * d.y(), -ref_s * d.x() + ref_c * d.y(), d.z());
       } else {
@@ -95,18 +123,29 @@ SimulatedScan simulateSweep(const RayCaster& caster, const LidarSensorModel& sen
       const double cos_incidence = std::abs(hit.normal.dot(ray.direction));
       const double remission =
           kRemissionGain * hit.reflectivity * (0.75 + 0.25 * cos_incidence) * (1.0 - 0.15 * far) +
-          remission_noise;
+          material.return_noise * remission_noise;
+      // Weak returns read 0: dark surfaces, and more and more of all surfaces far away.
+      const double far_share =
+          std::clamp((range - sensor.zero_remission_start_m) /
+                         (sensor.zero_remission_full_m - sensor.zero_remission_start_m),
+                     0.0, 1.0);
+      const double zero = material.zero_remission + (1.0 - material.zero_remission) * far_share;
       LidarPoint p;
       p.x = static_cast<float>(local.x());
       p.y = static_cast<float>(local.y());
       p.z = static_cast<float>(local.z());
-      p.intensity = static_cast<float>(std::clamp(remission, 0.0, 1.0));
+      p.intensity = zero_draw < zero ? 0.f : static_cast<float>(std::clamp(remission, 0.0, 1.0));
       out.scan.points.push_back(p);
       out.labels.values().push_back(hit.label);
       out.beams.push_back(static_cast<uint8_t>(beam));
     }
   }
   return out;
+}
+
+SimulatedScan simulateSweep(const RayCaster& caster, const LidarSensorModel& sensor,
+                            const GroundPose& pose, const SweepOptions& options, uint64_t seed) {
+  return simulateSweep(StaticSweepTarget(caster), sensor, pose, options, seed);
 }
 
 }  // namespace lps

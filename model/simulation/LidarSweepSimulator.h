@@ -11,6 +11,7 @@
 #include "model/core/Scan.h"
 #include "model/simulation/LidarSensorModel.h"
 #include "model/simulation/RayCaster.h"
+#include "model/simulation/SweepTarget.h"
 
 namespace lps {
 
@@ -50,7 +51,12 @@ struct SimulatedScan {
 };
 
 // `pose` is where the sensor is when it faces forward, which is the middle of the sweep: like
-// the KITTI Velodyne, the rotation starts facing backwards. `seed` drives noise and dropouts.
+// the KITTI Velodyne, the rotation starts facing backwards. The sensor rides `mount_height`
+// above the ground below it. `seed` drives noise, dropouts and the beams that pass through
+// porous surfaces (foliage, lattice fences) to what lies behind.
+SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& sensor,
+                            const GroundPose& pose, const SweepOptions& options, uint64_t seed);
+// A scene that stands still during the sweep.
 SimulatedScan simulateSweep(const RayCaster& caster, const LidarSensorModel& sensor,
                             const GroundPose& pose, const SweepOptions& options, uint64_t seed);
 

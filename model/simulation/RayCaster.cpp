@@ -1,6 +1,7 @@
 #include "model/simulation/RayCaster.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -10,32 +11,46 @@ namespace {
 
 std::atomic<uint64_t> next_build_id{1};
 
-// Per-thread marks so that a solid spanning many cells is tested once per ray.
+// Per-thread marks so that a solid spanning many cells is tested once per ray. A sweep casts
+// each ray into two casters (static scene, moving things), so each thread keeps a few sets,
+// reusing the least recently used one.
 struct TestedMarks {
   uint64_t build_id = 0;
+  uint64_t last_use = 0;
   uint32_t stamp = 0;
   std::vector<uint32_t> marks;
 };
 
 TestedMarks& testedMarks(uint64_t build_id, std::size_t count) {
-  thread_local TestedMarks m;
-  if (m.build_id != build_id || m.marks.size() != count) {
-    m.build_id = build_id;
-    m.stamp = 0;
-    m.marks.assign(count, 0);
+  thread_local std::array<TestedMarks, 4> sets;
+  thread_local uint64_t uses = 0;
+  TestedMarks* m = nullptr;
+  for (auto& set : sets) {
+    if (set.build_id == build_id && set.marks.size() == count) m = &set;
   }
-  if (++m.stamp == 0) {  // wrapped: start over
-    std::fill(m.marks.begin(), m.marks.end(), 0);
-    m.stamp = 1;
+  if (!m) {
+    m = &*std::min_element(sets.begin(), sets.end(),
+                           [](const auto& a, const auto& b) { return a.last_use < b.last_use; });
+    m->build_id = build_id;
+    m->stamp = 0;
+    m->marks.assign(count, 0);
   }
-  return m;
+  m->last_use = ++uses;
+  if (++m->stamp == 0) {  // wrapped: start over
+    std::fill(m->marks.begin(), m->marks.end(), 0);
+    m->stamp = 1;
+  }
+  return *m;
 }
 
 }  // namespace
 
 RayCaster::RayCaster(std::vector<ScenePrimitive> primitives, const GroundMap* ground,
-                     const RayCasterOptions& options)
-    : primitives_(std::move(primitives)), ground_(ground), cell_(options.cell_size) {
+                     const RayCasterOptions& options, const GroundRelief* relief)
+    : primitives_(std::move(primitives)),
+      ground_(ground),
+      relief_(relief),
+      cell_(options.cell_size) {
   build_id_ = next_build_id++;
   double max_x = 0.0, max_y = 0.0;
   if (primitives_.empty()) {
@@ -99,19 +114,35 @@ void RayCaster::fillHit(const ScenePrimitive& p, double distance, const Eigen::V
   hit.reflectivity = p.reflectivity;
 }
 
+double RayCaster::groundHeight(double x, double y) const {
+  return ground_ && relief_ ? relief_->height(x, y) : 0.0;
+}
+
+bool RayCaster::groundDistance(const SceneRay& ray, double min_distance, double max_distance,
+                               double& distance) const {
+  if (!ground_) return false;
+  if (relief_) return relief_->intersect(ray, min_distance, max_distance, distance);
+  if (ray.direction.z() >= -1e-12) return false;
+  distance = -ray.origin.z() / ray.direction.z();
+  return distance > min_distance && distance < max_distance;
+}
+
 bool RayCaster::groundHit(const SceneRay& ray, double min_distance, double max_distance,
                           RayHit& hit) const {
-  if (!ground_ || ray.direction.z() >= -1e-12) return false;
-  const double t = -ray.origin.z() / ray.direction.z();
-  if (t <= min_distance || t >= max_distance) return false;
-  const Eigen::Vector3d at = ray.origin + t * ray.direction;
+  double t = 0.0;
+  if (!groundDistance(ray, min_distance, max_distance, t)) return false;
+  fillGroundHit(ray, t, hit);
+  return true;
+}
+
+void RayCaster::fillGroundHit(const SceneRay& ray, double distance, RayHit& hit) const {
+  const Eigen::Vector3d at = ray.origin + distance * ray.direction;
   const GroundKind kind = ground_->at(at.x(), at.y());
-  hit.distance = t;
-  hit.normal = Eigen::Vector3d::UnitZ();
+  hit.distance = distance;
+  hit.normal = relief_ ? relief_->normal(at.x(), at.y()) : Eigen::Vector3d::UnitZ();
   hit.label = groundSemantic(kind);
   hit.material = groundMaterial(kind);
   hit.reflectivity = surfaceMaterial(hit.material).reflectivity;
-  return true;
 }
 
 bool RayCaster::cast(const SceneRay& ray, double min_distance, double max_distance,
@@ -119,7 +150,9 @@ bool RayCaster::cast(const SceneRay& ray, double min_distance, double max_distan
   const Eigen::Vector3d& o = ray.origin;
   const Eigen::Vector3d& d = ray.direction;
   double t_end = max_distance;
-  if (ground_ && d.z() < -1e-12) t_end = std::min(t_end, -o.z() / d.z());
+  double ground_t = 0.0;
+  const bool ground_ahead = groundDistance(ray, min_distance, max_distance, ground_t);
+  if (ground_ahead) t_end = ground_t;
   double best = t_end;
   bool found = false;
   if (columns_ > 0) {
@@ -192,8 +225,9 @@ bool RayCaster::cast(const SceneRay& ray, double min_distance, double max_distan
       }
     }
   }
-  if (found) return true;
-  return groundHit(ray, min_distance, max_distance, hit);
+  if (found || !ground_ahead) return found;
+  fillGroundHit(ray, ground_t, hit);
+  return true;
 }
 
 bool RayCaster::castBruteForce(const SceneRay& ray, double min_distance, double max_distance,

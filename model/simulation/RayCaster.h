@@ -1,12 +1,14 @@
 #pragma once
-// Exact first-hit ray casting against scene solids and the flat ground. A uniform grid over the
-// ground plane lists the solids whose footprint touches each cell; a ray walks the cells it
-// crosses in order (2D DDA) and stops as soon as the nearest hit lies inside the current cell.
+// Exact first-hit ray casting against scene solids and the ground (flat, or a GroundRelief). A
+// uniform grid over the ground plane lists the solids whose footprint touches each cell; a ray
+// walks the cells it crosses in order (2D DDA) and stops as soon as the nearest hit lies inside the
+// current cell.
 
 #include <cstdint>
 #include <vector>
 
 #include "model/simulation/GroundMap.h"
+#include "model/simulation/GroundRelief.h"
 #include "model/simulation/ScenePrimitive.h"
 
 namespace lps {
@@ -21,9 +23,13 @@ struct RayCasterOptions {
 
 class RayCaster {
  public:
-  // `ground` may be null: then there is no ground plane.
+  // `ground` may be null: then there is no ground. Without `relief` the ground is z = 0. Both
+  // must outlive the caster.
   RayCaster(std::vector<ScenePrimitive> primitives, const GroundMap* ground,
-            const RayCasterOptions& options = {});
+            const RayCasterOptions& options = {}, const GroundRelief* relief = nullptr);
+
+  // Height of the ground below (x, y); 0 without ground or relief.
+  double groundHeight(double x, double y) const;
 
   // Nearest surface along the ray within (min_distance, max_distance).
   bool cast(const SceneRay& ray, double min_distance, double max_distance, RayHit& hit) const;
@@ -40,7 +46,12 @@ class RayCaster {
                RayHit& hit) const;
 
   std::vector<ScenePrimitive> primitives_;
+  void fillGroundHit(const SceneRay& ray, double distance, RayHit& hit) const;
+  bool groundDistance(const SceneRay& ray, double min_distance, double max_distance,
+                      double& distance) const;
+
   const GroundMap* ground_ = nullptr;
+  const GroundRelief* relief_ = nullptr;
   double cell_ = 2.0;
   double min_x_ = 0.0, min_y_ = 0.0;
   int columns_ = 0, rows_ = 0;

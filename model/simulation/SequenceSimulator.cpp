@@ -85,32 +85,40 @@ SequenceSimulator::SequenceSimulator(const SequenceSimulationOptions& options, i
   StreetSceneOptions scene = options_.scene;
   const double duration = options_.scans / options_.sensor.rotation_hz;
   scene.routeLength(std::max(1.0, options_.ego_speed * duration)).egoSpeed(options_.ego_speed);
-  scene_ = generateStreetScene(sequence_seed_, scene);
+  scene_ = std::make_shared<const SimulatedScene>(generateStreetScene(sequence_seed_, scene));
+  static_caster_ = std::make_shared<const RayCaster>(scene_->static_parts, &scene_->ground,
+                                                     RayCasterOptions(), &scene_->relief);
 }
 
 GroundPose SequenceSimulator::egoPose(int index) const {
   GroundPose start;
-  start.x = scene_.ego_start.x();
-  start.y = scene_.ego_start.y();
-  start.heading = scene_.ego_heading;
+  start.x = scene_->ego_start.x();
+  start.y = scene_->ego_start.y();
+  start.heading = scene_->ego_heading;
   return start.advanced(options_.ego_speed, options_.ego_yaw_rate,
                         index / options_.sensor.rotation_hz);
 }
 
 SimulatedScan SequenceSimulator::simulateScan(int index) const {
   const double time = index / options_.sensor.rotation_hz;
-  const RayCaster caster(scene_.primitivesAt(time), &scene_.ground);
+  // Eight time slices per sweep: a thing at 15 m/s moves 19 cm within one.
+  const MovingSceneTarget target(*static_caster_, *scene_, time, 1.0 / options_.sensor.rotation_hz,
+                                 8);
   const SweepOptions sweep = SweepOptions()
                                  .setSpeed(options_.ego_speed)
                                  .yawRate(options_.ego_yaw_rate)
                                  .motionCorrection(options_.motion_correction);
-  return simulateSweep(caster, options_.sensor, egoPose(index), sweep,
+  return simulateSweep(target, options_.sensor, egoPose(index), sweep,
                        combineSeeds(sequence_seed_, 0x5CA0'0000ull + static_cast<uint64_t>(index)));
 }
 
 Eigen::Matrix4d SequenceSimulator::lidarPose(int index) const {
   const double h = options_.sensor.mount_height;
-  return groundPoseMatrix(egoPose(0), h).inverse() * groundPoseMatrix(egoPose(index), h);
+  const GroundPose first = egoPose(0), now = egoPose(index);
+  const GroundRelief& relief = scene_->relief;
+  // The sensor rises and falls with the street's grade (its small pitch and roll are ignored).
+  return groundPoseMatrix(first, relief.height(first.x, first.y) + h).inverse() *
+         groundPoseMatrix(now, relief.height(now.x, now.y) + h);
 }
 
 Result<SequenceWriteStats> writeSimulatedSequence(const SequenceSimulator& simulator,

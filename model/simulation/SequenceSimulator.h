@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "model/core/Result.h"
@@ -61,7 +62,7 @@ class SequenceSimulator {
   SequenceSimulator(const SequenceSimulationOptions& options, int number);
 
   int scanCount() const { return options_.scans; }
-  const SimulatedScene& scene() const { return scene_; }
+  const SimulatedScene& scene() const { return *scene_; }
   const SequenceSimulationOptions& options() const { return options_; }
 
   // Thread-safe; the same index always gives the same scan.
@@ -73,7 +74,9 @@ class SequenceSimulator {
  private:
   SequenceSimulationOptions options_;
   uint64_t sequence_seed_ = 0;
-  SimulatedScene scene_;
+  // Shared so that copies of the simulator keep the caster's pointers into the scene valid.
+  std::shared_ptr<const SimulatedScene> scene_;
+  std::shared_ptr<const RayCaster> static_caster_;  // static solids, ground and relief
 };
 
 // KITTI-style velodyne -> left camera transform written to calib.txt (Tr).

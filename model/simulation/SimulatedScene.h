@@ -1,11 +1,12 @@
 #pragma once
-// A procedural scene: static solids, the ground raster and the things (vehicles, people) with
-// their instance ids and, for moving ones, a straight-line motion.
+// A procedural scene: static solids, the ground raster and its relief, and the things (vehicles,
+// people) with their instance ids and, for moving ones, a straight-line motion.
 
 #include <cstdint>
 #include <vector>
 
 #include "model/simulation/GroundMap.h"
+#include "model/simulation/GroundRelief.h"
 #include "model/simulation/ScenePrimitive.h"
 
 namespace lps {
@@ -23,14 +24,17 @@ struct SceneThing {
 };
 
 struct SimulatedScene {
-  std::vector<ScenePrimitive> static_parts;
-  std::vector<SceneThing> things;
+  std::vector<ScenePrimitive> static_parts;  // already standing on the relief
+  std::vector<SceneThing> things;            // positions relative to the ground below them
   GroundMap ground;
+  GroundRelief relief;
   // Where the ego vehicle starts and drives (the road's lane centre).
   Eigen::Vector3d ego_start = Eigen::Vector3d::Zero();
   double ego_heading = 0.0;
 
-  // Every solid at `time` seconds, things moved along their motion.
+  // The things' solids at `time` seconds, moved along their motion onto the ground there.
+  std::vector<ScenePrimitive> thingsAt(double time) const;
+  // Every solid at `time` seconds.
   std::vector<ScenePrimitive> primitivesAt(double time) const;
 };
 

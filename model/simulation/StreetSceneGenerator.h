@@ -1,8 +1,11 @@
 #pragma once
-// Procedural, seeded street scenes for the simulator: a main street along +x (lanes, markings,
-// parking strips, curbs and sidewalks), crossing streets with zebra crossings, lots with
-// buildings, gardens, parking lots and plazas, street furniture, and things (parked and moving
-// vehicles, pedestrians, cyclists) with instance ids that stay the same for the whole sequence.
+// Procedural, seeded street scenes for the simulator, modelled on the drives of KITTI: a main
+// street along +x of one of three kinds (a narrow residential street with cars parked on both
+// sides, a wider avenue with street trees, a country road between fields and woods), crossing
+// streets with zebra crossings, blocks of lots (houses with front gardens, hedges and fences,
+// town-centre buildings, car parks, fields, woodland), ground with grade, cross-fall, raised
+// sidewalks and uneven verges, street furniture, and things (parked and moving vehicles,
+// pedestrians, cyclists) with instance ids that stay the same for the whole sequence.
 
 #include <cstdint>
 
@@ -10,15 +13,22 @@
 
 namespace lps {
 
+enum class StreetKind { kAny, kResidential, kAvenue, kCountryRoad };
+
 struct StreetSceneOptions {
-  double route_length = 20.0;  // metres the ego drives in the sequence
-  double margin = 95.0;        // scene extent beyond the route (sensor range is 80 m)
-  double ego_speed = 8.0;      // m/s, to place traffic that travels with the ego
-  int moving_cars = 6;
+  StreetKind kind = StreetKind::kAny;  // kAny: drawn from the seed
+  double route_length = 20.0;          // metres the ego drives in the sequence
+  double margin = 95.0;                // scene extent beyond the route (sensor range is 80 m)
+  double ego_speed = 8.0;              // m/s, to place traffic that travels with the ego
+  int moving_cars = 4;
   int pedestrians = 8;
   int bicyclists = 2;
   int motorcyclists = 1;
 
+  StreetSceneOptions& streetKind(StreetKind v) {
+    kind = v;
+    return *this;
+  }
   StreetSceneOptions& routeLength(double v) {
     route_length = v;
     return *this;

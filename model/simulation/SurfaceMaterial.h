@@ -18,6 +18,8 @@ enum class Material : uint8_t {
   kFacade,
   kWindowGlass,
   kFenceWood,
+  kFenceLattice,
+  kFenceMetal,
   kFoliage,
   kBark,
   kPoleMetal,
@@ -34,11 +36,16 @@ enum class Material : uint8_t {
 };
 
 struct SurfaceMaterial {
-  float reflectivity = 0.3f;   // mean remission at normal incidence, close range
-  float object_spread = 0.f;   // std of the reflectivity between objects
-  float return_noise = 0.03f;  // std of the remission noise per return
-  float dropout = 0.f;         // probability that a return is lost (glass, wet paint)
-  float range_jitter = 0.f;    // std along the beam in metres (foliage is porous)
+  float reflectivity = 0.3f;      // mean remission at normal incidence, close range
+  float object_spread = 0.f;      // std of the reflectivity between objects
+  float return_noise = 0.03f;     // std of the remission noise per return
+  float dropout = 0.f;            // probability that a return is lost (glass, wet paint)
+  float range_jitter = 0.f;       // std along the beam in metres (surface roughness)
+  float pass_through = 0.f;       // probability that a beam goes on through (foliage, lattices)
+  float penetration_depth = 0.f;  // mean depth in metres at which a porous surface returns
+  // Probability that a close return reads remission 0: real KITTI files hold many zeros on dark
+  // surfaces (in SemanticKITTI 00/0-2: 45% of car points, 27% of pole points, 12% of road).
+  float zero_remission = 0.f;
 };
 
 const SurfaceMaterial& surfaceMaterial(Material material);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -71,19 +72,38 @@ TEST_F(SimulatedSequence, UnfoldingRecovers64RowsOnEveryScan) {
   }
 }
 
-TEST_F(SimulatedSequence, GroundPointsLieOnTheGroundPlane) {
-  // Independent of the ray caster: in the sensor frame the road is 1.73 m below the origin.
-  for (const auto& s : scans()) {
+TEST_F(SimulatedSequence, GroundPointsLieOnTheRelief) {
+  // Independent of the ray caster: put each road point back into the world with the ego pose
+  // and compare its height with the relief's. The sensor rides 1.73 m above the ground.
+  const GroundRelief& relief = simulator().scene().relief;
+  ASSERT_NE(relief.options().grade, 0.0);
+  double lowest = 0.0, highest = 0.0;
+  std::size_t standing = 0, sunk = 0;
+  for (int k = 0; k < kScans; ++k) {
+    const SimulatedScan& s = scans()[k];
+    const GroundPose pose = simulator().egoPose(k);
+    const double c = std::cos(pose.heading), sn = std::sin(pose.heading);
+    const double sensor_z = relief.height(pose.x, pose.y) + 1.73;
     for (std::size_t i = 0; i < s.scan.size(); ++i) {
       const uint32_t sem = s.labels.semantic(i);
+      const auto& p = s.scan.points[i];
+      const double wx = pose.x + c * p.x - sn * p.y, wy = pose.y + sn * p.x + c * p.y;
+      const double wz = sensor_z + p.z;
       if (sem == 40 || sem == 44) {
-        ASSERT_NEAR(s.scan.points[i].z, -1.73, 0.12);
+        ASSERT_NEAR(wz, relief.height(wx, wy), 0.12) << "scan " << k << " point " << i;
+        lowest = std::min(lowest, static_cast<double>(p.z));
+        highest = std::max(highest, static_cast<double>(p.z));
       }
-      if (sem == 50 || sem == 70) {
-        ASSERT_GT(s.scan.points[i].z, -1.8);
-      }
+      // Buildings and plants stand on the ground.
+      if (sem == 50 || sem == 70) ++(wz > relief.height(wx, wy) - 0.5 ? standing : sunk);
     }
   }
+  // Grade and cross-fall: the road is not one plane 1.73 m below the sensor.
+  EXPECT_GT(highest - lowest, 0.3);
+  // A few facade points of buildings on sloping lots show below the ground line next to them
+  // (their bases are sunk to the lowest corner); never more than one in a thousand.
+  EXPECT_LT(static_cast<double>(sunk), 1e-3 * static_cast<double>(standing + sunk));
+  EXPECT_GT(standing, 100000u);
 }
 
 TEST_F(SimulatedSequence, ThingInstancesCarryOneClassAndStayAcrossScans) {
@@ -192,7 +212,8 @@ TEST(SequenceFiles, SameSeedSameBytesOtherSeedOtherBytes) {
 TEST(SequenceFiles, DatasetReaderLoadsScansLabelsAndPoses) {
   test::TempDir dir;
   const auto options = SequenceSimulationOptions().setScans(3).setSeed(2).egoSpeed(10.0);
-  auto stats = writeSimulatedSequence(SequenceSimulator(options, 7), dir.file("sequences/07"));
+  const SequenceSimulator simulator(options, 7);
+  auto stats = writeSimulatedSequence(simulator, dir.file("sequences/07"));
   ASSERT_TRUE(stats) << stats.message();
   EXPECT_EQ(stats->scans, 3);
   auto dataset = SemanticKittiDataset::open(dir.path());
@@ -210,11 +231,16 @@ TEST(SequenceFiles, DatasetReaderLoadsScansLabelsAndPoses) {
   auto poses = dataset->lidarPoses("07");
   ASSERT_TRUE(poses) << poses.message();
   ASSERT_EQ(poses->size(), 3u);
-  // Straight drive at 10 m/s, 10 scans per second: 1 m forward per scan in the LiDAR frame.
+  // Straight drive at 10 m/s, 10 scans per second: 1 m forward per scan in the LiDAR frame,
+  // rising and falling with the street's grade.
+  const GroundRelief& relief = simulator.scene().relief;
+  const GroundPose first = simulator.egoPose(0);
   for (int k = 0; k < 3; ++k) {
+    const GroundPose now = simulator.egoPose(k);
     EXPECT_NEAR((*poses)[k](0, 3), 1.0 * k, 1e-6);
     EXPECT_NEAR((*poses)[k](1, 3), 0.0, 1e-6);
-    EXPECT_NEAR((*poses)[k](2, 3), 0.0, 1e-6);
+    EXPECT_NEAR((*poses)[k](2, 3), relief.height(now.x, now.y) - relief.height(first.x, first.y),
+                1e-6);
     EXPECT_NEAR((*poses)[k](0, 0), 1.0, 1e-9);
   }
 }
