@@ -240,8 +240,17 @@ bool GroundRelief::intersect(const SceneRay& ray, double min_distance, double ma
   const double min_step = 0.02;
   for (int iteration = 0; iteration < 5000 && above > 1e-5; ++iteration) {
     const double x = o.x() + t * d.x(), y = o.y() + t * d.y();
-    const double fastest = -d.z() + (plane_slope + bumpSlopeNear(x, y)) * horizontal;
-    const double step = std::max(min_step, std::min(above / fastest, max_step));
+    const double bumps_near = bumpSlopeNear(x, y);
+    double step = 0.0;
+    const double slope = d.z() - g.x() * d.x() - g.y() * d.y();
+    if (bumps_near == 0.0 && slope < -1e-9) {
+      // No bumps within reach: the ground is piecewise planar, so a Newton step lands on it or,
+      // past a kink, either above it or under it (then bisected below).
+      step = std::min(-above / slope, max_step);
+    } else {
+      const double fastest = -d.z() + (plane_slope + bumps_near) * horizontal;
+      step = std::max(min_step, std::min(above / fastest, max_step));
+    }
     const double next = std::min(t + step, t_end);
     Eigen::Vector2d next_g;
     const double next_above = gap(next, next_g);
@@ -258,6 +267,7 @@ bool GroundRelief::intersect(const SceneRay& ray, double min_distance, double ma
     if (next >= t_end) return false;
     t = next;
     above = next_above;
+    g = next_g;
   }
   if (above > 1e-3 || !(t > min_distance && t < max_distance)) return false;
   distance = t;
