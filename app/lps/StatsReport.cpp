@@ -59,6 +59,7 @@ struct TextTable {
         const std::string pad(width[c] - row[c].size(), ' ');
         text += c == 0 ? row[c] + pad : "  " + pad + row[c];
       }
+      text.erase(text.find_last_not_of(' ') + 1);
       out << text << "\n";
     };
     line(header);

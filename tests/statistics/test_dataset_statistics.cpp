@@ -116,6 +116,20 @@ TEST(DatasetStatistics, HandWorkedInstances) {
   EXPECT_EQ(byName(s, "road").instances_per_scan.count, 0u);
 }
 
+TEST(DatasetStatistics, NonFinitePointsCountInSharesButNotInPointFigures) {
+  const LabelSchema schema = semanticKitti();
+  std::vector<test::LabelledScan> scans = test::handWorkedScans();
+  scans[1].points.push_back({std::nanf(""), 1.0f, 0.0f, 0.3f});
+  scans[1].labels.push_back(test::kRoad);
+  const DatasetStatistics s = measure(schema, scans);
+  EXPECT_EQ(s.non_finite_points, 1u);
+  EXPECT_EQ(s.points, 12u);
+  EXPECT_DOUBLE_EQ(byName(s, "road").share, 4.0 / 12.0);
+  EXPECT_EQ(byName(s, "road").range.count, 3u);
+  EXPECT_NEAR(byName(s, "road").range.mean, 29.0 / 3, 1e-5);
+  EXPECT_DOUBLE_EQ(s.row_return_rate[0], 5.0 / 4096.0);  // no pixel for it either
+}
+
 TEST(DatasetStatistics, LabelCountMismatchIsBadInput) {
   const LabelSchema schema = semanticKitti();
   DatasetStatisticsAccumulator acc(schema);
