@@ -13,6 +13,7 @@
 #include "inference/losses/PeripheryLoss.h"
 #include "inference/losses/SemanticLosses.h"
 #include "inference/training/Checkpoint.h"
+#include "inference/training/HeldOutScans.h"
 #include "inference/training/LearningRateSchedule.h"
 #include "inference/training/SampleLoader.h"
 #include "inference/training/TrainingLog.h"
@@ -62,6 +63,20 @@ torch::Tensor classWeights(const LabelSchema& schema, int num_classes) {
   return w / (w * f / f.sum()).sum();
 }
 
+// What the provenance says of the real data, when there is any (empty otherwise).
+std::string adaptationNote(const TrainingOptions& o) {
+  if (o.pseudo_dataset.empty() && o.remission_dropout == 0) return "";
+  std::string note;
+  if (!o.pseudo_dataset.empty()) {
+    note += "; pseudo " + o.pseudo_dataset + " (first " + std::to_string(o.pseudo_iterations) +
+            " steps, then ratio " + std::to_string(o.pseudo_ratio) + "), mix " + o.mix;
+    if (o.mix == "lasermix") note += " (" + std::to_string(o.mix_bands) + " bands)";
+    if (o.mix != "none") note += " p " + std::to_string(o.mix_probability);
+  }
+  if (o.remission_dropout > 0) note += "; remission dropout " + std::to_string(o.remission_dropout);
+  return note;
+}
+
 struct Run {
   Run(const TrainingOptions& options, const LabelSchema& labels, EfficientLpsConfig architecture)
       : o(options), schema(labels), config(std::move(architecture)) {}
@@ -87,9 +102,11 @@ struct Run {
     for (int64_t b = 0; b < batch.input.size(0); ++b) {
       gt.push_back(instancesFromPanoptic(batch.semantic[b], batch.instance[b], config.thing_classes,
                                          o.min_instance_pixels));
+      gt.back().ignore = batch.occupied[b] & batch.semantic[b].eq(0);
     }
     if (o.instance_loss) {
-      const InstanceLosses il = instanceHeadLosses(*network->instance_head, features.pyramid, gt, ih, iw);
+      const InstanceLosses il =
+          instanceHeadLosses(*network->instance_head, features.pyramid, gt, ih, iw);
       out["rpn_objectness"] = il.rpn_objectness;
       out["rpn_box"] = il.rpn_box;
       out["roi_class"] = il.roi_class;
@@ -144,8 +161,22 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
                              const TrainingCallback& on_progress) {
   if (o.out.empty()) return badInput("train: no output model path given");
   if (o.iterations <= 0) return badInput("train: iterations must be positive");
-  if (o.pseudo_iterations > 0 && o.pseudo_dataset.empty()) {
-    return badInput("train: --pseudo-iterations needs --pseudo DIR");
+  if ((o.pseudo_iterations > 0 || o.pseudo_ratio > 0) && o.pseudo_dataset.empty()) {
+    return badInput("train: --pseudo-iterations and --pseudo-ratio need --pseudo DIR");
+  }
+  if (o.pseudo_ratio < 0 || o.pseudo_ratio > 1) {
+    return badInput("train: --pseudo-ratio must be in [0, 1]");
+  }
+  if (o.mix != "none" && o.mix != "lasermix" && o.mix != "things") {
+    return badInput("train: --mix must be none, lasermix or things, not " + o.mix);
+  }
+  if (o.mix != "none" && o.pseudo_dataset.empty()) {
+    return badInput(
+        "train: --mix mixes simulated with pseudo-labelled scans: it needs --pseudo DIR");
+  }
+  if (o.mix_probability < 0 || o.mix_probability > 1 || o.remission_dropout < 0 ||
+      o.remission_dropout > 1) {
+    return badInput("train: --mix-probability and --remission-dropout must be in [0, 1]");
   }
   torch::set_num_threads(std::max(1, o.threads));
   auto preset = o.architecture_json.empty() ? EfficientLpsConfig::fromPreset(o.preset)
@@ -171,6 +202,12 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
     if (!p) return p.error();
     pseudo_scans = *p;
   }
+  if (!o.held_out.empty()) {
+    std::vector<ScanEntry> every = *train_scans;
+    every.insert(every.end(), pseudo_scans.begin(), pseudo_scans.end());
+    Status clean = refuseHeldOutScans(every, o.held_out, "train");
+    if (!clean) return clean.error();
+  }
 
   // Network: Xavier (paper) or given weights; the architecture of --init wins.
   if (!o.init.empty()) {
@@ -182,13 +219,16 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
     run.network = EfficientLps(run.config);
     initialiseXavier(*run.network, o.seed);
   }
+  if (o.mix == "lasermix" && (o.mix_bands < 1 || o.mix_bands > run.config.input_height)) {
+    return badInput("train: --mix-bands must be in [1, " + std::to_string(run.config.input_height) +
+                    "] (the network's input rows)");
+  }
   run.metadata = describeNetwork(run.config, schema, "");
   run.class_weights = classWeights(schema, run.config.num_classes);
 
-  torch::optim::SGD optimizer(run.network->parameters(),
-                              torch::optim::SGDOptions(o.learning_rate)
-                                  .momentum(o.momentum)
-                                  .weight_decay(o.weight_decay));
+  torch::optim::SGD optimizer(
+      run.network->parameters(),
+      torch::optim::SGDOptions(o.learning_rate).momentum(o.momentum).weight_decay(o.weight_decay));
   CheckpointState state;
   state.seed = o.seed;
   const std::string checkpoint = checkpointPathFor(o.out);
@@ -208,16 +248,18 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
     if (!loaded) return loaded.error();
   }
   SampleRecipe recipe{run.config, run.metadata.mean, run.metadata.std, o.augment, {}};
-  // Pseudo-labelled scans first (paper: until the first LR drop), then the labelled set.
-  const int64_t pseudo_end = std::min(o.pseudo_iterations, o.iterations);
-  std::unique_ptr<SampleLoader> loader;
-  auto loaderFor = [&](int64_t step) {
-    const bool pseudo = step < pseudo_end;
-    return std::make_unique<SampleLoader>(pseudo ? pseudo_scans : *train_scans, schema, recipe,
-                                          o.batch_size, o.seed, step,
-                                          pseudo ? pseudo_end : o.iterations);
-  };
-  loader = loaderFor(state.step);
+  BatchCompositionOptions composition;
+  composition.seed = o.seed;
+  composition.pseudo_only_steps = std::min(o.pseudo_iterations, o.iterations);
+  composition.pseudo_ratio = o.pseudo_ratio;
+  composition.mixing.mode = o.mix == "lasermix" ? MixMode::kLaserMix
+                            : o.mix == "things" ? MixMode::kThings
+                                                : MixMode::kNone;
+  composition.mixing.bands = o.mix_bands;
+  composition.mixing.probability = o.mix_probability;
+  composition.remission_dropout = o.remission_dropout;
+  SampleLoader loader({*train_scans, pseudo_scans}, schema, recipe, o.batch_size, composition,
+                      state.step, o.iterations);
 
   TrainingReport report;
   report.checkpoint_path = checkpoint;
@@ -230,9 +272,8 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
   run.network->train();
   const int64_t first_step = state.step;
   for (int64_t step = first_step; step < o.iterations; ++step) {
-    if (step == pseudo_end && pseudo_end > first_step) loader = loaderFor(step);
     torch::manual_seed(o.seed * 1315423911ull + static_cast<uint64_t>(step));
-    const TrainingBatch batch = loader->next();
+    const TrainingBatch batch = loader.next();
     if (!batch.error.empty()) return badInput(batch.error);
     const double lr = schedule.at(step);
     for (auto& group : optimizer.param_groups()) {
@@ -281,7 +322,7 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
         state.best_pq = scores->first;
         run.metadata.provenance = "lps train: preset " + o.preset + ", step " +
                                   std::to_string(step + 1) + ", validation PQ " +
-                                  std::to_string(scores->first);
+                                  std::to_string(scores->first) + adaptationNote(o);
         Status saved = saveWeights(o.out, *run.network, run.metadata);
         if (!saved) return saved.error();
       }
@@ -310,7 +351,8 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
   }
   if (val_scans.empty()) {
     run.metadata.provenance = "lps train: preset " + o.preset + ", " +
-                              std::to_string(o.iterations) + " iterations, no validation";
+                              std::to_string(o.iterations) + " iterations, no validation" +
+                              adaptationNote(o);
     Status saved = saveWeights(o.out, *run.network, run.metadata);
     if (!saved) return saved.error();
   }

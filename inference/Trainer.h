@@ -21,15 +21,28 @@ struct TrainingOptions {
   std::vector<std::string> train_sequences;  // empty: the schema's train split
   std::vector<std::string> val_sequences;    // empty: no validation
   int64_t iterations = 1000;
-  std::string out;       // best model by validation PQ (the last one without validation)
-  std::string init;      // start from these weights instead of Xavier
-  std::string resume;    // checkpoint to resume from
-  std::string pseudo_dataset;       // pseudo-labelled SemanticKITTI-layout set, trained on first
+  std::string out;     // best model by validation PQ (the last one without validation)
+  std::string init;    // start from these weights instead of Xavier
+  std::string resume;  // checkpoint to resume from
+  // Real scans with pseudo labels (`lps pseudo generate`); their unlabelled points are ignored
+  // by every loss. The first `pseudo_iterations` steps train on them only (the paper's
+  // schedule); after that `pseudo_ratio` of each batch's scans come from them (0: none).
+  std::string pseudo_dataset;
   int64_t pseudo_iterations = 0;
+  double pseudo_ratio = 0.0;
+  // "lasermix": swap inclination bands between the two domains; "things": paste simulated
+  // things into the real scans (CoSMix-style)
+  std::string mix = "none";
+  int mix_bands = 4;
+  double mix_probability = 0.5;
+  double remission_dropout = 0.0;  // probability a scan's remission is set to 0
+  // Validation scans (all of this SemanticKITTI-layout set): training refuses any scan with the
+  // same points, in the labelled or the pseudo-labelled set.
+  std::string held_out;
   int threads = 2;
   uint64_t seed = 1;
   int batch_size = 2;
-  double learning_rate = 0.07;  // paper
+  double learning_rate = 0.07;                 // paper
   std::vector<double> lr_drops = {0.75, 0.9};  // fractions of the run at which lr *= 0.1
   int64_t warmup_iterations = 200;
   double momentum = 0.9;

@@ -14,16 +14,15 @@ torch::Tensor smoothL1Sum(const torch::Tensor& a, const torch::Tensor& b, double
 }
 
 torch::Tensor withBatchColumn(const torch::Tensor& boxes, int64_t index) {
-  return torch::cat({torch::full({boxes.size(0), 1}, static_cast<double>(index), boxes.options()),
-                     boxes}, 1);
+  return torch::cat(
+      {torch::full({boxes.size(0), 1}, static_cast<double>(index), boxes.options()), boxes}, 1);
 }
 
 }  // namespace
 
 InstanceLosses instanceHeadLosses(InstanceHeadImpl& head, const std::vector<torch::Tensor>& pyramid,
-                                  const std::vector<GroundTruthInstances>& gt,
-                                  int64_t image_height, int64_t image_width,
-                                  const InstanceLossOptions& o) {
+                                  const std::vector<GroundTruthInstances>& gt, int64_t image_height,
+                                  int64_t image_width, const InstanceLossOptions& o) {
   const int64_t batch = static_cast<int64_t>(gt.size());
   const RpnOutput rpn = head.rpn->forward(pyramid);
   const auto anchors = torch::cat(rpn.anchors, 0);
@@ -49,16 +48,19 @@ InstanceLosses instanceHeadLosses(InstanceHeadImpl& head, const std::vector<torc
     const auto gt_boxes = g.boxes.to(anchors.options());
     // Stage one: anchors.
     const auto assigned = assignByIou(anchors, gt_boxes, o.rpn_assigner);
-    const auto sampled = sampleBalanced(assigned.labels, o.rpn_samples, o.rpn_positive_fraction);
+    const auto sampled =
+        sampleBalanced(ignoreNegativesOver(assigned.labels, anchors, g.ignore, o.max_ignored_share),
+                       o.rpn_samples, o.rpn_positive_fraction);
     const auto used = sampled.ge(0).nonzero().squeeze(1);
     const auto positive = sampled.eq(1).nonzero().squeeze(1);
     const double norm = std::max<int64_t>(1, used.numel());
-    losses.rpn_objectness = losses.rpn_objectness +
-                            F::binary_cross_entropy_with_logits(
-                                objectness[b].index_select(0, used),
-                                sampled.index_select(0, used).to(objectness.dtype()),
-                                F::BinaryCrossEntropyWithLogitsFuncOptions().reduction(torch::kSum)) /
-                                norm / batch;
+    losses.rpn_objectness =
+        losses.rpn_objectness +
+        F::binary_cross_entropy_with_logits(
+            objectness[b].index_select(0, used),
+            sampled.index_select(0, used).to(objectness.dtype()),
+            F::BinaryCrossEntropyWithLogitsFuncOptions().reduction(torch::kSum)) /
+            norm / batch;
     if (positive.numel() > 0) {
       const auto targets = head.rpn->coder.encode(
           anchors.index_select(0, positive),
@@ -70,8 +72,9 @@ InstanceLosses instanceHeadLosses(InstanceHeadImpl& head, const std::vector<torc
     // Stage two: proposals plus the GT boxes themselves.
     const auto candidates = torch::cat({proposals[b].first.to(anchors.options()), gt_boxes}, 0);
     const auto roi_assigned = assignByIou(candidates, gt_boxes, o.roi_assigner);
-    const auto roi_sampled =
-        sampleBalanced(roi_assigned.labels, o.roi_samples, o.roi_positive_fraction);
+    const auto roi_sampled = sampleBalanced(
+        ignoreNegativesOver(roi_assigned.labels, candidates, g.ignore, o.max_ignored_share),
+        o.roi_samples, o.roi_positive_fraction);
     const auto keep = roi_sampled.ge(0).nonzero().squeeze(1);
     const auto boxes = candidates.index_select(0, keep);
     const auto labels = roi_sampled.index_select(0, keep);
@@ -82,8 +85,9 @@ InstanceLosses instanceHeadLosses(InstanceHeadImpl& head, const std::vector<torc
     const auto things = gt_boxes.size(0) ? g.things.index_select(0, matched)
                                          : torch::zeros({boxes.size(0)}, torch::kLong);
     roi_things.push_back(things);
-    roi_targets.push_back(gt_boxes.size(0) ? head.box_coder.encode(boxes, gt_boxes.index_select(0, matched))
-                                           : torch::zeros_like(boxes));
+    roi_targets.push_back(gt_boxes.size(0)
+                              ? head.box_coder.encode(boxes, gt_boxes.index_select(0, matched))
+                              : torch::zeros_like(boxes));
   }
   const auto all_rois = torch::cat(rois, 0);
   const auto labels = torch::cat(roi_labels, 0);
@@ -103,13 +107,12 @@ InstanceLosses instanceHeadLosses(InstanceHeadImpl& head, const std::vector<torc
     return losses;
   }
   const auto pos_things = things.index_select(0, positive);
-  const auto pos_deltas =
-      box_out.deltas.index_select(0, positive)
-          .gather(1, pos_things.view({-1, 1, 1}).expand({-1, 1, 4}))
-          .squeeze(1);
-  losses.roi_box = smoothL1Sum(pos_deltas, box_targets.index_select(0, positive),
-                               o.roi_smooth_l1_beta) /
-                   std::max<int64_t>(1, labels.numel());
+  const auto pos_deltas = box_out.deltas.index_select(0, positive)
+                              .gather(1, pos_things.view({-1, 1, 1}).expand({-1, 1, 4}))
+                              .squeeze(1);
+  losses.roi_box =
+      smoothL1Sum(pos_deltas, box_targets.index_select(0, positive), o.roi_smooth_l1_beta) /
+      std::max<int64_t>(1, labels.numel());
   // Masks: the GT mask of each positive RoI, RoIAligned to 28 x 28 and thresholded.
   const auto pos_rois = all_rois.index_select(0, positive);
   const auto mask_features =

@@ -2,7 +2,8 @@
 // Mask R-CNN losses of the instance head (REFERENCE.md section 4): RPN objectness (BCE) and box
 // (smooth L1) on 256 sampled anchors; RoI classification (CE), box (smooth L1) and mask
 // (per-pixel BCE on the GT class's 28 x 28 mask) on 256 sampled RoIs, GT boxes added as
-// proposals. Equal weights, as the paper.
+// proposals. Equal weights, as the paper. Boxes mostly over pixels left unlabelled
+// (GroundTruthInstances::ignore) are not sampled as negatives.
 
 #include <torch/types.h>
 
@@ -26,6 +27,8 @@ struct InstanceLossOptions {
   int64_t mask_size = 28;
   double rpn_smooth_l1_beta = 1.0 / 9.0;
   double roi_smooth_l1_beta = 1.0;
+  // Anchors and RoIs over more than this share of ignored pixels are never negatives.
+  double max_ignored_share = 0.5;
 };
 
 struct InstanceLosses {
@@ -35,8 +38,7 @@ struct InstanceLosses {
 
 // pyramid: per level B x C x h x w; gt: one entry per image of the batch.
 InstanceLosses instanceHeadLosses(InstanceHeadImpl& head, const std::vector<torch::Tensor>& pyramid,
-                                  const std::vector<GroundTruthInstances>& gt,
-                                  int64_t image_height, int64_t image_width,
-                                  const InstanceLossOptions& options = {});
+                                  const std::vector<GroundTruthInstances>& gt, int64_t image_height,
+                                  int64_t image_width, const InstanceLossOptions& options = {});
 
 }  // namespace lps::inference

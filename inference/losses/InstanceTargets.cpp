@@ -56,6 +56,33 @@ GroundTruthInstances instancesFromPanoptic(const torch::Tensor& semantic,
   return gt;
 }
 
+torch::Tensor ignoredShare(const torch::Tensor& boxes, const torch::Tensor& ignore) {
+  const int64_t H = ignore.size(0), W = ignore.size(1);
+  // Summed-area table with a zero first row and column: the count in [r0, r1) x [c0, c1) is
+  // S[r1][c1] - S[r0][c1] - S[r1][c0] + S[r0][c0].
+  auto S = torch::zeros({H + 1, W + 1}, torch::kDouble);
+  S.slice(0, 1).slice(1, 1).copy_(ignore.to(torch::kDouble).cumsum(0).cumsum(1));
+  const auto b = boxes.to(torch::kDouble);
+  const auto c0 = b.select(1, 0).floor().clamp(0, W).to(torch::kLong);
+  const auto r0 = b.select(1, 1).floor().clamp(0, H).to(torch::kLong);
+  const auto c1 = b.select(1, 2).ceil().clamp(0, W).to(torch::kLong);
+  const auto r1 = b.select(1, 3).ceil().clamp(0, H).to(torch::kLong);
+  const auto flat = S.view({-1});
+  auto at = [&](const torch::Tensor& r, const torch::Tensor& c) {
+    return flat.index_select(0, r * (W + 1) + c);
+  };
+  const auto count = at(r1, c1) - at(r0, c1) - at(r1, c0) + at(r0, c0);
+  const auto area = ((r1 - r0).clamp_min(0) * (c1 - c0).clamp_min(0)).to(torch::kDouble);
+  return torch::where(area > 0, count / area.clamp_min(1), torch::zeros_like(count));
+}
+
+torch::Tensor ignoreNegativesOver(const torch::Tensor& labels, const torch::Tensor& boxes,
+                                  const torch::Tensor& ignore, double max_share) {
+  if (!ignore.defined() || labels.numel() == 0) return labels;
+  const auto over = ignoredShare(boxes, ignore.to(boxes.device())).gt(max_share);
+  return torch::where(labels.eq(0) & over, torch::full_like(labels, -1), labels);
+}
+
 IouAssignment assignByIou(const torch::Tensor& boxes, const torch::Tensor& gt_boxes,
                           const IouAssignerOptions& o) {
   const int64_t N = boxes.size(0);
@@ -89,8 +116,10 @@ torch::Tensor sampleBalanced(const torch::Tensor& labels, int64_t count, double 
   const int64_t n_pos =
       std::min<int64_t>(pos.numel(), static_cast<int64_t>(count * positive_fraction));
   const int64_t n_neg = std::min<int64_t>(neg.numel(), count - n_pos);
-  const auto chosen_pos = pos.index_select(0, torch::randperm(pos.numel(), torch::kLong).slice(0, 0, n_pos));
-  const auto chosen_neg = neg.index_select(0, torch::randperm(neg.numel(), torch::kLong).slice(0, 0, n_neg));
+  const auto chosen_pos =
+      pos.index_select(0, torch::randperm(pos.numel(), torch::kLong).slice(0, 0, n_pos));
+  const auto chosen_neg =
+      neg.index_select(0, torch::randperm(neg.numel(), torch::kLong).slice(0, 0, n_neg));
   out.index_fill_(0, chosen_pos, 1);
   out.index_fill_(0, chosen_neg, 0);
   return out;

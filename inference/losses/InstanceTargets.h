@@ -14,6 +14,8 @@ struct GroundTruthInstances {
   torch::Tensor boxes;   // G x 4 float: x1, y1, x2, y2 in input pixels (pixel edges)
   torch::Tensor things;  // G int64: index into the thing classes
   torch::Tensor masks;   // G x H x W float 0/1
+  // H x W bool: occupied pixels left unlabelled (by a pseudo-label generator); undefined = none.
+  torch::Tensor ignore;
   int64_t size() const { return boxes.defined() ? boxes.size(0) : 0; }
 };
 
@@ -30,9 +32,18 @@ struct IouAssignerOptions {
   // Also make each GT's best anchor positive when its IoU is at least this (Faster R-CNN), so
   // that small objects get anchors; <= 0 disables.
   double low_quality_min_iou = 0.3;
-  IouAssignerOptions& positiveIou(double v) { positive_iou = v; return *this; }
-  IouAssignerOptions& negativeIou(double v) { negative_iou = v; return *this; }
-  IouAssignerOptions& lowQualityMinIou(double v) { low_quality_min_iou = v; return *this; }
+  IouAssignerOptions& positiveIou(double v) {
+    positive_iou = v;
+    return *this;
+  }
+  IouAssignerOptions& negativeIou(double v) {
+    negative_iou = v;
+    return *this;
+  }
+  IouAssignerOptions& lowQualityMinIou(double v) {
+    low_quality_min_iou = v;
+    return *this;
+  }
 };
 
 struct IouAssignment {
@@ -42,6 +53,16 @@ struct IouAssignment {
 
 IouAssignment assignByIou(const torch::Tensor& boxes, const torch::Tensor& gt_boxes,
                           const IouAssignerOptions& options);
+
+// Share of the pixels each box (N x 4, pixel edges) touches that are ignored: columns
+// floor(x1) .. ceil(x2) - 1 and rows likewise, clipped to the image; 0 for an empty clip.
+torch::Tensor ignoredShare(const torch::Tensor& boxes, const torch::Tensor& ignore);
+
+// Negatives (0) whose boxes lie over ignored pixels by more than `max_share` become -1: an
+// unlabelled region may hold an object the generator dropped, so it must not teach "background".
+// No-op when `ignore` is undefined.
+torch::Tensor ignoreNegativesOver(const torch::Tensor& labels, const torch::Tensor& boxes,
+                                  const torch::Tensor& ignore, double max_share = 0.5);
 
 // Keeps at most `count` labelled entries, positives up to count * positive_fraction and the
 // rest negatives, chosen at random (torch's global generator); the others become -1.

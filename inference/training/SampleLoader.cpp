@@ -6,6 +6,9 @@
 #include <numeric>
 #include <random>
 
+#include "inference/training/LaserMix.h"
+#include "inference/training/ThingPasting.h"
+
 namespace lps::inference {
 
 std::size_t scanIndexFor(uint64_t seed, int64_t step, int batch_size, int slot, std::size_t count) {
@@ -18,18 +21,23 @@ std::size_t scanIndexFor(uint64_t seed, int64_t step, int batch_size, int slot, 
   return order[k % count];
 }
 
-SampleLoader::SampleLoader(std::vector<ScanEntry> scans, LabelSchema schema, SampleRecipe recipe,
-                           int batch_size, uint64_t seed, int64_t first_step, int64_t end_step,
-                           int prefetch)
+SampleLoader::SampleLoader(TrainingScans scans, LabelSchema schema, SampleRecipe recipe,
+                           int batch_size, BatchCompositionOptions composition, int64_t first_step,
+                           int64_t end_step, int prefetch)
     : scans_(std::move(scans)),
       schema_(std::move(schema)),
       recipe_(std::move(recipe)),
       batch_size_(batch_size),
-      seed_(seed),
+      composition_(composition),
       next_step_(first_step),
       end_step_(end_step),
       prefetch_(prefetch),
-      worker_([this] { run(); }) {}
+      worker_() {
+  composition_.batch_size = batch_size_;
+  composition_.labelled_scans = scans_.labelled.size();
+  composition_.pseudo_scans = scans_.pseudo.size();
+  worker_ = std::thread([this] { run(); });
+}
 
 SampleLoader::~SampleLoader() {
   {
@@ -40,33 +48,54 @@ SampleLoader::~SampleLoader() {
   worker_.join();
 }
 
+TrainingSample SampleLoader::sampleOf(SampleDomain domain, std::size_t index,
+                                      uint64_t augmentation_seed, bool drop_remission,
+                                      std::string& error) const {
+  const ScanEntry& entry =
+      (domain == SampleDomain::kPseudo ? scans_.pseudo : scans_.labelled)[index];
+  auto scan = SemanticKittiDataset::loadScan(entry);
+  if (!scan) {
+    error = scan.message();
+    return {};
+  }
+  auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
+  if (!labels) {
+    error = labels.message();
+    return {};
+  }
+  return makeTrainingSample(*scan, *labels, schema_, recipe_, augmentation_seed, drop_remission);
+}
+
 TrainingBatch SampleLoader::make(int64_t step) const {
   TrainingBatch batch;
   batch.step = step;
-  std::vector<torch::Tensor> input, range, semantic, instance;
+  std::vector<torch::Tensor> input, range, semantic, instance, occupied;
   for (int slot = 0; slot < batch_size_; ++slot) {
-    const ScanEntry& entry = scans_[scanIndexFor(seed_, step, batch_size_, slot, scans_.size())];
-    auto scan = SemanticKittiDataset::loadScan(entry);
-    if (!scan) {
-      batch.error = scan.message();
-      return batch;
+    const SlotPlan plan = planSlot(composition_, step, slot);
+    TrainingSample s =
+        sampleOf(plan.domain, plan.scan, plan.augmentation_seed, plan.drop_remission, batch.error);
+    if (!batch.error.empty()) return batch;
+    if (plan.mixed) {
+      const SampleDomain other =
+          plan.domain == SampleDomain::kPseudo ? SampleDomain::kLabelled : SampleDomain::kPseudo;
+      const TrainingSample partner = sampleOf(other, plan.partner, plan.partner_augmentation_seed,
+                                              plan.drop_remission, batch.error);
+      if (!batch.error.empty()) return batch;
+      s = composition_.mixing.mode == MixMode::kThings
+              ? pasteThings(s, partner, recipe_.config.thing_classes)
+              : laserMix(s, partner, composition_.mixing.bands, plan.partner_parity);
     }
-    auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
-    if (!labels) {
-      batch.error = labels.message();
-      return batch;
-    }
-    const uint64_t augmentation_seed = seed_ ^ (static_cast<uint64_t>(step) * 7919ull + slot) * 0x9E3779B97F4A7C15ull;
-    const TrainingSample s = makeTrainingSample(*scan, *labels, schema_, recipe_, augmentation_seed);
     input.push_back(s.input);
     range.push_back(s.range);
     semantic.push_back(s.semantic);
     instance.push_back(s.instance);
+    occupied.push_back(s.occupied);
   }
   batch.input = torch::stack(input);
   batch.range = torch::stack(range);
   batch.semantic = torch::stack(semantic);
   batch.instance = torch::stack(instance);
+  batch.occupied = torch::stack(occupied);
   return batch;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Batches for the trainer, prepared by a background thread. Which scans form batch `step` and
-// how they are augmented depend only on (seed, step), so a resumed run sees exactly the data an
-// uninterrupted one would.
+// how they are augmented, mixed or stripped of remission depend only on (seed, step)
+// (BatchComposition.h), so a resumed run sees exactly the data an uninterrupted one would.
 
 #include <condition_variable>
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "inference/training/BatchComposition.h"
 #include "inference/training/TrainingSample.h"
 #include "model/io/SemanticKittiDataset.h"
 
@@ -22,16 +23,24 @@ struct TrainingBatch {
   torch::Tensor range;     // B x 1 x ih x iw
   torch::Tensor semantic;  // B x ih x iw
   torch::Tensor instance;  // B x ih x iw
+  torch::Tensor occupied;  // B x ih x iw bool
   std::string error;       // a scan that could not be read: the run stops with this message
 };
 
 // Index of the scan used for slot `slot` of batch `step`: epochs are seeded permutations.
 std::size_t scanIndexFor(uint64_t seed, int64_t step, int batch_size, int slot, std::size_t count);
 
+// The labelled (simulated) scans and the real pseudo-labelled ones (may be empty).
+struct TrainingScans {
+  std::vector<ScanEntry> labelled;
+  std::vector<ScanEntry> pseudo;
+};
+
 class SampleLoader {
  public:
-  SampleLoader(std::vector<ScanEntry> scans, LabelSchema schema, SampleRecipe recipe,
-               int batch_size, uint64_t seed, int64_t first_step, int64_t end_step,
+  // `composition`'s scan counts and batch size are taken from `scans` and `batch_size`.
+  SampleLoader(TrainingScans scans, LabelSchema schema, SampleRecipe recipe, int batch_size,
+               BatchCompositionOptions composition, int64_t first_step, int64_t end_step,
                int prefetch = 3);
   ~SampleLoader();
   SampleLoader(const SampleLoader&) = delete;
@@ -43,12 +52,15 @@ class SampleLoader {
 
  private:
   void run();
+  // The sample of one scan of `domain`; empty `error` on success.
+  TrainingSample sampleOf(SampleDomain domain, std::size_t scan, uint64_t augmentation_seed,
+                          bool drop_remission, std::string& error) const;
 
-  std::vector<ScanEntry> scans_;
+  TrainingScans scans_;
   LabelSchema schema_;
   SampleRecipe recipe_;
   int batch_size_;
-  uint64_t seed_;
+  BatchCompositionOptions composition_;
   int64_t next_step_;
   int64_t end_step_;
   int prefetch_;

@@ -9,17 +9,22 @@ namespace lps::inference {
 
 TrainingSample makeTrainingSample(const Scan& scan, const PanopticLabels& labels,
                                   const LabelSchema& schema, const SampleRecipe& recipe,
-                                  uint64_t seed) {
+                                  uint64_t seed, bool drop_remission) {
+  if (drop_remission) {
+    return makeTrainingSample(withoutRemission(scan), labels, schema, recipe, seed, false);
+  }
   const EfficientLpsConfig& cfg = recipe.config;
   ProjectionConfig projection;
-  projection.setRows(cfg.projection_rows).setWidth(cfg.projection_width).setRings(cfg.projection_rows);
+  projection.setRows(cfg.projection_rows)
+      .setWidth(cfg.projection_width)
+      .setRings(cfg.projection_rows);
   const PixelAssignment original = assignPixels(scan, projection);
   const auto options = recipe.augment ? recipe.augmentation : ScanAugmentationOptions::none();
   const AugmentedScan augmented = augmentScan(scan, labels, options, seed);
   const RangeImage image =
       RangeImage::build(augmented.scan, assignAugmentedPixels(original, augmented));
-  const NetworkInput net = makeNetworkInput(image, recipe.mean, recipe.stdev, cfg.input_height,
-                                            cfg.input_width);
+  const NetworkInput net =
+      makeNetworkInput(image, recipe.mean, recipe.stdev, cfg.input_height, cfg.input_width);
   const auto pixel_labels = image.pixelLabels(augmented.labels.values(), 0);
   std::vector<int64_t> semantic(pixel_labels.size()), instance(pixel_labels.size());
   for (std::size_t p = 0; p < pixel_labels.size(); ++p) {
@@ -30,9 +35,18 @@ TrainingSample makeTrainingSample(const Scan& scan, const PanopticLabels& labels
   TrainingSample s;
   s.input = net.input[0];
   s.range = net.range[0];
-  s.semantic = labelImage(semantic, image.height(), image.width(), cfg.input_height, cfg.input_width);
-  s.instance = labelImage(instance, image.height(), image.width(), cfg.input_height, cfg.input_width);
+  s.semantic =
+      labelImage(semantic, image.height(), image.width(), cfg.input_height, cfg.input_width);
+  s.instance =
+      labelImage(instance, image.height(), image.width(), cfg.input_height, cfg.input_width);
+  s.occupied = s.range[0] > 0;
   return s;
+}
+
+Scan withoutRemission(const Scan& scan) {
+  Scan out = scan;
+  for (LidarPoint& p : out.points) p.intensity = 0.f;
+  return out;
 }
 
 }  // namespace lps::inference

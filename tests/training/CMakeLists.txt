@@ -3,4 +3,8 @@ if(TARGET lps_inference)
   lps_add_gtest(test_trainer SOURCES test_trainer.cpp LIBS lps_inference)
   lps_add_gtest(test_trainer_overfit SOURCES test_overfit.cpp LIBS lps_inference)
   lps_add_gtest(test_bundled_model SOURCES test_bundled_model.cpp LIBS lps_inference)
+  lps_add_gtest(test_adaptation SOURCES test_adaptation.cpp LIBS lps_inference)
+  # Runs app/scripts/adapt.sh (and lps) end to end: a few minutes on a loaded machine.
+  lps_add_gtest(test_adapt_script SOURCES test_adapt_script.cpp LIBS lps_inference
+                PROPERTIES LABELS slow TIMEOUT 300)
 endif()

@@ -49,9 +49,10 @@ int runTrain(TrainCliOptions o) {
   o.training.refine_loss = !o.no_refine;
   o.training.augment = !o.no_augment;
   const int64_t every = o.training.log_every;
-  auto report = inference::train(o.training, *schema, [every](const inference::TrainingProgress& p) {
-    if (p.step % every == 0 || p.step == p.iterations || p.validation_pq >= 0) printProgress(p);
-  });
+  auto report =
+      inference::train(o.training, *schema, [every](const inference::TrainingProgress& p) {
+        if (p.step % every == 0 || p.step == p.iterations || p.validation_pq >= 0) printProgress(p);
+      });
   if (!report) return fail(report.error());
   std::cout << "trained " << report->steps_run << " steps in " << report->seconds << " s; loss "
             << report->first_loss << " -> " << report->final_loss;
@@ -67,7 +68,8 @@ void addTrainCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<TrainCliOptions>();
   auto& t = o->training;
   CLI::App* cmd = app.add_subcommand("train", "Train EfficientLPS (SGD, paper schedule)");
-  cmd->add_option("--preset", t.preset, "Architecture preset")->check(CLI::IsMember({"lite", "b5"}));
+  cmd->add_option("--preset", t.preset, "Architecture preset")
+      ->check(CLI::IsMember({"lite", "b5"}));
   cmd->add_option("--architecture", o->architecture_path,
                   "Architecture JSON (as model-info prints it); overrides --preset");
   cmd->add_option("--dataset", t.dataset, "SemanticKITTI-layout dataset")->required();
@@ -77,8 +79,29 @@ void addTrainCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--out", t.out, "Output model .h5 (best by validation PQ)")->required();
   cmd->add_option("--init", t.init, "Start from these weights");
   cmd->add_option("--resume", t.resume, "Resume from a checkpoint (<out>.ckpt.h5)");
-  cmd->add_option("--pseudo", t.pseudo_dataset, "Pseudo-labelled dataset trained on first");
-  cmd->add_option("--pseudo-iterations", t.pseudo_iterations, "Steps on the pseudo labels");
+  cmd->add_option("--pseudo", t.pseudo_dataset,
+                  "Real scans with pseudo labels (`lps pseudo generate --out`); their unlabelled "
+                  "points are ignored by the losses");
+  cmd->add_option("--pseudo-iterations", t.pseudo_iterations,
+                  "First steps on the pseudo labels only (the paper's schedule)");
+  cmd->add_option("--pseudo-ratio", t.pseudo_ratio,
+                  "After those, this share of each batch's scans from --pseudo (0 = none)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--mix", t.mix,
+                  "Cross-domain mixing of simulated and pseudo-labelled scans: none | lasermix "
+                  "(swap inclination bands of the range image) | things (paste simulated things "
+                  "into the real scans)")
+      ->check(CLI::IsMember({"none", "lasermix", "things"}));
+  cmd->add_option("--mix-bands", t.mix_bands, "LaserMix: inclination bands (rows in equal groups)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mix-probability", t.mix_probability,
+                  "Share of the scans mixed with one of the other domain (things: of the real)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--remission-dropout", t.remission_dropout,
+                  "Probability that a scan's remission is set to 0 (robustness to x y z scans)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--held-out", t.held_out,
+                  "Validation dataset: refuse to train on any scan with the same points");
   cmd->add_option("--threads", t.threads, "CPU threads")->check(CLI::Range(1, 256));
   cmd->add_option("--seed", t.seed, "Seed of initialisation, sampling and augmentation");
   cmd->add_option("--batch", t.batch_size, "Scans per step")->check(CLI::Range(1, 64));
