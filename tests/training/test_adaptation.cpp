@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "inference/Trainer.h"
 #include "inference/losses/InstanceTargets.h"
@@ -425,6 +426,65 @@ TEST(AdaptationLoader, MixedBatchesTakeLabelsWithTheirRows) {
       EXPECT_TRUE(batch.occupied[slot].equal(batch.range[slot][0] > 0));
     }
   }
+}
+
+TrainingOptions tinyAdaptationRun(const test::TempDir& dir, const std::string& out,
+                                  int64_t iterations) {
+  TrainingOptions o;
+  o.architecture_json = test::tinyArchitecture().toJson();
+  o.dataset = dir.file("sim");
+  o.train_sequences = {"00"};
+  o.pseudo_dataset = dir.file("real");
+  o.pseudo_ratio = 0.5;
+  o.mix = "lasermix";
+  o.mix_probability = 0.7;
+  o.remission_dropout = 0.5;
+  o.out = dir.file(out);
+  o.iterations = iterations;
+  o.threads = 1;
+  o.batch_size = 2;
+  o.learning_rate = 0.01;
+  o.warmup_iterations = 0;
+  o.lr_drops = {};
+  o.log_every = 1;
+  o.checkpoint_every = 1000;
+  return o;
+}
+
+// Mixing, the pseudo share and dropout derive from (seed, step): a resumed run goes on exactly.
+TEST(AdaptationTraining, ResumeWithMixingAndDropoutGivesTheSameLosses) {
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  linkScan(dir.file("sim"), false);
+  linkScan(dir.file("real"), true);
+  const auto schema = *LabelSchema::load(defaultSchemaPath());
+  std::map<int64_t, double> straight, resumed;
+  auto a = train(tinyAdaptationRun(dir, "a.h5", 4), schema,
+                 [&](const TrainingProgress& p) { straight[p.step] = p.total_loss; });
+  ASSERT_TRUE(a) << a.message();
+  for (const auto& [step, loss] : straight) EXPECT_TRUE(std::isfinite(loss)) << step;
+  ASSERT_TRUE(train(tinyAdaptationRun(dir, "b.h5", 2), schema));
+  auto o = tinyAdaptationRun(dir, "b.h5", 4);
+  o.resume = checkpointPathFor(o.out);
+  auto b = train(o, schema, [&](const TrainingProgress& p) { resumed[p.step] = p.total_loss; });
+  ASSERT_TRUE(b) << b.message();
+  ASSERT_EQ(resumed.size(), 2u);
+  EXPECT_DOUBLE_EQ(resumed[3], straight[3]);
+  EXPECT_DOUBLE_EQ(resumed[4], straight[4]);
+}
+
+TEST(AdaptationTraining, BadAdaptationOptionsAreReported) {
+  test::TempDir dir;
+  auto o = tinyAdaptationRun(dir, "m.h5", 1);
+  o.pseudo_dataset.clear();
+  auto r = train(o, *LabelSchema::load(defaultSchemaPath()));
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find("--pseudo DIR"), std::string::npos) << r.message();
+  o = tinyAdaptationRun(dir, "m.h5", 1);
+  o.mix = "cutmix";
+  r = train(o, *LabelSchema::load(defaultSchemaPath()));
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.message().find("cutmix"), std::string::npos);
 }
 
 ScanEntry runFrame(const std::string& frame) {
