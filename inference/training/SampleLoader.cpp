@@ -48,22 +48,16 @@ SampleLoader::~SampleLoader() {
   worker_.join();
 }
 
-TrainingSample SampleLoader::sampleOf(SampleDomain domain, std::size_t index,
-                                      uint64_t augmentation_seed, bool drop_remission,
-                                      std::string& error) const {
+Status SampleLoader::load(SampleDomain domain, std::size_t index, LoadedScan& out) const {
   const ScanEntry& entry =
       (domain == SampleDomain::kPseudo ? scans_.pseudo : scans_.labelled)[index];
   auto scan = SemanticKittiDataset::loadScan(entry);
-  if (!scan) {
-    error = scan.message();
-    return {};
-  }
+  if (!scan) return scan.error();
   auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
-  if (!labels) {
-    error = labels.message();
-    return {};
-  }
-  return makeTrainingSample(*scan, *labels, schema_, recipe_, augmentation_seed, drop_remission);
+  if (!labels) return labels.error();
+  out.scan = std::move(*scan);
+  out.labels = std::move(*labels);
+  return Status::ok();
 }
 
 TrainingBatch SampleLoader::make(int64_t step) const {
@@ -72,18 +66,27 @@ TrainingBatch SampleLoader::make(int64_t step) const {
   std::vector<torch::Tensor> input, range, semantic, instance, occupied;
   for (int slot = 0; slot < batch_size_; ++slot) {
     const SlotPlan plan = planSlot(composition_, step, slot);
+    LoadedScan base, partner;
+    Status loaded = load(plan.domain, plan.scan, base);
+    const SampleDomain other =
+        plan.domain == SampleDomain::kPseudo ? SampleDomain::kLabelled : SampleDomain::kPseudo;
+    if (loaded && plan.mixed) loaded = load(other, plan.partner, partner);
+    if (!loaded) {
+      batch.error = loaded.message();
+      return batch;
+    }
+    // A mix of a scan without remission (an x y z PCD) and one with it would tell the network
+    // which pixels are real: then neither keeps its remission.
+    const bool drop = plan.drop_remission ||
+                      (plan.mixed && (!hasRemission(base.scan) || !hasRemission(partner.scan)));
     TrainingSample s =
-        sampleOf(plan.domain, plan.scan, plan.augmentation_seed, plan.drop_remission, batch.error);
-    if (!batch.error.empty()) return batch;
+        makeTrainingSample(base.scan, base.labels, schema_, recipe_, plan.augmentation_seed, drop);
     if (plan.mixed) {
-      const SampleDomain other =
-          plan.domain == SampleDomain::kPseudo ? SampleDomain::kLabelled : SampleDomain::kPseudo;
-      const TrainingSample partner = sampleOf(other, plan.partner, plan.partner_augmentation_seed,
-                                              plan.drop_remission, batch.error);
-      if (!batch.error.empty()) return batch;
+      const TrainingSample p = makeTrainingSample(partner.scan, partner.labels, schema_, recipe_,
+                                                  plan.partner_augmentation_seed, drop);
       s = composition_.mixing.mode == MixMode::kThings
-              ? pasteThings(s, partner, recipe_.config.thing_classes)
-              : laserMix(s, partner, composition_.mixing.bands, plan.partner_parity);
+              ? pasteThings(s, p, recipe_.config.thing_classes)
+              : laserMix(s, p, composition_.mixing.bands, plan.partner_parity);
     }
     input.push_back(s.input);
     range.push_back(s.range);

@@ -52,9 +52,11 @@ class SampleLoader {
 
  private:
   void run();
-  // The sample of one scan of `domain`; empty `error` on success.
-  TrainingSample sampleOf(SampleDomain domain, std::size_t scan, uint64_t augmentation_seed,
-                          bool drop_remission, std::string& error) const;
+  struct LoadedScan {
+    Scan scan;
+    PanopticLabels labels;
+  };
+  Status load(SampleDomain domain, std::size_t scan, LoadedScan& out) const;
 
   TrainingScans scans_;
   LabelSchema schema_;

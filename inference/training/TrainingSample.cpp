@@ -2,6 +2,8 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
+
 #include "inference/NetworkInput.h"
 #include "model/projection/ScanProjector.h"
 
@@ -47,6 +49,11 @@ Scan withoutRemission(const Scan& scan) {
   Scan out = scan;
   for (LidarPoint& p : out.points) p.intensity = 0.f;
   return out;
+}
+
+bool hasRemission(const Scan& scan) {
+  return std::any_of(scan.points.begin(), scan.points.end(),
+                     [](const LidarPoint& p) { return p.intensity != 0.f; });
 }
 
 }  // namespace lps::inference

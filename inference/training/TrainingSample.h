@@ -40,5 +40,7 @@ TrainingSample makeTrainingSample(const Scan& scan, const PanopticLabels& labels
 
 // The scan with every point's remission set to 0.
 Scan withoutRemission(const Scan& scan);
+// False when every point's remission is 0 (a format without it, like an x y z PCD).
+bool hasRemission(const Scan& scan);
 
 }  // namespace lps::inference

@@ -428,6 +428,53 @@ TEST(AdaptationLoader, MixedBatchesTakeLabelsWithTheirRows) {
   }
 }
 
+// A real x y z scan mixed with a simulated one: neither keeps its remission, or the network could
+// tell real pixels from simulated ones by it; unmixed, the scan with remission keeps it.
+TEST(AdaptationLoader, AMixWithAScanWithoutRemissionDropsTheOthersToo) {
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  auto labelled = SemanticKittiDataset::open(linkScan(dir.file("sim"), false), {});
+  const fs::path real = fs::path(dir.file("real")) / "sequences" / "00";
+  fs::create_directories(real / "velodyne");
+  fs::create_directories(real / "labels");
+  const std::string pcd =
+      test::sharedData("semantickitti_seq00_run/sequences/00/velodyne/000003.pcd");
+  fs::create_symlink(pcd, real / "velodyne" / "000003.pcd");
+  ScanEntry probe;
+  probe.scan_path = pcd;
+  const auto pcd_scan = SemanticKittiDataset::loadScan(probe);
+  ASSERT_TRUE(pcd_scan);
+  ASSERT_FALSE(hasRemission(*pcd_scan));
+  {
+    std::ofstream out(real / "labels" / "000003.label", std::ios::binary);
+    const std::vector<uint32_t> zeros(pcd_scan->size(), 0);
+    out.write(reinterpret_cast<const char*>(zeros.data()), zeros.size() * sizeof(uint32_t));
+  }
+  auto pseudo = SemanticKittiDataset::open(dir.file("real"), {});
+  ASSERT_TRUE(labelled && pseudo);
+  const auto schema = *LabelSchema::load(defaultSchemaPath());
+  SampleRecipe recipe{
+      test::tinyArchitecture(), {0.f, 0.3f, 0.f, 0.f, 0.f}, {1.f, 0.15f, 1.f, 1.f, 1.f}, false, {}};
+  recipe.config.setInputSize(64, 512);  // no resize: occupied pixels keep exact values
+  for (const double probability : {1.0, 0.0}) {
+    BatchCompositionOptions o;
+    o.pseudo_ratio = 0.5;
+    o.mixing.mode = MixMode::kLaserMix;
+    o.mixing.probability = probability;
+    SampleLoader loader({labelled->allScans(), pseudo->allScans()}, schema, recipe, 2, o, 0, 0);
+    const TrainingBatch batch = loader.make(0);
+    ASSERT_TRUE(batch.error.empty()) << batch.error;
+    for (int slot = 0; slot < 2; ++slot) {
+      const auto occupied = batch.occupied[slot];
+      const auto intensity = batch.input[slot][1].masked_select(occupied);
+      const bool stripped = torch::allclose(intensity, torch::full_like(intensity, -2.f));
+      // Slot 0 is the simulated (.bin) scan, slot 1 the real PCD.
+      EXPECT_EQ(stripped, probability == 1.0 || slot == 1)
+          << "p " << probability << " slot " << slot;
+    }
+  }
+}
+
 TrainingOptions tinyAdaptationRun(const test::TempDir& dir, const std::string& out,
                                   int64_t iterations) {
   TrainingOptions o;
