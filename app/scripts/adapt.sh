@@ -94,7 +94,7 @@ done
 [ "$rounds" -ge 1 ] 2>/dev/null || die "--rounds must be at least 1"
 mkdir -p "$work"
 work="$(cd "$work" && pwd)"
-held_out="$(cd "$held_out" && pwd)"
+held_out="$(realpath "$held_out")"
 log() { echo "adapt.sh: $*" >&2; }
 
 # --- The real scans: links in WORK/real/sequences/00/velodyne, their sources in sources.txt.
@@ -102,15 +102,17 @@ list="$work/real-sources.new"
 : > "$list"
 for path in "${real[@]}"; do
   [ -e "$path" ] || die "$path: no such file or folder"
-  absolute="$(realpath "$path")"
-  case "$absolute/" in
-    "$held_out"/*) die "$path lies in the held-out dataset $held_out: refusing to train on it" ;;
-  esac
-  if [ -d "$absolute" ]; then
-    find "$absolute" -type f \( -name '*.bin' -o -name '*.pcd' \) | LC_ALL=C sort >> "$list"
+  if [ -d "$path" ]; then
+    find -L "$path" -type f \( -name '*.bin' -o -name '*.pcd' \) | LC_ALL=C sort
   else
-    echo "$absolute" >> "$list"
-  fi
+    echo "$path"
+  fi | while IFS= read -r scan; do
+    absolute="$(realpath "$scan")"  # links resolved: a link into the held-out set is caught
+    case "$absolute" in
+      "$held_out"/*) die "$scan lies in the held-out dataset $held_out: refusing to train on it" ;;
+    esac
+    echo "$absolute"
+  done >> "$list"
 done
 [ -s "$list" ] || die "no .bin or .pcd scans under the --real paths"
 real_set="$work/real"

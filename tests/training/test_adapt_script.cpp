@@ -123,6 +123,14 @@ TEST_F(AdaptScript, RefusesValidationScansInTheUnlabelledInput) {
       adapt(" --real " + sharedData("semantickitti/sequences/00/velodyne/000001.bin"));
   EXPECT_EQ(inside.exit_code, 2);
   EXPECT_NE(inside.err.find("lies in the held-out dataset"), std::string::npos) << inside.err;
+  // So is a link to one in a folder of links.
+  fs::create_directories(dir_.file("links"));
+  fs::create_symlink(sharedData("semantickitti/sequences/00/velodyne/000002.bin"),
+                     dir_.file("links/scan.bin"));
+  const auto linked = adapt(" --real " + dir_.file("links"));
+  EXPECT_EQ(linked.exit_code, 2);
+  EXPECT_NE(linked.err.find("links/scan.bin lies in the held-out dataset"), std::string::npos)
+      << linked.err;
 }
 
 }  // namespace
