@@ -10,25 +10,27 @@
 namespace lps {
 namespace {
 
-uint64_t segmentKey(int learning_class, uint32_t instance) {
-  return (static_cast<uint64_t>(learning_class) << 32) | instance;
+// The benchmark's segment id is the whole raw label (semantic and instance bits), so raw classes
+// that share a learning class (road 40 and lane-marking 60) stay separate segments.
+uint64_t segmentKey(int learning_class, uint32_t raw_label) {
+  return (static_cast<uint64_t>(learning_class) << 32) | raw_label;
 }
 int classOfSegment(uint64_t key) { return static_cast<int>(key >> 32); }
 
 struct TruePositive {
   int learning_class;
-  uint32_t gt_instance;
-  uint32_t pred_instance;
+  uint32_t gt_label;
+  uint32_t pred_label;
   double iou;
 };
 
-// Per class sum of the TP IoUs in eval_np.py's order: np.unique sorts the (gt, pred) instance
-// pairs by GT instance, then predicted instance, and np.sum adds them pairwise.
+// Per class sum of the TP IoUs in eval_np.py's order: np.unique sorts the (gt, pred) segment id
+// pairs by GT raw label, then predicted raw label, and np.sum adds them pairwise.
 std::vector<double> iouSumsAsNumpy(std::vector<TruePositive> matches, int num_classes) {
   std::sort(matches.begin(), matches.end(), [](const TruePositive& a, const TruePositive& b) {
     if (a.learning_class != b.learning_class) return a.learning_class < b.learning_class;
-    if (a.gt_instance != b.gt_instance) return a.gt_instance < b.gt_instance;
-    return a.pred_instance < b.pred_instance;
+    if (a.gt_label != b.gt_label) return a.gt_label < b.gt_label;
+    return a.pred_label < b.pred_label;
   });
   std::vector<double> sums(num_classes, 0.0);
   std::vector<double> ious;
@@ -97,7 +99,7 @@ Result<PanopticCounts> PanopticEvaluator::countScan(const PanopticLabels& gt,
       gc = lookup(g, g_unknown);
       g_ignored = ignored[gc];
       if (!g_ignored) {
-        g_index = gt_segments.indexOf(segmentKey(gc, PanopticLabels::instanceOf(g)));
+        g_index = gt_segments.indexOf(segmentKey(gc, g));
         if (g_index == gt_area.size()) gt_area.push_back(0);
       }
     }
@@ -107,7 +109,7 @@ Result<PanopticCounts> PanopticEvaluator::countScan(const PanopticLabels& gt,
       pc = lookup(p, p_unknown);
       p_ignored = ignored[pc];
       if (!p_ignored) {
-        p_index = pred_segments.indexOf(segmentKey(pc, PanopticLabels::instanceOf(p)));
+        p_index = pred_segments.indexOf(segmentKey(pc, p));
         if (p_index == pred_area.size()) pred_area.push_back(0);
       }
     }

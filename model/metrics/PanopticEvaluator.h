@@ -4,8 +4,10 @@
 // - raw semantic ids of GT and prediction go through the schema's learning_map; raw ids it does
 //   not know become class 0, as the script's zero-filled lookup table makes them;
 // - points whose GT class is ignored are removed before anything else;
-// - per evaluated class, a segment is one (learning class, instance id) value, in GT and in the
-//   prediction separately; stuff with instance 0 is one segment, a thing with instance 0 too;
+// - per evaluated class, a segment is one full raw label (semantic and instance bits, the script's
+//   segment id), in GT and in the prediction separately: road (40) and lane-marking (60) are two
+//   road segments, car (10) and moving-car (252) with one instance id two car segments; stuff
+//   with instance 0 is one segment per raw class, a thing with instance 0 too;
 // - a GT/predicted segment pair of the same class with IoU > 0.5 is a TP (its IoU is summed);
 //   unmatched segments with at least min_points points are FN (GT) or FP (prediction), for
 //   stuff classes too; TPs need no minimum size.

@@ -42,9 +42,10 @@ inline std::vector<BruteForceClass> bruteForcePanoptic(const LabelSchema& schema
         if (gc == cl && pc == cl) ++out[cl].sem_tp;
         if (gc != cl && pc == cl) ++out[cl].sem_fp;
         if (gc == cl && pc != cl) ++out[cl].sem_fn;
-        if (gc == cl) ++gt_area[g[i] >> 16];
-        if (pc == cl) ++pred_area[p[i] >> 16];
-        if (gc == cl && pc == cl) ++overlap[{g[i] >> 16, p[i] >> 16}];
+        // A segment is one whole raw label, as the script's segment id.
+        if (gc == cl) ++gt_area[g[i]];
+        if (pc == cl) ++pred_area[p[i]];
+        if (gc == cl && pc == cl) ++overlap[{g[i], p[i]}];
       }
       std::map<uint32_t, bool> gt_matched, pred_matched;
       for (const auto& [ids, inter] : overlap) {

@@ -3,6 +3,7 @@ lps_add_gtest(test_metrics
     test_panoptic_evaluator.cpp
     test_reference_mean.cpp
     test_panoptic_real_data.cpp
+    test_panoptic_raw_classes.cpp
     test_border_iou.cpp
     test_scan_scores.cpp
     test_benchmark_layout.cpp

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -146,6 +147,100 @@ TEST(EvalCli, ThreadsDoNotChangeAnyFigureAndPerScanCsvIsWritten) {
     EXPECT_NE(line.find(",1,1,1,1,"), std::string::npos) << line;  // the untouched scans
   }
   EXPECT_EQ(count, 3);
+}
+
+// Per scan sizes of the segments the perturbation below touches, counted here from the GT files.
+struct RawClassSegments {
+  int64_t road = 0, lane_marking = 0;  // 40|0 and 60|0
+  uint32_t largest_car = 0;            // full label of the largest car (10) segment
+  int64_t largest_car_points = 0;
+  int64_t cars = 0;  // car segments (distinct full labels of learning class car)
+};
+
+RawClassSegments rawClassSegments(const LabelSchema& schema, const PanopticLabels& gt) {
+  std::map<uint32_t, int64_t> sizes;
+  for (uint32_t v : gt.values()) ++sizes[v];
+  RawClassSegments s;
+  for (const auto& [label, n] : sizes) {
+    if (label == 40) s.road = n;
+    if (label == 60) s.lane_marking = n;
+    const int c = schema.toLearning(PanopticLabels::semanticOf(label));
+    if (c < 0 || schema.learningName(c) != "car") continue;
+    ++s.cars;
+    if (PanopticLabels::semanticOf(label) == 10 && n > s.largest_car_points) {
+      s.largest_car = label;
+      s.largest_car_points = n;
+    }
+  }
+  return s;
+}
+
+TEST(EvalCli, RawClassesSharingALearningClassAreSeparateSegmentsOnTheRealScans) {
+  // The benchmark's segment id is the whole label: predicting lane-marking (60) as road (40)
+  // merges two GT road segments into one predicted one, and predicting a quarter of a car as
+  // moving-car (252) with the same instance bits splits it in two.
+  LPS_REQUIRE_SHARED_DATA();
+  auto schema = LabelSchema::load(defaultSchemaPath());
+  ASSERT_TRUE(schema.isOk());
+  test::TempDir dir;
+  const fs::path predictions = makePredictions(dir);
+  double road_iou_sum = 0.0, car_iou_sum = 0.0;
+  int64_t cars = 0;
+  int scans = 0;
+  for (const char* frame : {"000000", "000001", "000002"}) {
+    const fs::path file =
+        predictions / "sequences" / "00" / "predictions" / (std::string(frame) + ".label");
+    auto pred = readLabelFile(file.string());
+    ASSERT_TRUE(pred.isOk());
+    const RawClassSegments gt = rawClassSegments(*schema, *pred);  // still a copy of the GT
+    ASSERT_GE(gt.lane_marking, 50) << frame;  // so the lone GT lane-marking segment is a FN
+    ASSERT_GT(gt.road, gt.lane_marking) << frame;
+    const int64_t moved = gt.largest_car_points / 4;
+    ASSERT_GE(moved, 50) << frame;  // so the moving-car part is a FP
+    int64_t left_to_move = moved;
+    for (std::size_t i = 0; i < pred->size(); ++i) {
+      const uint32_t v = pred->values()[i];
+      if (v == 60) pred->set(i, 40, 0);
+      if (v == gt.largest_car && left_to_move > 0) {
+        pred->set(i, 252, PanopticLabels::instanceOf(v));
+        --left_to_move;
+      }
+    }
+    ASSERT_TRUE(writeLabelFile(file.string(), *pred).isOk());
+    road_iou_sum += static_cast<double>(gt.road) / static_cast<double>(gt.road + gt.lane_marking);
+    car_iou_sum += (gt.cars - 1) + static_cast<double>(gt.largest_car_points - moved) /
+                                       static_cast<double>(gt.largest_car_points);
+    cars += gt.cars;
+    ++scans;
+  }
+
+  const CommandResult r = runLps(dir, evalArgs(predictions) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& road = j["classes"]["road"];
+  EXPECT_EQ(road["tp"], scans);
+  EXPECT_EQ(road["fn"], scans);
+  EXPECT_EQ(road["fp"], 0);
+  const double road_sq = road_iou_sum / scans, road_rq = scans / (scans + 0.5 * scans);
+  EXPECT_NEAR(road["sq"].get<double>(), road_sq, 1e-12);
+  EXPECT_NEAR(road["pq"].get<double>(), road_sq * road_rq, 1e-12);
+  EXPECT_EQ(road["iou"].get<double>(), 1.0);  // lane-marking is road to the semantics
+
+  const nlohmann::json& car = j["classes"]["car"];
+  EXPECT_EQ(car["tp"], cars);
+  EXPECT_EQ(car["fp"], scans);
+  EXPECT_EQ(car["fn"], 0);
+  const double car_sq = car_iou_sum / cars, car_rq = cars / (cars + 0.5 * scans);
+  EXPECT_NEAR(car["sq"].get<double>(), car_sq, 1e-12);
+  EXPECT_NEAR(car["pq"].get<double>(), car_sq * car_rq, 1e-12);
+
+  // The GT moving-motorcyclists (255) match themselves; every other present class scores 1.
+  const std::set<std::string> present = classesInGt();
+  ASSERT_TRUE(present.count("motorcyclist"));
+  EXPECT_EQ(j["classes"]["motorcyclist"]["pq"].get<double>(), 1.0);
+  const double pq_mean = (present.size() - 2 + road_sq * road_rq + car_sq * car_rq) / 19.0;
+  EXPECT_NEAR(j["pq_mean"].get<double>(), pq_mean, 1e-12);
+  EXPECT_DOUBLE_EQ(j["iou_mean"].get<double>(), present.size() / 19.0);
 }
 
 TEST(EvalCli, PrintsAPercentTable) {
