@@ -1,5 +1,6 @@
 #include "model/annotation/ScanExport.h"
 
+#include <cstring>
 #include <filesystem>
 #include <set>
 
@@ -19,6 +20,30 @@ Status copyFileAtomically(const std::string& from, const std::string& to) {
   return writeFileAtomically(to, bytes->data(), bytes->size());
 }
 
+// The scan as a KITTI .bin: LidarPoint has the record's layout (static_assert in Scan.h).
+Status writeScanAsKittiBin(const Scan& scan, const std::string& path) {
+  return writeFileAtomically(path, scan.points.data(), scan.points.size() * sizeof(LidarPoint));
+}
+
+// Reads the written pair back: same point records bit for bit, same labels.
+Status verifyWritten(const Scan& scan, const PanopticLabels& labels, const std::string& bin_path,
+                     const std::string& label_path) {
+  Result<Scan> bin = readKittiBin(bin_path);
+  if (!bin) return badInput("export check: " + bin.message());
+  if (bin->size() != scan.size() ||
+      std::memcmp(bin->points.data(), scan.points.data(), scan.size() * sizeof(LidarPoint)) != 0) {
+    return badInput(bin_path + ": export check failed: the file read back holds " +
+                    std::to_string(bin->size()) + " points that differ from the " +
+                    std::to_string(scan.size()) + " points written");
+  }
+  Result<PanopticLabels> back = readLabelFile(label_path, scan.size());
+  if (!back) return badInput("export check: " + back.message());
+  if (back->values() != labels.values()) {
+    return badInput(label_path + ": export check failed: the labels read back differ");
+  }
+  return Status::ok();
+}
+
 Status makeFolder(const fs::path& folder) {
   std::error_code ec;
   fs::create_directories(folder, ec);
@@ -28,9 +53,10 @@ Status makeFolder(const fs::path& folder) {
 
 }  // namespace
 
-Status exportScans(const std::vector<ExportItem>& items, const std::string& out_root,
-                   const ExportProgress& progress) {
+Result<std::size_t> exportScans(const std::vector<ExportItem>& items, const std::string& out_root,
+                                const ExportProgress& progress) {
   std::set<std::string> sequences_done;
+  std::size_t written = 0;
   for (std::size_t k = 0; k < items.size(); ++k) {
     const ExportItem& item = items[k];
     Result<Scan> scan = readPointCloud(item.scan_path);
@@ -39,7 +65,7 @@ Status exportScans(const std::vector<ExportItem>& items, const std::string& out_
     if (!labels) return labels.error();
     const fs::path sequence = fs::path(out_root) / "sequences" / item.sequence;
     for (const char* sub : {"velodyne", "labels"}) {
-      if (Status s = makeFolder(sequence / sub); !s) return s;
+      if (Status s = makeFolder(sequence / sub); !s) return s.error();
     }
     if (sequences_done.insert(item.sequence).second) {
       // poses.txt and calib.txt sit beside velodyne/ in the source sequence.
@@ -49,23 +75,19 @@ Status exportScans(const std::vector<ExportItem>& items, const std::string& out_
         if (!fs::exists(source / name, ec)) continue;
         if (Status s = copyFileAtomically((source / name).string(), (sequence / name).string());
             !s) {
-          return s;
+          return s.error();
         }
       }
     }
-    if (Status s = copyFileAtomically(item.scan_path,
-                                      (sequence / "velodyne" / (item.frame + ".bin")).string());
-        !s) {
-      return s;
-    }
-    if (Status s = writeLabelFile((sequence / "labels" / (item.frame + ".label")).string(),
-                                  labels.value());
-        !s) {
-      return s;
-    }
-    if (progress && !progress(k + 1, items.size())) return Status::ok();
+    const std::string bin_path = (sequence / "velodyne" / (item.frame + ".bin")).string();
+    const std::string label_path = (sequence / "labels" / (item.frame + ".label")).string();
+    if (Status s = writeScanAsKittiBin(*scan, bin_path); !s) return s.error();
+    if (Status s = writeLabelFile(label_path, labels.value()); !s) return s.error();
+    if (Status s = verifyWritten(*scan, *labels, bin_path, label_path); !s) return s.error();
+    ++written;
+    if (progress && !progress(k + 1, items.size())) break;
   }
-  return Status::ok();
+  return written;
 }
 
 }  // namespace lps
