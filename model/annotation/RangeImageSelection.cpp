@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "model/viewing/StrokeSegment.h"
+
 namespace lps {
 namespace {
 
@@ -92,6 +94,33 @@ std::vector<int> brushPixels(const RangeImage& image, int row, int col,
     }
   }
   // A disk wider than the panorama reaches some columns from both sides.
+  std::sort(pixels.begin(), pixels.end());
+  pixels.erase(std::unique(pixels.begin(), pixels.end()), pixels.end());
+  return pixels;
+}
+
+std::vector<int> brushStrokePixels(const RangeImage& image, int row0, int col0, int row1, int col1,
+                                   const BrushOptions& options) {
+  const float r = std::max(options.radius_pixels, 0.f);
+  const int reach = static_cast<int>(std::floor(r));
+  const int w = image.width();
+  // The segment runs across the image as drawn (a drag from column 10 to 2040 crosses the
+  // whole view); only the disk around it wraps at the seam.
+  const int dcol = col1 - col0, drow = row1 - row0;
+  const double r2 = static_cast<double>(r) * r;
+  const int dc_first = std::min(0, dcol) - reach, dc_last = std::max(0, dcol) + reach;
+  std::vector<int> pixels;
+  for (int dr = std::min(0, drow) - reach; dr <= std::max(0, drow) + reach; ++dr) {
+    const int rr = row0 + dr;
+    if (rr < 0 || rr >= image.height()) continue;
+    for (int dc = dc_first; dc <= dc_last; ++dc) {
+      if (squaredDistanceToSegment(dc, dr, 0, 0, dcol, drow) > r2) continue;
+      const int cc = stepColumn(col0, dc, w, options.wrap_columns);
+      if (cc < 0) continue;
+      const int pixel = image.pixelIndex(rr, cc);
+      if (image.pointCountAt(pixel) > 0) pixels.push_back(pixel);
+    }
+  }
   std::sort(pixels.begin(), pixels.end());
   pixels.erase(std::unique(pixels.begin(), pixels.end()), pixels.end());
   return pixels;

@@ -73,6 +73,12 @@ std::vector<int> brushPixels(const RangeImage& image, int row, int col,
                              const BrushOptions& options);
 Result<std::vector<uint32_t>> brushPoints(const RangeImage& image, int row, int col,
                                           const BrushOptions& options);
+// The brush swept from pixel (row0, col0) to (row1, col1), one stroke step between two mouse
+// samples: pixels whose centre is within the radius of the segment joining the two centres
+// (StrokeSegment.h); empty pixels skipped, ascending. The segment runs across the image as
+// drawn; with wrap_columns the disk around it wraps at the 360 degree seam, as brushPixels.
+std::vector<int> brushStrokePixels(const RangeImage& image, int row0, int col0, int row1, int col1,
+                                   const BrushOptions& options);
 
 // Flood fill from the seed over occupied pixels; ascending pixel indices. Empty seed: none.
 Result<std::vector<int>> regionFillPixels(const RangeImage& image, int seed_row, int seed_col,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/viewing/StrokeSegment.h"
+
 namespace lps {
 
 namespace {
@@ -93,6 +95,18 @@ std::vector<uint32_t> pointsInScreenCircle(const ScreenProjection& p,
   const float r2 = radius * radius;
   return selectWhere(p, eligible, [&](float x, float y) {
     return (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r2;
+  });
+}
+
+std::vector<uint32_t> pointsInScreenStroke(const ScreenProjection& p,
+                                           const std::vector<uint8_t>& eligible, float x0, float y0,
+                                           float x1, float y1, float radius) {
+  const double r2 = static_cast<double>(radius) * radius;
+  const float left = std::min(x0, x1) - radius, right = std::max(x0, x1) + radius;
+  const float top = std::min(y0, y1) - radius, bottom = std::max(y0, y1) + radius;
+  return selectWhere(p, eligible, [&](float x, float y) {
+    if (x < left || x > right || y < top || y > bottom) return false;
+    return squaredDistanceToSegment(x, y, x0, y0, x1, y1) <= r2;
   });
 }
 

@@ -65,6 +65,11 @@ std::vector<uint8_t> depthVisiblePoints(const ScreenProjection& projection,
 std::vector<uint32_t> pointsInScreenCircle(const ScreenProjection& projection,
                                            const std::vector<uint8_t>& eligible, float cx, float cy,
                                            float radius);
+// The brush swept from (x0, y0) to (x1, y1): points within `radius` of that segment (one
+// stroke step between two mouse samples; StrokeSegment.h).
+std::vector<uint32_t> pointsInScreenStroke(const ScreenProjection& projection,
+                                           const std::vector<uint8_t>& eligible, float x0, float y0,
+                                           float x1, float y1, float radius);
 std::vector<uint32_t> pointsInScreenBox(const ScreenProjection& projection,
                                         const std::vector<uint8_t>& eligible, float x0, float y0,
                                         float x1, float y1);

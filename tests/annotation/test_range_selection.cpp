@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -187,6 +188,56 @@ TEST(Brush, MatchesBruteForceDisk) {
   }
   const HandImage h = randomImage(rng, 4, 4);
   EXPECT_FALSE(brushPoints(h.image, 4, 0, BrushOptions()));
+}
+
+// Pixels whose centre lies within `radius` of the segment between two pixel centres, the disk
+// wrapping at the seam (some copy of the pixel shifted by whole image widths is near enough).
+std::set<int> bruteForceStrokePixels(const HandImage& h, int row0, int col0, int row1, int col1,
+                                     float radius, bool wrap) {
+  std::set<int> out;
+  const int H = h.assignment.height, W = h.assignment.width;
+  const double sx = col1 - col0, sy = row1 - row0, length2 = sx * sx + sy * sy;
+  for (int r = 0; r < H; ++r) {
+    for (int c = 0; c < W; ++c) {
+      for (int k = wrap ? -3 : 0; k <= (wrap ? 3 : 0); ++k) {
+        const double px = c + k * W - col0, py = r - row0;
+        const double t = length2 > 0 ? std::clamp((px * sx + py * sy) / length2, 0.0, 1.0) : 0.0;
+        const double ex = px - t * sx, ey = py - t * sy;
+        if (ex * ex + ey * ey <= double(radius) * radius) out.insert(r * W + c);
+      }
+    }
+  }
+  return out;
+}
+
+TEST(Brush, StrokeBetweenSamplesCoversThePathNotOnlyTheEnds) {
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 60; ++trial) {
+    const HandImage h = randomImage(rng, 10, 40);
+    const int r0 = static_cast<int>(rng() % 10), c0 = static_cast<int>(rng() % 40);
+    const int r1 = static_cast<int>(rng() % 10), c1 = static_cast<int>(rng() % 40);
+    const float radius = 0.5f + (trial % 8) * 1.3f;
+    const bool wrap = trial % 2 == 1, hidden = trial % 4 < 2;
+    const auto options = BrushOptions().radiusPixels(radius).wrapColumns(wrap).hiddenPoints(
+        HiddenPointOptions().includeHidden(hidden).hiddenRangeTolerance(0.5f));
+    const auto stroke = pointsOfPixels(h.image, brushStrokePixels(h.image, r0, c0, r1, c1, options),
+                                       options.hidden);
+    EXPECT_EQ(
+        std::set<uint32_t>(stroke.begin(), stroke.end()),
+        bruteForcePoints(h, bruteForceStrokePixels(h, r0, c0, r1, c1, radius, wrap), 0.5f, hidden))
+        << "trial " << trial;
+  }
+  // A zero-length step is the brush disk itself.
+  const HandImage h = randomImage(rng, 8, 16);
+  const auto options = BrushOptions().radiusPixels(2.5f);
+  EXPECT_EQ(brushStrokePixels(h.image, 3, 5, 3, 5, options), brushPixels(h.image, 3, 5, options));
+  // A 12-column step with radius 1 reaches the pixels between the two dabs.
+  const auto step = brushStrokePixels(h.image, 4, 2, 4, 14, BrushOptions().radiusPixels(1.f));
+  for (int c = 2; c <= 14; ++c) {
+    const int pixel = h.image.pixelIndex(4, c);
+    if (h.image.pointCountAt(pixel) == 0) continue;
+    EXPECT_TRUE(std::binary_search(step.begin(), step.end(), pixel)) << "column " << c;
+  }
 }
 
 // Reference point-in-polygon test (PNPOLY-style ray cast to the right, even-odd).

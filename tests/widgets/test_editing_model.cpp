@@ -52,6 +52,12 @@ TEST(ScreenSelection, ProjectsAndSelectsByHandWorkedPositions) {
   EXPECT_FLOAT_EQ(p.y[4], 75.f);
   EXPECT_FLOAT_EQ(p.depth[4], 20.f);
   EXPECT_EQ(pointsInScreenCircle(p, {}, 100, 50, 26), (std::vector<uint32_t>{0, 2}));
+  // A brush step from (100, 50) to (150, 50), radius 10: points 0 and 1 lie on the path, point 2
+  // is 25 px off it; a zero-length step is the circle.
+  EXPECT_EQ(pointsInScreenStroke(p, {}, 100, 50, 150, 50, 10), (std::vector<uint32_t>{0, 1}));
+  EXPECT_EQ(pointsInScreenStroke(p, {}, 125, 50, 125, 50, 26), (std::vector<uint32_t>{0, 1}));
+  EXPECT_EQ(pointsInScreenStroke(p, {}, 100, 60, 150, 60, 10), (std::vector<uint32_t>{0, 1}));
+  EXPECT_TRUE(pointsInScreenStroke(p, {}, 100, 61, 150, 61, 10).empty());
   EXPECT_EQ(pointsInScreenBox(p, {}, 40, 20, 160, 60), (std::vector<uint32_t>{0, 1, 2}));
   EXPECT_EQ(pointsInScreenBox(p, {1, 0, 1, 1, 1}, 40, 20, 160, 60), (std::vector<uint32_t>{0, 2}));
   // A square around the centre and the lower-left point, not the others.
