@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "model/annotation/JournalChecksum.h"
 #include "model/annotation/ProvenanceFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
@@ -46,6 +47,11 @@ Result<AnnotationDocument> AnnotationDocument::create(std::shared_ptr<const Scan
   doc.provenance_ = std::move(provenance);
   doc.label_path_ = std::move(label_path);
   doc.provenance_note_ = std::move(provenance_note);
+  if (!doc.label_path_.empty()) {
+    // Unreadable counts as absent: a later save then finds the file "changed" and asks.
+    Result<LabelFileStamp> stamp = stampLabelFile(doc.label_path_);
+    if (stamp) doc.disk_stamp_ = *stamp;
+  }
   return doc;
 }
 
@@ -115,7 +121,28 @@ bool AnnotationDocument::moveInHistory(bool forward) {
 
 // --- saving --------------------------------------------------------------------------------
 
-Status AnnotationDocument::save() { return saveAs(label_path_); }
+Status AnnotationDocument::save(OnDiskChange on_change) {
+  if (on_change == OnDiskChange::kRefuse && !label_path_.empty()) {
+    Result<bool> changed = labelFileChangedOnDisk();
+    if (!changed) return changed.error();
+    if (*changed) {
+      return badInput(label_path_ +
+                      ": the label file changed on disk since it was read; not overwritten "
+                      "(the edits are kept)");
+    }
+  }
+  return saveAs(label_path_);
+}
+
+Result<bool> AnnotationDocument::labelFileChangedOnDisk() const {
+  return labelFileChangedSince(label_path_, disk_stamp_);
+}
+
+void AnnotationDocument::noteLabelsWereRead(const PanopticLabels& read) {
+  if (disk_stamp_.exists && disk_stamp_.checksum != labelsChecksum(read)) {
+    disk_stamp_ = stampOfLabels(read);
+  }
+}
 
 Status AnnotationDocument::saveAs(const std::string& label_path) {
   if (label_path.empty()) return badInput("no label file path to save to");
@@ -135,6 +162,8 @@ Status AnnotationDocument::saveAs(const std::string& label_path) {
     journal_.reset();
   }
   label_path_ = label_path;
+  Result<LabelFileStamp> written = stampLabelFile(label_path_);
+  disk_stamp_ = written ? *written : stampOfLabels(labels_);
   history_.markClean();
   stroke_has_step_ = false;
   notify(DocumentChange::Kind::kSaved, {});

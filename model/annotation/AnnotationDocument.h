@@ -22,6 +22,7 @@
 #include "model/annotation/EditJournal.h"
 #include "model/annotation/InstanceIds.h"
 #include "model/annotation/LabelDiff.h"
+#include "model/annotation/LabelFileStamp.h"
 #include "model/annotation/Provenance.h"
 #include "model/annotation/UndoHistory.h"
 #include "model/core/PanopticLabels.h"
@@ -125,9 +126,17 @@ class AnnotationDocument {
   // --- saving -------------------------------------------------------------------------------
   // Atomic write to the label path (keeping `.bak`) and of the provenance beside it; clears
   // dirty and deletes the journal. On failure the old label file, the edits and the journal stay.
-  Status save();
-  // Same, to another path, which becomes the document's label path.
+  // When the label file changed on disk since the document read or last wrote it (another
+  // window or program saved it), kRefuse fails and writes nothing; kOverwrite replaces it.
+  enum class OnDiskChange { kRefuse, kOverwrite };
+  Status save(OnDiskChange on_change = OnDiskChange::kRefuse);
+  // Same, to another path, which becomes the document's label path (no check of that path).
   Status saveAs(const std::string& label_path);
+  // Whether the label file differs from what the document read or last wrote there.
+  Result<bool> labelFileChangedOnDisk() const;
+  // The labels the document starts from were read from its label file earlier (a cached scan):
+  // if the file holds other labels now, it changed on disk since they were read.
+  void noteLabelsWereRead(const PanopticLabels& read);
 
   // --- autosave journal (labels/.NNNNNN.label.journal) ---------------------------------------
   void enableAutosave(const JournalOptions& options = {});
@@ -178,6 +187,7 @@ class AnnotationDocument {
   std::vector<Provenance> provenance_;
   std::string provenance_note_;
   std::string label_path_;
+  LabelFileStamp disk_stamp_;  // the label file as last read or written
   UndoHistory history_;
   uint64_t revision_ = 0;
   bool in_stroke_ = false;

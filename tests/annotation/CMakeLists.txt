@@ -9,4 +9,5 @@ lps_add_gtest(test_annotation
     test_history_and_classes.cpp
     test_scan_export.cpp
     test_provenance_file.cpp
+    test_document_disk_changes.cpp
   LIBS lps_model)
