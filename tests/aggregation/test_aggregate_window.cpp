@@ -9,6 +9,8 @@
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -148,11 +150,22 @@ TEST_F(AggregateWindowTest, BrushStrokeIsOneEditOverEveryScan) {
   window_->setTool(CloudTool::kBrush);
   PointCloudView* view = window_->view();
   const QPoint from(420, 330), to(480, 350);
-  // Drawn points within the brush radius (20 px) of the two samples, expanded to their voxels.
+  // Drawn points within the brush radius (20 px) of the path between the two samples (a swept
+  // disk, not two dabs 63 px apart), expanded to their voxels: the foot of the perpendicular on
+  // the segment, clamped to its ends.
   const ScreenProjection projection = view->projectDrawnPoints();
-  std::vector<uint32_t> drawn = pointsInScreenCircle(projection, {}, from.x(), from.y(), 20.f);
-  const auto more = pointsInScreenCircle(projection, {}, to.x(), to.y(), 20.f);
-  drawn.insert(drawn.end(), more.begin(), more.end());
+  const double sx = to.x() - from.x(), sy = to.y() - from.y();
+  std::vector<uint32_t> drawn;
+  for (uint32_t i = 0; i < projection.depth.size(); ++i) {
+    if (projection.depth[i] <= 0.f) continue;
+    const double px = projection.x[i] - from.x(), py = projection.y[i] - from.y();
+    const double t = std::clamp((px * sx + py * sy) / (sx * sx + sy * sy), 0.0, 1.0);
+    if (std::hypot(px - t * sx, py - t * sy) <= 20.0) drawn.push_back(i);
+  }
+  // The path covers points that neither sample's disk does.
+  const auto dabs = pointsInScreenCircle(projection, {}, from.x(), from.y(), 20.f).size() +
+                    pointsInScreenCircle(projection, {}, to.x(), to.y(), 20.f).size();
+  ASSERT_GT(drawn.size(), dabs);
   const auto expected = window_->aggregate()->splitByScan(window_->displaySubset().expand(drawn));
 
   std::size_t scans_hit = 0;

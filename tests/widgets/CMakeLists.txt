@@ -14,4 +14,11 @@ if(TARGET lps_widgets)
   lps_add_gtest(test_studio_editing
     SOURCES studio_test_main.cpp test_studio_editing.cpp
     LIBS lps_widgets Qt5::Test)
+  # Annotator safety (issue 19): export from PCD, the instance panel on a scan switch, brush
+  # strokes along the mouse path, label files shared with the aggregation window or changed on
+  # disk.
+  lps_add_gtest(test_studio_safety
+    SOURCES studio_test_main.cpp test_safety_export.cpp test_safety_instances.cpp
+      test_safety_strokes.cpp test_safety_documents.cpp
+    LIBS lps_widgets Qt5::Test)
 endif()

@@ -69,12 +69,15 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
 }
 
 void AggregateWindow::connectBrush() {
+  // Each sample sweeps the brush from the previous one, so a fast drag leaves no gaps.
   auto collect = [this](QPointF pos) {
     const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
-    const auto points =
-        pointsInScreenCircle(stroke_projection_, {}, static_cast<float>(pos.x()) * ratio,
-                             static_cast<float>(pos.y()) * ratio, brush_radius_ * ratio);
+    const auto points = pointsInScreenStroke(
+        stroke_projection_, {}, static_cast<float>(last_brush_pos_.x()) * ratio,
+        static_cast<float>(last_brush_pos_.y()) * ratio, static_cast<float>(pos.x()) * ratio,
+        static_cast<float>(pos.y()) * ratio, brush_radius_ * ratio);
     stroke_points_.insert(stroke_points_.end(), points.begin(), points.end());
+    last_brush_pos_ = pos;
   };
   connect(view_, &PointCloudView::brushPressed, this,
           [this, collect](QPointF pos, Qt::KeyboardModifiers modifiers) {
@@ -82,6 +85,7 @@ void AggregateWindow::connectBrush() {
             stroke_projection_ = view_->projectDrawnPoints();
             stroke_points_.clear();
             stroke_mode_ = strokeModeFor(modifiers);
+            last_brush_pos_ = pos;
             collect(pos);
           });
   connect(view_, &PointCloudView::brushMoved, this, [this, collect](QPointF pos) {
@@ -347,8 +351,17 @@ Status AggregateWindow::moveInHistory(bool forward) {
 
 Result<std::size_t> AggregateWindow::save() {
   if (!annotation_) return badInput("no scans are aggregated");
+  const std::vector<std::size_t> dirty = annotation_->dirtyScans();
   auto saved = annotation_->save();
   updateActions();
+  // The scans that were dirty and are clean now were written (all of them unless one failed).
+  const std::vector<std::size_t> still_dirty = annotation_->dirtyScans();
+  QStringList written;
+  for (std::size_t scan : dirty) {
+    if (std::find(still_dirty.begin(), still_dirty.end(), scan) != still_dirty.end()) continue;
+    written << QString::fromStdString(annotation_->document(scan).labelPath());
+  }
+  if (!written.isEmpty()) emit labelFilesSaved(written);
   return saved;
 }
 

@@ -12,6 +12,7 @@
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QMainWindow>
+#include <QStringList>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,6 +98,8 @@ class AggregateWindow : public QMainWindow {
  signals:
   void loaded(bool ok, QString message);
   void edited();
+  // After a save: the label files written (each scan's .label path).
+  void labelFilesSaved(QStringList label_paths);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -139,9 +142,11 @@ class AggregateWindow : public QMainWindow {
   AggregateColouring colouring_ = AggregateColouring::kScan;
   std::vector<uint32_t> last_selection_;  // original points of the last stroke, for "mark moving"
   uint32_t picked_instance_ = 0;
-  // A brush stroke collects the drawn points under its samples and edits once, on release.
+  // A brush stroke collects the drawn points under the path of its samples and edits once, on
+  // release.
   ScreenProjection stroke_projection_;
   std::vector<uint32_t> stroke_points_;
+  QPointF last_brush_pos_;  // the stroke's previous sample (widget coordinates)
   StrokeMode stroke_mode_ = StrokeMode::kAssignClass;
   float brush_radius_ = 20.f;  // widget pixels
 };

@@ -41,6 +41,9 @@ void openAggregate(MainWindow* window) {
   aggregate->setObjectName("AggregateWindow");
   aggregate->setWindowFlag(Qt::Window);
   aggregate->setAttribute(Qt::WA_DeleteOnClose);
+  // Scans saved here are edited scans of the dataset: Export includes them.
+  QObject::connect(aggregate, &AggregateWindow::labelFilesSaved, window,
+                   &MainWindow::noteSavedLabelFiles);
   aggregate->show();
   aggregate->openWindow(QString::fromStdString(catalogue->path()),
                         QString::fromStdString(current.sequence), range.first, range.last);

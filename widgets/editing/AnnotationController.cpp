@@ -39,6 +39,8 @@ bool AnnotationController::open(ViewedScanPtr scan, const std::string& label_pat
     emit editRejected(QString::fromStdString(made.message()));
     return false;
   }
+  // A cached scan may hold labels read before another window saved the file.
+  if (scan->hasLabels()) made->noteLabelsWereRead(*scan->labels);
   scan_ = std::move(scan);
   document_.emplace(std::move(made.value()));
   document_->enableAutosave(JournalOptions().syncIntervalSeconds(options_.autosave_sync_seconds));
@@ -170,9 +172,9 @@ void AnnotationController::applySample(std::vector<uint32_t> points) {
 bool AnnotationController::undo() { return document_ && document_->undo(); }
 bool AnnotationController::redo() { return document_ && document_->redo(); }
 
-bool AnnotationController::save() {
+bool AnnotationController::save(AnnotationDocument::OnDiskChange on_change) {
   if (!document_) return false;
-  const Status status = document_->save();
+  const Status status = document_->save(on_change);
   const QString file = QString::fromStdString(document_->labelPath());
   if (!status) {
     emit saveFailed(file, QString::fromStdString(status.message()));

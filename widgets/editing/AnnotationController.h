@@ -79,7 +79,8 @@ class AnnotationController : public QObject {
 
   bool undo();
   bool redo();
-  bool save();
+  // Refuses (saveFailed) by default when the label file changed on disk since it was read.
+  bool save(AnnotationDocument::OnDiskChange on_change = AnnotationDocument::OnDiskChange::kRefuse);
   bool saveAs(const std::string& label_path);
   // Reports a failed document operation (instance panel) like a failed stroke.
   bool check(const Status& status);

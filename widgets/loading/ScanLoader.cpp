@@ -46,6 +46,10 @@ void ScanLoader::replace(int index, ViewedScanPtr scan) {
   if (index >= 0 && index < size()) cache_.insert(key(index), std::move(scan));
 }
 
+ViewedScanPtr ScanLoader::cached(int index) {
+  return index >= 0 && index < size() ? cache_.find(key(index)) : nullptr;
+}
+
 void ScanLoader::start(int index) {
   if (in_flight_.count(index)) return;  // its result will serve the request too
   in_flight_.insert(index);

@@ -35,6 +35,8 @@ class ScanLoader : public QObject {
   int wanted() const { return wanted_; }
   // Puts a changed scan (e.g. with a prediction attached) in place of the cached one.
   void replace(int index, ViewedScanPtr scan);
+  // The cached scan, null when it is not cached.
+  ViewedScanPtr cached(int index);
   const ScanCache& cache() const { return cache_; }
 
  signals:

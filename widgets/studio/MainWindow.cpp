@@ -13,6 +13,7 @@
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/InstancePanelDock.h"
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
@@ -117,6 +118,9 @@ void MainWindow::showScan(int index) {
     if (current_index_ >= 0) navigator_->setCurrent(static_cast<std::size_t>(current_index_));
     return;
   }
+  // No row (or selection) of this scan's instances outlives the switch: Merge or Delete must
+  // never act on the next scan's instances of the same ids. The rows come back with the scan.
+  if (index != current_index_) instance_panel_->clear();
   loader_->request(index);
 }
 
@@ -163,6 +167,7 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
 
 void MainWindow::onLoadFailed(int index, const QString& file, const QString& message) {
   status_->setLoading(QString());
+  refreshEditingPanels();  // the scan on screen stays: so do its instances
   if (index >= 0 && index < static_cast<int>(catalogue_ ? catalogue_->size() : 0)) {
     navigator_->setCurrent(static_cast<std::size_t>(index));
   }

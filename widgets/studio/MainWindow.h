@@ -6,7 +6,9 @@
 #include <QAction>
 #include <QFutureWatcher>
 #include <QMainWindow>
+#include <QStringList>
 #include <QTimer>
+#include <atomic>
 #include <map>
 #include <memory>
 #include <optional>
@@ -48,6 +50,14 @@ struct StudioOptions {
   // as it is (cancel the switch, leave the journal), so nothing blocks and nothing is lost.
   QString unsaved_answer;
   QString recovery_answer;
+  // A save finds the label file changed on disk since it was read (another window or program
+  // wrote it): "theirs" (reload it, dropping the edits), "overwrite", "copy" (save the edits
+  // beside it as NNNNNN.mine.label), "cancel"; empty = ask (without dialogs: cancel).
+  QString disk_change_answer;
+  StudioOptions& diskChangeAnswer(const QString& v) {
+    disk_change_answer = v;
+    return *this;
+  }
   EditingOptions editing;
   StudioOptions& unsavedAnswer(const QString& v) {
     unsaved_answer = v;
@@ -144,6 +154,12 @@ class MainWindow : public QMainWindow {
   // layout under `folder`, off the UI thread; exportFinished follows.
   bool exportEditedScans(const QString& folder);
   bool exportRunning() const;
+  // Label files of dataset scans saved by another window (the aggregation window): they are
+  // edited scans for Export. Paths that are no scan's label file are ignored.
+  void noteSavedLabelFiles(const QStringList& label_paths);
+  // Re-reads scan `index`'s label file into the cache, and into the views and a fresh document
+  // when it is the scan on screen (its unsaved edits and journal are dropped).
+  void reloadLabelsFromDisk(int index);
   QString keyMapText() const;
   QAction* undoAction() const { return undo_; }
   QAction* redoAction() const { return redo_; }
@@ -178,12 +194,14 @@ class MainWindow : public QMainWindow {
   void addEditingMenus(QMenu* file, QMenu* edit, QMenu* help);
   void openDocument();
   bool resolveUnsavedChanges();  // false: the user cancelled (or saving failed)
+  // The answer to a label file that changed on disk (StudioOptions::disk_change_answer).
+  QString askAboutDiskChange(const QString& label_path);
   void onLabelsChanged(const std::vector<uint32_t>& points);
   void refreshEditingPanels();
   void updateHistoryActions();
   void connectRangeTools();
   void connectCloudTools();
-  std::vector<uint32_t> rangeBrushPoints(int row, int col) const;
+  std::vector<uint32_t> rangeBrushPoints(int row, int col);  // advances the stroke's sample
   void beginCloudStroke();
   void frameInstance(const InstanceRef& instance);
   void runInstanceOperation(const Status& status);
@@ -252,9 +270,14 @@ class MainWindow : public QMainWindow {
   std::vector<uint8_t> editable_;
   ScreenProjection stroke_projection_;  // 3D stroke: screen positions fixed at its start
   std::vector<uint8_t> stroke_eligible_;
+  // A brush stroke's previous sample: range image (x = column, y = row) and 3D view (widget).
+  std::optional<QPoint> last_range_sample_;
+  QPointF last_cloud_sample_;
   std::map<int, std::string> edited_scans_;  // index -> saved label file: what Export writes
   QTimer* panel_refresh_ = nullptr;
   QFutureWatcher<Status>* export_watcher_ = nullptr;
+  std::shared_ptr<std::atomic<std::size_t>> exported_count_;  // written by the export worker
+  QString export_folder_;
   std::map<EditTool, QAction*> tool_actions_;
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;

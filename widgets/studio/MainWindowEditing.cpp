@@ -10,13 +10,17 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QPushButton>
+#include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 
 #include "model/annotation/RangeImageSelection.h"
 #include "model/annotation/ScanExport.h"
+#include "model/io/LabelFile.h"
 #include "model/viewing/ClassVisibility.h"
 #include "model/viewing/ColourPatch.h"
 #include "model/viewing/InstanceBoxes.h"
@@ -33,6 +37,8 @@
 #include "widgets/studio/StudioStatusBar.h"
 
 namespace lps {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -153,12 +159,18 @@ void MainWindow::createEditing() {
   });
 
   export_watcher_ = new QFutureWatcher<Status>(this);
+  exported_count_ = std::make_shared<std::atomic<std::size_t>>(0);
   connect(export_watcher_, &QFutureWatcher<Status>::finished, this, [this] {
     const Status status = export_watcher_->result();
     if (!status) errors_->report(tr("export"), QString::fromStdString(status.message()));
     status_->setLoading(QString());
-    emit exportFinished(status.isOk(),
-                        status ? tr("exported") : QString::fromStdString(status.message()));
+    const std::size_t count = exported_count_->load();
+    const QString message = !status ? QString::fromStdString(status.message())
+                            : count == 1
+                                ? tr("exported 1 scan to %1").arg(export_folder_)
+                                : tr("exported %1 scans to %2").arg(count).arg(export_folder_);
+    if (status) status_->setWarning(message);
+    emit exportFinished(status.isOk(), message);
   });
   connectRangeTools();
   connectCloudTools();
@@ -313,12 +325,15 @@ void MainWindow::setIncludeHidden(bool on) {
   }
 }
 
-std::vector<uint32_t> MainWindow::rangeBrushPoints(int row, int col) const {
+std::vector<uint32_t> MainWindow::rangeBrushPoints(int row, int col) {
   if (!current_) return {};
   const RangeImage& image = current_->image;
   if (row < 0 || col < 0 || row >= image.height() || col >= image.width()) return {};
-  const std::vector<int> pixels =
-      brushPixels(image, row, col, BrushOptions().radiusPixels(brush_radius_));
+  // The brush sweeps from the stroke's previous sample, so a fast drag leaves no gaps.
+  const QPoint from = last_range_sample_.value_or(QPoint(col, row));
+  last_range_sample_ = QPoint(col, row);
+  const std::vector<int> pixels = brushStrokePixels(image, from.y(), from.x(), row, col,
+                                                    BrushOptions().radiusPixels(brush_radius_));
   return editablePointsOfPixels(image, pixels, HiddenPointOptions().includeHidden(include_hidden_),
                                 editable_);
 }
@@ -328,6 +343,7 @@ void MainWindow::connectRangeTools() {
   connect(range, &RangeImageView::brushPressed, this,
           [this](int row, int col, Qt::KeyboardModifiers modifiers) {
             editing_->beginStroke(strokeModeFor(modifiers));
+            last_range_sample_.reset();
             editing_->strokePoints(rangeBrushPoints(row, col));
           });
   connect(range, &RangeImageView::brushMoved, this, [this](int row, int col) {
@@ -373,15 +389,20 @@ void MainWindow::beginCloudStroke() {
 
 void MainWindow::connectCloudTools() {
   cloud_view_->setBrushOutlineRadius(kCloudBrushScale * brush_radius_);
+  // Each sample sweeps the brush from the previous one, so a fast drag leaves no gaps.
   auto brush_at = [this](QPointF pos) {
     const float ratio = static_cast<float>(cloud_view_->devicePixelRatioOfView());
-    return pointsInScreenCircle(
-        stroke_projection_, stroke_eligible_, static_cast<float>(pos.x()) * ratio,
+    const QPointF from = last_cloud_sample_;
+    last_cloud_sample_ = pos;
+    return pointsInScreenStroke(
+        stroke_projection_, stroke_eligible_, static_cast<float>(from.x()) * ratio,
+        static_cast<float>(from.y()) * ratio, static_cast<float>(pos.x()) * ratio,
         static_cast<float>(pos.y()) * ratio, kCloudBrushScale * brush_radius_ * ratio);
   };
   connect(cloud_view_, &PointCloudView::brushPressed, this,
           [this, brush_at](QPointF pos, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
+            last_cloud_sample_ = pos;
             editing_->beginStroke(strokeModeFor(modifiers));
             editing_->strokePoints(brush_at(pos));
           });
@@ -449,8 +470,52 @@ bool MainWindow::resolveUnsavedChanges() {
   return false;
 }
 
+QString MainWindow::askAboutDiskChange(const QString& label_path) {
+  QString answer = options_.disk_change_answer;
+  if (answer.isEmpty() && !options_.error_dialogs) return "cancel";  // nobody to ask: keep all
+  if (!answer.isEmpty()) return answer;
+  QMessageBox box(QMessageBox::Warning, tr("Label file changed on disk"),
+                  tr("%1 was changed on disk since it was read (by another window or program). "
+                     "Saving now would replace those labels.")
+                      .arg(label_path),
+                  QMessageBox::Cancel, this);
+  QPushButton* theirs = box.addButton(tr("Keep theirs"), QMessageBox::DestructiveRole);
+  QPushButton* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
+  QPushButton* copy = box.addButton(tr("Save a copy"), QMessageBox::ActionRole);
+  box.setDefaultButton(copy);
+  box.exec();
+  return box.clickedButton() == theirs      ? "theirs"
+         : box.clickedButton() == overwrite ? "overwrite"
+         : box.clickedButton() == copy      ? "copy"
+                                            : "cancel";
+}
+
 bool MainWindow::saveLabels() {
-  if (!editing_->save()) return false;
+  AnnotationDocument* current_doc = editing_->document();
+  if (!current_doc) return false;
+  auto on_change = AnnotationDocument::OnDiskChange::kRefuse;
+  if (Result<bool> changed = current_doc->labelFileChangedOnDisk(); changed && *changed) {
+    const QString path = QString::fromStdString(current_doc->labelPath());
+    const QString answer = askAboutDiskChange(path);
+    if (answer == "theirs") {
+      reloadLabelsFromDisk(current_index_);
+      status_->setWarning(tr("reloaded %1 from disk; the edits were dropped").arg(path));
+      return true;
+    }
+    if (answer == "copy") {
+      QString copy = path;
+      copy.replace(QRegularExpression("\\.label$"), ".mine.label");
+      if (!editing_->saveAs(copy.toStdString())) return false;
+      status_->setWarning(tr("%1 changed on disk: the edits were saved to %2").arg(path, copy));
+      return true;
+    }
+    if (answer != "overwrite") {
+      status_->setWarning(tr("%1 changed on disk: not saved (the edits are kept)").arg(path));
+      return false;
+    }
+    on_change = AnnotationDocument::OnDiskChange::kOverwrite;
+  }
+  if (!editing_->save(on_change)) return false;
   const AnnotationDocument* doc = editing_->document();
   // The cache must show the saved labels when the user comes back to this scan.
   auto saved = std::make_shared<ViewedScan>(*current_);
@@ -511,18 +576,64 @@ bool MainWindow::exportEditedScans(const QString& folder) {
   connect(export_watcher_, &QFutureWatcher<Status>::finished, progress, &QProgressDialog::close);
   QPointer<QProgressDialog> bar(progress);
   status_->setLoading(tr("exporting to %1").arg(folder));
-  export_watcher_->setFuture(QtConcurrent::run([items, out = folder.toStdString(), bar, cancelled] {
-    return exportScans(items, out, [bar, cancelled](std::size_t done, std::size_t) {
-      QMetaObject::invokeMethod(
-          qApp,
-          [bar, done] {
-            if (bar) bar->setValue(static_cast<int>(done));
-          },
-          Qt::QueuedConnection);
-      return !*cancelled;
-    });
-  }));
+  export_folder_ = folder;
+  *exported_count_ = 0;
+  export_watcher_->setFuture(QtConcurrent::run(
+      [items, out = folder.toStdString(), bar, cancelled, count = exported_count_] {
+        const Result<std::size_t> exported =
+            exportScans(items, out, [bar, cancelled](std::size_t done, std::size_t) {
+              QMetaObject::invokeMethod(
+                  qApp,
+                  [bar, done] {
+                    if (bar) bar->setValue(static_cast<int>(done));
+                  },
+                  Qt::QueuedConnection);
+              return !*cancelled;
+            });
+        if (exported) *count = *exported;
+        return exported.status();
+      }));
   return true;
+}
+
+void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
+  if (!catalogue_) return;
+  std::error_code ec;
+  for (const QString& saved : label_paths) {
+    const fs::path path = fs::weakly_canonical(saved.toStdString(), ec);
+    const auto& entries = catalogue_->entries();
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      if (fs::weakly_canonical(entries[i].label_path, ec) != path) continue;
+      const int index = static_cast<int>(i);
+      edited_scans_[index] = entries[i].label_path;
+      catalogue_->setStatus(i, ScanStatus::kSaved);
+      navigator_->setStatus(i, ScanStatus::kSaved);
+      // The scan on screen follows the file unless it has edits of its own: then its next save
+      // finds the file changed and asks.
+      if (index != current_index_ || !editing_->isDirty()) reloadLabelsFromDisk(index);
+      break;
+    }
+  }
+}
+
+void MainWindow::reloadLabelsFromDisk(int index) {
+  if (!catalogue_ || index < 0 || index >= static_cast<int>(catalogue_->size())) return;
+  ViewedScanPtr base = index == current_index_ ? current_ : loader_->cached(index);
+  if (!base) return;  // not loaded: the next load reads the file anyway
+  auto fresh = std::make_shared<ViewedScan>(*base);
+  Result<PanopticLabels> read = readLabelFile(fresh->entry.label_path, fresh->pointCount());
+  if (!read) {
+    errors_->report(QString::fromStdString(fresh->entry.label_path),
+                    QString::fromStdString(read.message()));
+    return;
+  }
+  fresh->labels = std::move(*read);
+  loader_->replace(index, fresh);
+  if (index != current_index_) return;
+  editing_->close(true);
+  current_ = fresh;
+  openDocument();
+  recolour();
 }
 
 void MainWindow::onLabelsChanged(const std::vector<uint32_t>& points) {

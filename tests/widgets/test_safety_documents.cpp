@@ -1,0 +1,115 @@
+// One scan's labels between the main window and the aggregation window, and label files changed
+// on disk: the exact scenario of issue 19 (edit and save in the aggregation window, close it,
+// edit the same scan in the main window, save: the aggregation's edits are kept), and a file
+// changed by someone else before a save (refused, kept as theirs, or saved as a copy).
+
+#include <gtest/gtest.h>
+
+#include <QTest>
+
+#include "model/io/LabelFile.h"
+#include "tests/support/ScanFiles.h"
+#include "tests/widgets/StudioDatasets.h"
+#include "widgets/editing/ClassPaletteDock.h"
+
+namespace lps {
+namespace {
+
+PanopticLabels readLabels(const std::string& path) {
+  Result<PanopticLabels> labels = readLabelFile(path);
+  EXPECT_TRUE(labels) << labels.message();
+  return labels ? *labels : PanopticLabels();
+}
+
+TEST(StudioDocuments, AggregationEditsSurviveAnEditAndSaveOfTheSameScanInTheMainWindow) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 3);
+  const std::string label_path = dir.file("sequences/00/labels/000000.label");
+  auto window = test::openStudio(dir.path(), StudioOptions());
+
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(aggregate));
+  aggregate->view()->renderNow();
+  aggregate->setCurrentClass(70);  // vegetation
+  const QRect middle = aggregate->view()->rect().adjusted(200, 150, -200, -150);
+  test::dragAggregateBox(*aggregate, middle);
+  const PanopticLabels aggregated = aggregate->annotation()->document(0).labels();
+  ASSERT_NE(aggregated.values(), readLabels(label_path).values()) << "the box edited scan 0";
+  ASSERT_TRUE(aggregate->save());
+  ASSERT_EQ(readLabels(label_path).values(), aggregated.values());
+  aggregate->close();
+
+  // The main window shows what the aggregation saved, and its own edit goes on top of it.
+  AnnotationController* editing = window->editing();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return editing->document()->labels().values() == aggregated.values(); }, 10000));
+  window->palette()->setCurrentClass(30);
+  editing->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
+  ASSERT_TRUE(window->saveLabels());
+  std::vector<uint32_t> expected = aggregated.values();
+  for (uint32_t i : {10u, 11u, 12u}) expected[i] = PanopticLabels::compose(30, 0);
+  EXPECT_EQ(readLabels(label_path).values(), expected);
+}
+
+// A dataset with scan 0 whose label file someone else rewrote (every point vegetation) after the
+// main window read it and made an edit.
+struct ChangedOnDisk {
+  test::TempDir dir;
+  std::string label_path = dir.file("sequences/00/labels/000000.label");
+  PanopticLabels theirs;
+  std::unique_ptr<MainWindow> window;
+  explicit ChangedOnDisk(const QString& answer) {
+    test::copyLabelledScans(dir, 1);
+    window = test::openStudio(dir.path(), StudioOptions().diskChangeAnswer(answer));
+    window->palette()->setCurrentClass(30);
+    window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
+    theirs = PanopticLabels(window->editing()->document()->size(), PanopticLabels::compose(70, 0));
+    EXPECT_TRUE(writeLabelFile(label_path, theirs));
+  }
+};
+
+TEST(StudioDocuments, ASaveOverAFileChangedOnDiskIsRefusedWithoutAnAnswer) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ChangedOnDisk data{QString()};  // no dialogs in tests: nobody to ask, so nothing is replaced
+  EXPECT_FALSE(data.window->saveLabels());
+  EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
+  EXPECT_TRUE(data.window->editing()->isDirty());  // the edits are kept
+  EXPECT_EQ(data.window->editing()->document()->labels().semantic(5), 30u);
+}
+
+TEST(StudioDocuments, SaveACopyKeepsTheirFileAndWritesTheEditsBesideIt) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ChangedOnDisk data{"copy"};
+  const std::vector<uint32_t> mine = data.window->editing()->document()->labels().values();
+  ASSERT_TRUE(data.window->saveLabels());
+  EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
+  EXPECT_EQ(readLabels(data.dir.file("sequences/00/labels/000000.mine.label")).values(), mine);
+  EXPECT_FALSE(data.window->editing()->isDirty());
+}
+
+TEST(StudioDocuments, KeepTheirsReloadsTheFileAndDropsTheEdits) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ChangedOnDisk data{"theirs"};
+  ASSERT_TRUE(data.window->saveLabels());
+  EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
+  EXPECT_EQ(data.window->editing()->document()->labels().values(), data.theirs.values());
+  EXPECT_FALSE(data.window->editing()->isDirty());
+}
+
+TEST(StudioDocuments, OverwriteReplacesTheirFileWithTheEdits) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ChangedOnDisk data{"overwrite"};
+  const std::vector<uint32_t> mine = data.window->editing()->document()->labels().values();
+  ASSERT_TRUE(data.window->saveLabels());
+  EXPECT_EQ(readLabels(data.label_path).values(), mine);
+}
+
+}  // namespace
+}  // namespace lps
