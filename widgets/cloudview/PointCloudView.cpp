@@ -37,11 +37,16 @@ constexpr double kPickTolerancePx = 6.0;   // how far from the cursor a picked p
 const char* kIdsArray = "point_ids";
 
 // Overlays are drawn over the cloud at the same positions, so pull them towards the camera.
-void drawOnTop(vtkActor* actor) {
+void drawOnTop(vtkActor* actor, double offset = -20.0) {
   auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
   mapper->SetResolveCoincidentTopologyToPolygonOffset();
-  mapper->SetRelativeCoincidentTopologyPointOffsetParameter(-20.0);
+  mapper->SetRelativeCoincidentTopologyPointOffsetParameter(offset);
 }
+
+// The hovered point: a white square in a black frame, of a fixed size whatever the cloud's point
+// size, so that it stands out on every class colour (magenta, the old marker, is road's).
+constexpr double kHoverCorePixels = 7.0;
+constexpr double kHoverHaloPixels = 13.0;
 
 }  // namespace
 
@@ -57,18 +62,24 @@ PointCloudView::PointCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
   cloud_ = vtkSmartPointer<vtkPolyData>::New();
   cloud_actor_ = makeUnlitActor(cloud_);
   highlight_ = vtkSmartPointer<vtkPolyData>::New();
+  highlight_halo_actor_ = makeUnlitActor(highlight_);
+  highlight_halo_actor_->GetMapper()->ScalarVisibilityOff();
+  highlight_halo_actor_->GetProperty()->SetColor(0.0, 0.0, 0.0);
+  highlight_halo_actor_->GetProperty()->SetPointSize(kHoverHaloPixels * devicePixelRatioF());
+  drawOnTop(highlight_halo_actor_, -30.0);
   highlight_actor_ = makeUnlitActor(highlight_);
   highlight_actor_->GetMapper()->ScalarVisibilityOff();
-  highlight_actor_->GetProperty()->SetColor(1.0, 0.1, 1.0);
-  drawOnTop(highlight_actor_);
+  highlight_actor_->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  highlight_actor_->GetProperty()->SetPointSize(kHoverCorePixels * devicePixelRatioF());
+  drawOnTop(highlight_actor_, -40.0);
   selection_ = vtkSmartPointer<vtkPolyData>::New();
   selection_actor_ = makeUnlitActor(selection_);
   selection_actor_->GetMapper()->ScalarVisibilityOff();
   selection_actor_->GetProperty()->SetColor(1.0, 0.9, 0.0);
   drawOnTop(selection_actor_);
   origin_actor_ = makeSensorOriginMarker();
-  for (vtkActor* actor :
-       {cloud_actor_.Get(), origin_actor_.Get(), selection_actor_.Get(), highlight_actor_.Get()}) {
+  for (vtkActor* actor : {cloud_actor_.Get(), origin_actor_.Get(), selection_actor_.Get(),
+                          highlight_halo_actor_.Get(), highlight_actor_.Get()}) {
     renderer_->AddActor(actor);
   }
   boxes_ = std::make_unique<InstanceBoxOverlay>(renderer_);
@@ -253,7 +264,6 @@ std::size_t PointCloudView::boxCount() const { return boxes_->count(); }
 void PointCloudView::setPointSize(double pixels) {
   point_size_ = std::clamp(pixels, 1.0, 12.0);
   cloud_actor_->GetProperty()->SetPointSize(point_size_);
-  highlight_actor_->GetProperty()->SetPointSize(point_size_ + 5.0);
   selection_actor_->GetProperty()->SetPointSize(point_size_ + 4.0);
 }
 

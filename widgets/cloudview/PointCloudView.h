@@ -127,7 +127,8 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   vtkSmartPointer<vtkPolyData> cloud_;
   vtkSmartPointer<vtkActor> cloud_actor_;
   vtkSmartPointer<vtkPolyData> highlight_;
-  vtkSmartPointer<vtkActor> highlight_actor_;
+  vtkSmartPointer<vtkActor> highlight_actor_;       // white core of the hover marker
+  vtkSmartPointer<vtkActor> highlight_halo_actor_;  // its black frame
   vtkSmartPointer<vtkPolyData> selection_;
   vtkSmartPointer<vtkActor> selection_actor_;
   std::unique_ptr<InstanceBoxOverlay> boxes_;
