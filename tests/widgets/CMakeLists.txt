@@ -20,5 +20,6 @@ if(TARGET lps_widgets)
   lps_add_gtest(test_studio_safety
     SOURCES studio_test_main.cpp test_safety_export.cpp test_safety_instances.cpp
       test_safety_strokes.cpp test_safety_documents.cpp test_safety_hover.cpp
+      test_safety_status.cpp
     LIBS lps_widgets Qt5::Test)
 endif()

@@ -256,7 +256,9 @@ void MainWindow::setDisplayOverride(std::shared_ptr<const PanopticLabels> labels
 QString MainWindow::describePoint(int32_t i) const {
   const LidarPoint& p = current_->scan.points[i];
   QString label = tr("no labels");
-  if (const PanopticLabels* labels = current_->displayedLabels()) {
+  // While editing, the document's labels are the ones on screen (as in recolour).
+  const AnnotationDocument* doc = editing_->document();
+  if (const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels()) {
     label = tr("%1 (%2), instance %3")
                 .arg(QString::fromStdString(schema_.rawName(labels->semantic(i))))
                 .arg(labels->semantic(i))

@@ -197,6 +197,7 @@ class MainWindow : public QMainWindow {
   // The answer to a label file that changed on disk (StudioOptions::disk_change_answer).
   QString askAboutDiskChange(const QString& label_path);
   void onLabelsChanged(const std::vector<uint32_t>& points);
+  void updateToolInfo();  // the status bar's active tool and brush radius
   void refreshEditingPanels();
   void updateHistoryActions();
   void connectRangeTools();

@@ -302,13 +302,26 @@ void MainWindow::setEditTool(EditTool tool) {
                                                        : CloudTool::kNone;
   rangeView()->setTool(range);
   cloud_view_->setTool(cloud);
+  updateToolInfo();
+}
+
+void MainWindow::updateToolInfo() {
+  if (!status_) return;
+  const QString name = edit_tool_ == EditTool::kBrush     ? tr("brush")
+                       : edit_tool_ == EditTool::kPolygon ? tr("polygon")
+                       : edit_tool_ == EditTool::kBox     ? tr("box")
+                       : edit_tool_ == EditTool::kFill    ? tr("fill")
+                                                          : tr("navigate");
+  status_->setToolInfo(edit_tool_ == EditTool::kBrush
+                           ? tr("tool: %1, radius %2 px").arg(name).arg(double(brush_radius_))
+                           : tr("tool: %1").arg(name));
 }
 
 void MainWindow::setBrushRadius(float pixels) {
   brush_radius_ = std::clamp(pixels, 0.f, 50.f);
   rangeView()->setBrushRadius(brush_radius_);
   cloud_view_->setBrushOutlineRadius(kCloudBrushScale * brush_radius_);
-  status_->setCursorInfo(tr("brush radius %1").arg(double(brush_radius_)));
+  updateToolInfo();
 }
 
 void MainWindow::setVisibleOnly(bool on) {
@@ -655,6 +668,7 @@ void MainWindow::onLabelsChanged(const std::vector<uint32_t>& points) {
   rangeView()->setPixelColours(patch.pixels, patch.pixel_colours);
   cloud_view_->requestRender();
   panel_refresh_->start();
+  updateCursorInfo();  // the hovered pixel may have just changed class
 }
 
 void MainWindow::refreshEditingPanels() {

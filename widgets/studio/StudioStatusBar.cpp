@@ -9,6 +9,7 @@ StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
   scan_ = new QLabel(this);
   points_ = new QLabel(this);
   cursor_ = new QLabel(this);
+  tool_ = new QLabel(this);
   warning_ = new QLabel(this);
   warning_->setStyleSheet("color: #d04040;");
   progress_ = new QProgressBar(this);
@@ -19,6 +20,7 @@ StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
   addWidget(scan_);
   addWidget(points_);
   addWidget(cursor_, 1);
+  addPermanentWidget(tool_);
   addPermanentWidget(warning_);
   addPermanentWidget(progress_);
 }
@@ -29,6 +31,7 @@ void StudioStatusBar::setScan(const QString& name, qulonglong points) {
 }
 
 void StudioStatusBar::setCursorInfo(const QString& text) { cursor_->setText(text); }
+void StudioStatusBar::setToolInfo(const QString& text) { tool_->setText(text); }
 
 void StudioStatusBar::setLoading(const QString& what) {
   progress_->setFormat(what);
@@ -44,6 +47,7 @@ QString StudioStatusBar::warningText() const { return warning_->text(); }
 QString StudioStatusBar::scanText() const { return scan_->text(); }
 QString StudioStatusBar::pointsText() const { return points_->text(); }
 QString StudioStatusBar::cursorText() const { return cursor_->text(); }
+QString StudioStatusBar::toolText() const { return tool_->text(); }
 bool StudioStatusBar::isLoadingShown() const { return !progress_->isHidden(); }
 
 }  // namespace lps
