@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QTest>
 
 #include "model/io/PointCloudReaders.h"
@@ -51,6 +52,35 @@ TEST(StudioStatusBarInfo, NamesTheToolAndRadiusAndFollowsAnEditUnderTheCursor) {
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {point});
   EXPECT_TRUE(status->cursorText().contains("traffic-sign (81)"))
       << status->cursorText().toStdString();
+}
+
+QAction* actionStartingWith(MainWindow& window, const QString& start) {
+  for (QAction* a : window.findChildren<QAction*>()) {
+    if (a->text().startsWith(start)) return a;
+  }
+  return nullptr;
+}
+
+TEST(StudioStatusBarInfo, ColourModesSayWhatTheyNeedOnlyWhileTheScanLacksIt) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  test::copyLabelledScans(dir, 1);
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  QAction* confidence = actionStartingWith(*window, "&Confidence");
+  QAction* error = actionStartingWith(*window, "&Error");
+  ASSERT_NE(confidence, nullptr);
+  ASSERT_NE(error, nullptr);
+  EXPECT_EQ(confidence->text(), "&Confidence (needs a model)");
+  EXPECT_EQ(error->text(), "&Error (needs labels and a prediction)");
+  EXPECT_FALSE(confidence->isEnabled());
+  // A prediction with confidence arrives: both modes are there, their names plain.
+  const PanopticLabels prediction = window->editing()->document()->labels();
+  ASSERT_TRUE(window->attachPrediction(0, prediction, std::vector<float>(prediction.size(), 0.5f)));
+  EXPECT_EQ(confidence->text(), "&Confidence");
+  EXPECT_EQ(error->text(), "&Error");
+  EXPECT_TRUE(confidence->isEnabled());
+  EXPECT_TRUE(error->isEnabled());
 }
 
 }  // namespace

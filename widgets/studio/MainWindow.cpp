@@ -213,7 +213,10 @@ bool MainWindow::isColourModeEnabled(ColourMode mode) const {
 
 void MainWindow::updateModeActions() {
   for (auto& [mode, action] : mode_actions_) {
-    action->setEnabled(current_ && colourModeAvailable(mode, *current_));
+    const bool available = current_ && colourModeAvailable(mode, *current_);
+    action->setEnabled(available);
+    // "(needs a model)" only while it does.
+    action->setText(colourModeActionText(mode, available));
     if (mode == mode_) action->setChecked(true);
   }
 }

@@ -40,6 +40,9 @@ class ScanNavigatorDock;
 class StudioStatusBar;
 class ViewSelectionModel;
 
+// A colour mode's menu text: its name, plus what it needs while the scan lacks it.
+QString colourModeActionText(ColourMode mode, bool available);
+
 struct StudioOptions {
   bool use_settings = true;   // restore and save window state and recent datasets
   bool error_dialogs = true;  // tests switch the dialogs off and watch errorOccurred

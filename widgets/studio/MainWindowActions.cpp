@@ -37,14 +37,27 @@ QString modeTitle(ColourMode mode) {
     case ColourMode::kIntensity:
       return QObject::tr("In&tensity");
     case ColourMode::kConfidence:
-      return QObject::tr("&Confidence (needs a model)");
+      return QObject::tr("&Confidence");
     case ColourMode::kError:
-      return QObject::tr("&Error (needs labels and a prediction)");
+      return QObject::tr("&Error");
   }
   return QString();
 }
 
+// What a colour mode needs that a scan may lack; empty when every scan has it.
+QString modeRequirement(ColourMode mode) {
+  if (mode == ColourMode::kConfidence) return QObject::tr("needs a model");
+  if (mode == ColourMode::kError) return QObject::tr("needs labels and a prediction");
+  return QString();
+}
+
 }  // namespace
+
+QString colourModeActionText(ColourMode mode, bool available) {
+  const QString requirement = modeRequirement(mode);
+  if (available || requirement.isEmpty()) return modeTitle(mode);
+  return QObject::tr("%1 (%2)").arg(modeTitle(mode), requirement);
+}
 
 void MainWindow::createActions() {
   auto make = [this](const QString& text, const QKeySequence& key = QKeySequence()) {
@@ -89,7 +102,8 @@ void MainWindow::createActions() {
   mode_group_->setExclusive(true);
   int key = 1;
   for (ColourMode mode : allColourModes()) {
-    QAction* action = make(modeTitle(mode), QKeySequence(QString("Alt+%1").arg(key++)));
+    QAction* action =
+        make(colourModeActionText(mode, false), QKeySequence(QString("Alt+%1").arg(key++)));
     action->setCheckable(true);
     action->setData(QString::fromStdString(colourModeName(mode)));
     mode_group_->addAction(action);
