@@ -13,6 +13,7 @@
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/InstancePanelDock.h"
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
@@ -117,6 +118,9 @@ void MainWindow::showScan(int index) {
     if (current_index_ >= 0) navigator_->setCurrent(static_cast<std::size_t>(current_index_));
     return;
   }
+  // No row (or selection) of this scan's instances outlives the switch: Merge or Delete must
+  // never act on the next scan's instances of the same ids. The rows come back with the scan.
+  if (index != current_index_) instance_panel_->clear();
   loader_->request(index);
 }
 
@@ -163,6 +167,7 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
 
 void MainWindow::onLoadFailed(int index, const QString& file, const QString& message) {
   status_->setLoading(QString());
+  refreshEditingPanels();  // the scan on screen stays: so do its instances
   if (index >= 0 && index < static_cast<int>(catalogue_ ? catalogue_->size() : 0)) {
     navigator_->setCurrent(static_cast<std::size_t>(index));
   }
@@ -208,7 +213,10 @@ bool MainWindow::isColourModeEnabled(ColourMode mode) const {
 
 void MainWindow::updateModeActions() {
   for (auto& [mode, action] : mode_actions_) {
-    action->setEnabled(current_ && colourModeAvailable(mode, *current_));
+    const bool available = current_ && colourModeAvailable(mode, *current_);
+    action->setEnabled(available);
+    // "(needs a model)" only while it does.
+    action->setText(colourModeActionText(mode, available));
     if (mode == mode_) action->setChecked(true);
   }
 }
@@ -251,7 +259,9 @@ void MainWindow::setDisplayOverride(std::shared_ptr<const PanopticLabels> labels
 QString MainWindow::describePoint(int32_t i) const {
   const LidarPoint& p = current_->scan.points[i];
   QString label = tr("no labels");
-  if (const PanopticLabels* labels = current_->displayedLabels()) {
+  // While editing, the document's labels are the ones on screen (as in recolour).
+  const AnnotationDocument* doc = editing_->document();
+  if (const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels()) {
     label = tr("%1 (%2), instance %3")
                 .arg(QString::fromStdString(schema_.rawName(labels->semantic(i))))
                 .arg(labels->semantic(i))
