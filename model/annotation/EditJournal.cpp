@@ -114,7 +114,7 @@ EditJournal::EditJournal(std::string path, int fd, uint64_t bytes, const Journal
     : path_(std::move(path)),
       fd_(fd),
       options_(options),
-      last_sync_(std::chrono::steady_clock::now()),
+      last_sync_(options_.clock()),
       bytes_(bytes) {}
 
 EditJournal::EditJournal(EditJournal&& other) noexcept { *this = std::move(other); }
@@ -268,7 +268,7 @@ Status EditJournal::append(JournalRecordKind kind, bool merge_with_previous,
 }
 
 Status EditJournal::syncIfDue() {
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = options_.clock();
   if (!unsynced_ ||
       std::chrono::duration<double>(now - last_sync_).count() < options_.sync_interval_seconds) {
     return Status::ok();
@@ -281,7 +281,7 @@ Status EditJournal::sync() {
   if (!unsynced_) return Status::ok();
   if (::fsync(fd_) != 0) return journalError(path_, "fsync failed");
   unsynced_ = false;
-  last_sync_ = std::chrono::steady_clock::now();
+  last_sync_ = options_.clock();
   ++sync_count_;
   return Status::ok();
 }

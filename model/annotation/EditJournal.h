@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,13 +40,21 @@ struct JournalHeader {
   uint64_t base_checksum = 0;  // labelsChecksum() of the labels the edits start from
 };
 
+// The time the sync interval is measured on; tests inject a clock they advance by hand.
+using JournalClock = std::function<std::chrono::steady_clock::time_point()>;
+
 struct JournalOptions {
   double sync_interval_seconds = 2.0;
+  JournalClock clock = [] { return std::chrono::steady_clock::now(); };
   // A brush stroke writes ~30 kB per sample; past this size the document rewrites the journal
   // as one record from the base labels (the recovered history then has one step for it).
   uint64_t compact_above_bytes = 64ull << 20;
   JournalOptions& syncIntervalSeconds(double v) {
     sync_interval_seconds = v;
+    return *this;
+  }
+  JournalOptions& clockSource(JournalClock v) {
+    clock = std::move(v);
     return *this;
   }
   JournalOptions& compactAboveBytes(uint64_t v) {

@@ -9,7 +9,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <thread>
 
 #include "model/annotation/AnnotationDocument.h"
 #include "model/annotation/EditJournal.h"
@@ -155,23 +154,28 @@ TEST(EditJournal, FsyncRunsAtMostOncePerInterval) {
 
   EXPECT_FALSE(slow->hasUnsyncedRecords());
 
-  // An idle timer syncs what waits once the interval is over.
-  auto timed = EditJournal::create(dir.file("timed"), {"s", 20, 0},
-                                   JournalOptions().syncIntervalSeconds(0.2));
+  // An idle timer syncs what waits once the interval is over (on a clock the test advances).
+  auto now = std::chrono::steady_clock::time_point() + std::chrono::hours(1);
+  auto timed = EditJournal::create(
+      dir.file("timed"), {"s", 20, 0},
+      JournalOptions().syncIntervalSeconds(0.2).clockSource([&now] { return now; }));
   ASSERT_TRUE(timed);
   ASSERT_TRUE(timed->syncIfDue());
   EXPECT_EQ(timed->syncCount(), 1u) << "nothing waits";
-  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  now += std::chrono::milliseconds(250);
   ASSERT_TRUE(timed->append(records[0]));  // the interval is over: synced at once
   EXPECT_FALSE(timed->hasUnsyncedRecords());
-  const uint64_t synced = timed->syncCount();
-  ASSERT_TRUE(timed->append(records[1]));
-  if (timed->hasUnsyncedRecords()) {  // unless this machine took 0.2 s for one append
-    std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    ASSERT_TRUE(timed->syncIfDue());
-    EXPECT_FALSE(timed->hasUnsyncedRecords());
-  }
-  EXPECT_EQ(timed->syncCount(), synced + 1);
+  EXPECT_EQ(timed->syncCount(), 2u);
+  now += std::chrono::milliseconds(199);
+  ASSERT_TRUE(timed->append(records[1]));  // within the interval of that sync: waits
+  EXPECT_TRUE(timed->hasUnsyncedRecords());
+  ASSERT_TRUE(timed->syncIfDue());
+  EXPECT_TRUE(timed->hasUnsyncedRecords()) << "0.199 s after the last sync";
+  EXPECT_EQ(timed->syncCount(), 2u);
+  now += std::chrono::milliseconds(2);
+  ASSERT_TRUE(timed->syncIfDue());
+  EXPECT_FALSE(timed->hasUnsyncedRecords());
+  EXPECT_EQ(timed->syncCount(), 3u);
 
   auto eager =
       EditJournal::create(dir.file("eager"), {"s", 20, 0}, JournalOptions().syncIntervalSeconds(0));
