@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <algorithm>
 
 #include "model/io/PointCloudReaders.h"
 #include "tests/support/ScanFiles.h"
@@ -12,7 +12,9 @@
 namespace lps {
 namespace {
 
-std::string seq00(const std::string& f) { return test::sharedData("semantickitti/sequences/00/" + f); }
+std::string seq00(const std::string& f) {
+  return test::sharedData("semantickitti/sequences/00/" + f);
+}
 
 TEST(KittiBinReader, ReadsTheRealScan) {
   LPS_REQUIRE_SHARED_DATA();
@@ -71,8 +73,9 @@ TEST(KittiBinReader, KeepsAndCountsNonFinitePoints) {
 
 TEST(NuScenesReader, ReadsRingsOfTheKeyframe) {
   LPS_REQUIRE_SHARED_DATA();
-  auto scan = readPointCloud(test::sharedData(
-      "nuscenes/samples/LIDAR_TOP/n008-2018-08-30-10-33-52-0400__LIDAR_TOP__1535639716699138.pcd.bin"));
+  auto scan = readPointCloud(
+      test::sharedData("nuscenes/samples/LIDAR_TOP/"
+                       "n008-2018-08-30-10-33-52-0400__LIDAR_TOP__1535639716699138.pcd.bin"));
   ASSERT_TRUE(scan) << scan.message();
   EXPECT_EQ(scan->size(), 34400u);
   ASSERT_TRUE(scan->hasRings());
@@ -141,11 +144,111 @@ TEST(PcdReader, RejectsTruncatedAndCompressed) {
   auto truncated = readPcd(dir.file("t.pcd"));
   ASSERT_FALSE(truncated);
   EXPECT_NE(truncated.message().find("truncated"), std::string::npos);
-  const std::string compressed = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n";
+  const std::string compressed =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n";
   test::writeRawFile(dir.file("c.pcd"), compressed.data(), compressed.size());
   auto c = readPcd(dir.file("c.pcd"));
   ASSERT_FALSE(c);
   EXPECT_NE(c.message().find("binary_compressed"), std::string::npos);
+}
+
+// --- regressions: header values that once crashed or misread (found with ASan, issue 21) -----
+
+// A PCD header for fields x y z with the given SIZE / TYPE / COUNT / POINTS lines, then `data`.
+std::string pcdWith(const std::string& size, const std::string& type, const std::string& count,
+                    const std::string& points, const std::string& data_kind,
+                    const std::string& data) {
+  return "VERSION 0.7\nFIELDS x y z\nSIZE " + size + "\nTYPE " + type + "\nCOUNT " + count +
+         "\nWIDTH 1\nHEIGHT 1\nPOINTS " + points + "\nDATA " + data_kind + "\n" + data;
+}
+
+// The parse ends in an error whose message contains `expected` (and throws nothing).
+void expectRejected(const std::string& bytes, const std::string& expected) {
+  Result<Scan> scan = badInput("not parsed");
+  EXPECT_NO_THROW(scan = parsePcd(bytes, "f.pcd"));
+  ASSERT_FALSE(scan) << "parsed " << scan->size() << " points";
+  EXPECT_NE(scan.message().find(expected), std::string::npos) << scan.message();
+  EXPECT_EQ(scan.message().rfind("f.pcd: ", 0), 0u) << "names the file: " << scan.message();
+}
+
+TEST(PcdReader, RejectsFieldSizesOtherThanOneTwoFourOrEightBytes) {
+  // SIZE 16 once overran an 8-byte stack value in the binary reader.
+  const std::string record(48, '\0');
+  expectRejected(pcdWith("16 16 16", "U U U", "1 1 1", "1", "binary", record), "SIZE");
+  expectRejected(pcdWith("4 4 3", "F F F", "1 1 1", "1", "binary", record), "SIZE 3 for TYPE F");
+  expectRejected(pcdWith("4 4 2", "F F F", "1 1 1", "1", "binary", record), "expected 4 or 8");
+  expectRejected(pcdWith("4 4 -4", "F F F", "1 1 1", "1", "binary", record), "'-4'");
+  expectRejected(pcdWith("4 4 4", "F F Q", "1 1 1", "1", "binary", record), "TYPE Q");
+}
+
+TEST(PcdReader, RejectsACountOfZero) {
+  // COUNT 0 once made the reader take a value from beyond the point's record.
+  expectRejected(pcdWith("4 4 4", "F F F", "1 0 1", "1", "binary", std::string(8, '\0')),
+                 "field 'y' has COUNT 0, expected 1 or more");
+  expectRejected(pcdWith("4 4 4", "F F F", "1 1 x", "1", "ascii", "1 2 3\n"), "COUNT has 'x'");
+}
+
+TEST(PcdReader, AHugePointCountIsAnErrorNotAnAllocation) {
+  // POINTS was once allocated before the data length was checked (std::bad_alloc escaped).
+  for (const char* points : {"18446744073709551615", "1000000000000", "4000000000"}) {
+    SCOPED_TRACE(points);
+    expectRejected(pcdWith("4 4 4", "F F F", "1 1 1", points, "binary", std::string(12, '\0')),
+                   std::string("header says ") + points);
+    expectRejected(pcdWith("4 4 4", "F F F", "1 1 1", points, "ascii", "1 2 3\n"),
+                   "holds at most 1 points");
+  }
+  expectRejected(pcdWith("4 4 4", "F F F", "1 1 1", "99999999999999999999", "binary", ""),
+                 "POINTS has '99999999999999999999'");
+  // WIDTH x HEIGHT that overflows, when POINTS is absent.
+  expectRejected(
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4294967296\nHEIGHT 4294967296\n"
+      "DATA binary\n",
+      "WIDTH x HEIGHT is too large");
+}
+
+TEST(PcdReader, AGarbageAsciiValueIsAnErrorButNanAndInfAreValues) {
+  // Garbage once became NaN silently, and "1.5abc" became 1.5.
+  const std::string header = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 2\nDATA ascii\n";
+  expectRejected(header + "1 2 3\n4 five 6\n", "point 1 field 'y' has 'five', expected a number");
+  expectRejected(header + "1 2 3\n4 5 6.5abc\n", "point 1 field 'z' has '6.5abc'");
+  // The elements of a COUNT 2 field after the first are checked too.
+  expectRejected(
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 2\nPOINTS 1\nDATA ascii\n"
+      "1 2 3 oops\n",
+      "has 'oops'");
+  Result<Scan> scan = parsePcd(header + "nan -inf 3\n1e2 -0.5 inf\n", "f.pcd");
+  ASSERT_TRUE(scan) << scan.message();
+  ASSERT_EQ(scan->size(), 2u);
+  EXPECT_TRUE(std::isnan(scan->points[0].x));
+  EXPECT_EQ(scan->points[0].y, -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(scan->points[1].x, 100.f);
+  EXPECT_EQ(scan->points[1].y, -0.5f);
+}
+
+TEST(PcdReader, EightByteValuesBeyondFloatRangeBecomeInfinite) {
+  std::string bytes = "FIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nPOINTS 1\nDATA binary\n";
+  const double xyz[3] = {1e300, -1e300, 2.0};
+  bytes.append(reinterpret_cast<const char*>(xyz), sizeof(xyz));
+  Result<Scan> scan = parsePcd(bytes, "f.pcd");
+  ASSERT_TRUE(scan) << scan.message();
+  EXPECT_EQ(scan->points[0].x, std::numeric_limits<float>::infinity());
+  EXPECT_EQ(scan->points[0].y, -std::numeric_limits<float>::infinity());
+  EXPECT_EQ(scan->points[0].z, 2.f);
+}
+
+TEST(PcdReader, SignedIntegerFieldsAreSignExtended) {
+  std::string bytes = "FIELDS x y z\nSIZE 1 2 4\nTYPE I I I\nPOINTS 1\nDATA binary\n";
+  const int8_t x = -3;
+  const int16_t y = -300;
+  const int32_t z = -70000;
+  bytes.append(reinterpret_cast<const char*>(&x), 1);
+  bytes.append(reinterpret_cast<const char*>(&y), 2);
+  bytes.append(reinterpret_cast<const char*>(&z), 4);
+  Result<Scan> scan = parsePcd(bytes, "f.pcd");
+  ASSERT_TRUE(scan) << scan.message();
+  EXPECT_EQ(scan->points[0].x, -3.f);
+  EXPECT_EQ(scan->points[0].y, -300.f);
+  EXPECT_EQ(scan->points[0].z, -70000.f);
 }
 
 TEST(PcdReader, ReadsTheRealSemanticKittiPcd) {
