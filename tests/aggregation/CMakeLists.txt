@@ -5,7 +5,7 @@ lps_add_gtest(test_aggregation
     test_aggregate_editing.cpp
     test_instance_linking.cpp
     test_set_instance_id.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit)
 
 # The aggregated view under xvfb-run (skips without a display).
 if(TARGET lps_widgets)
@@ -13,5 +13,5 @@ if(TARGET lps_widgets)
   lps_add_gtest(test_aggregate_window
     SOURCES ${CMAKE_SOURCE_DIR}/tests/widgets/studio_test_main.cpp test_aggregate_window.cpp
       simulated_sequence_files.cpp
-    LIBS lps_widgets Qt5::Test)
+    LIBS lps_widgets Qt5::Test LABELS gui)
 endif()

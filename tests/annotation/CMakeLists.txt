@@ -9,4 +9,4 @@ lps_add_gtest(test_annotation
     test_history_and_classes.cpp
     test_scan_export.cpp
     test_provenance_file.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit data)

@@ -1,8 +1,12 @@
 # Pseudo-label curation: thresholds, decisions, export; one end-to-end test runs `lps pseudo
-# generate` with a random model.
+# generate` with a random model (only where lps has the network commands).
+set(LPS_CURATION_TESTS test_scan_curation.cpp test_curated_export.cpp)
+if(TARGET lps_inference)
+  list(APPEND LPS_CURATION_TESTS test_curation_generate.cpp)
+endif()
 lps_add_gtest(test_curation
-  SOURCES test_scan_curation.cpp test_curated_export.cpp test_curation_generate.cpp
-  LIBS lps_model nlohmann_json::nlohmann_json)
+  SOURCES ${LPS_CURATION_TESTS}
+  LIBS lps_model nlohmann_json::nlohmann_json LABELS unit)
 add_dependencies(test_curation lps)
 
 # The curation dock in the lps-studio window (run under xvfb-run; without a display it skips).
@@ -10,6 +14,6 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_curation_dock
     SOURCES ../widgets/studio_test_main.cpp test_curation_dock.cpp
-    LIBS lps_widgets Qt5::Test)
+    LIBS lps_widgets Qt5::Test LABELS gui)
   add_dependencies(test_curation_dock lps)
 endif()

@@ -4,5 +4,5 @@ if(TARGET lps_inference)
     SOURCES ProximityConvolutionTest.cpp RangeGuidedConvTest.cpp DetectionOpsTest.cpp
             PanopticFusionTest.cpp NetworkShapesTest.cpp WeightsFileTest.cpp PredictorTest.cpp
     LIBS lps_inference lps_model
-    PROPERTIES TIMEOUT 300)
+    PROPERTIES TIMEOUT 300 LABELS unit data)
 endif()

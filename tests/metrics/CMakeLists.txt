@@ -6,10 +6,10 @@ lps_add_gtest(test_metrics
     test_border_iou.cpp
     test_scan_scores.cpp
     test_benchmark_layout.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit data)
 
 # Runs the built `lps` binary.
 lps_add_gtest(test_eval_cli
   SOURCES test_eval_cli.cpp
-  LIBS lps_model nlohmann_json::nlohmann_json)
+  LIBS lps_model nlohmann_json::nlohmann_json LABELS unit data)
 add_dependencies(test_eval_cli lps)

@@ -6,4 +6,4 @@ lps_add_gtest(test_model_foundation
     test_dataset.cpp
     test_projection.cpp
     test_knn_backprojection.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit data)

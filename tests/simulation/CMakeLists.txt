@@ -1,4 +1,4 @@
 lps_add_gtest(test_simulation
   SOURCES RayCasterTest.cpp LidarSensorModelTest.cpp LidarSweepTest.cpp SequenceSimulatorTest.cpp
   ThingShapesTest.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit data)

@@ -1,17 +1,17 @@
 # The viewer's model pieces (no display needed) and the lps-studio window (run under xvfb-run;
 # without a display the window tests skip).
 lps_add_gtest(test_viewing_model SOURCES test_viewing_model.cpp test_editing_model.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit data)
 
 if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_studio_window
     SOURCES studio_test_main.cpp test_studio_window.cpp test_studio_pieces.cpp
-    LIBS lps_widgets Qt5::Test)
+    LIBS lps_widgets Qt5::Test LABELS gui data)
   # Window tests start a QApplication and a VTK window per test: give them room.
   set_target_properties(test_studio_window PROPERTIES AUTOMOC ON)
   # Editing tools, saving, autosave recovery after SIGKILL (re-runs itself as the child).
   lps_add_gtest(test_studio_editing
     SOURCES studio_test_main.cpp test_studio_editing.cpp
-    LIBS lps_widgets Qt5::Test)
+    LIBS lps_widgets Qt5::Test LABELS gui data)
 endif()
