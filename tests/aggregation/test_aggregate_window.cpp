@@ -58,8 +58,10 @@ class AggregateWindowTest : public ::testing::Test {
     window_->openWindow(QString::fromStdString(sim.root()), "00", 0, kScans - 1);
     ASSERT_TRUE(loaded.wait(60000));
     ASSERT_TRUE(loaded.front().at(0).toBool()) << loaded.front().at(1).toString().toStdString();
-    // Layout and the first render settle the view's size and camera before strokes.
-    QTest::qWait(300);
+    // Layout and the first render settle the view's size and camera before strokes: run the
+    // layout and resize events the load posted, then render once.
+    QApplication::sendPostedEvents();
+    QApplication::processEvents();
     window_->view()->renderNow();
     window_->setTool(CloudTool::kBox);
   }

@@ -6,12 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
-#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
 #include <QToolButton>
 #include <algorithm>
 #include <cstdlib>
+#include <future>
 #include <map>
 #include <memory>
 #include <set>
@@ -232,8 +232,7 @@ TEST_F(PrelabelWindow, LowConfidenceFilterLeavesOnlyUncertainPointsEditable) {
   EXPECT_LT(low, editable.size());
   // LPS_README_SCREENSHOTS=DIR keeps a picture of this state for the README.
   if (const char* shots = std::getenv("LPS_README_SCREENSHOTS")) {
-    window_->setColourMode(ColourMode::kConfidence);
-    QTest::qWait(200);
+    window_->setColourMode(ColourMode::kConfidence);  // recolours at once; screenshot() renders
     window_->screenshot().save(QString(shots) + "/prelabel-low-confidence.png");
   }
   // Accepting all now touches only the low-confidence points.
@@ -245,25 +244,41 @@ TEST_F(PrelabelWindow, LowConfidenceFilterLeavesOnlyUncertainPointsEditable) {
   for (uint8_t e : window_->editing()->editable()) ASSERT_EQ(e, 1);
 }
 
-TEST_F(PrelabelWindow, CancelStopsASequencePredictionWithinASecond) {
+TEST_F(PrelabelWindow, CancelStopsASequencePredictionBeforeTheNextScan) {
+  // The worker holds after its second scan until the test has pressed Cancel, so the cancel
+  // lands at a known point of the run whatever the machine's speed: exactly two scans are
+  // predicted.
+  auto gate = std::make_shared<std::promise<void>>();
+  prelabel_->run()->setScanDoneHook([opened = gate->get_future().share()](int done) {
+    if (done == 2) opened.wait();
+  });
+  struct OpenAtExit {  // an early failed assertion must not leave the worker waiting
+    std::shared_ptr<std::promise<void>> gate;
+    ~OpenAtExit() {
+      try {
+        gate->set_value();
+      } catch (const std::future_error&) {  // already opened
+      }
+    }
+  } open_at_exit{gate};
   QSignalSpy predicted(prelabel_, &Prelabelling::scanPredicted);
   QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
   ASSERT_TRUE(prelabel_->predictSequence());
   EXPECT_TRUE(prelabel_->progress()->isVisible());
-  ASSERT_TRUE(predicted.wait(60000));
-  // The UI thread is free while the worker predicts: events are processed right away.
-  QElapsedTimer responsive;
-  responsive.start();
-  QApplication::processEvents();
-  EXPECT_LT(responsive.elapsed(), 500);
-  QElapsedTimer timer;
-  timer.start();
+  // The UI thread receives the results while the worker is still on the run.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return predicted.count() == 2; }, 120000));
+  EXPECT_TRUE(prelabel_->isRunning());
+  EXPECT_EQ(finished.count(), 0);
   prelabel_->progress()->cancelButton()->click();
-  ASSERT_TRUE(finished.count() > 0 || finished.wait(5000));
-  EXPECT_LT(timer.elapsed(), 1000);
+  gate->set_value();
+  ASSERT_TRUE(finished.count() > 0 || finished.wait(60000));
   EXPECT_TRUE(finished.front().at(0).toBool());  // cancelled
-  EXPECT_LT(prelabel_->layer().size(), static_cast<std::size_t>(kScans));
+  EXPECT_EQ(finished.front().at(1).toString(), QString());
+  EXPECT_EQ(prelabel_->layer().size(), 2u);
+  EXPECT_EQ(predicted.count(), 2);
   EXPECT_FALSE(prelabel_->progress()->isVisible());
+  prelabel_->run()->waitForFinished();
+  prelabel_->run()->setScanDoneHook(nullptr);
 
   // Next uncertain scan (Ctrl+U) goes to the most uncertain predicted scan other than this one.
   const std::vector<std::size_t> order = prelabel_->layer().byUncertainty(prelabel_->threshold());
@@ -272,6 +287,7 @@ TEST_F(PrelabelWindow, CancelStopsASequencePredictionWithinASecond) {
   ASSERT_TRUE(prelabel_->showNextUncertain());
   const auto expected = prelabel_->layer().nextUncertain(std::size_t{0}, prelabel_->threshold());
   ASSERT_TRUE(expected);
+  EXPECT_EQ(*expected, 1u);  // the other predicted scan
   ASSERT_TRUE(test::waitForScan(*window_, shown, static_cast<int>(*expected)));
   EXPECT_TRUE(window_->currentScan()->hasPrediction());  // the layer follows the scan
 }

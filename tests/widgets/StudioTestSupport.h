@@ -1,11 +1,12 @@
 #pragma once
 // Shared by the GUI tests: the QApplication made in studio_test_main.cpp, skipping without a
-// display, and waiting for a window to show a scan.
+// display, and waiting for a window to show a scan or to refresh its editing panels.
 
 #include <gtest/gtest.h>
 
 #include <QSignalSpy>
 #include <QString>
+#include <QTest>
 
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
@@ -29,6 +30,12 @@ inline bool waitForScan(MainWindow& window, QSignalSpy& shown, int index, int ti
     if (window.currentIndex() == index) return true;
   }
   return window.currentIndex() == index;
+}
+
+// Processes events until the window's debounced instance list and class counts have caught up
+// with the last edit; false on timeout.
+inline bool waitForEditingPanels(const MainWindow& window, int timeout_ms = 30000) {
+  return QTest::qWaitFor([&] { return !window.editingPanelsPending(); }, timeout_ms);
 }
 
 }  // namespace lps::test

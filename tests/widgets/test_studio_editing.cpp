@@ -8,12 +8,13 @@
 #include <vtkRenderer.h>
 
 #include <QApplication>
-#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 #include <QWheelEvent>
 #include <cmath>
 #include <cstdlib>
@@ -351,7 +352,8 @@ TEST(StudioEditing, ThreeDToolsDrawTheirOutlineWhileDragging) {
   // Lasso: the polygon so far, closed back to its first vertex.
   QTest::keyClick(window.get(), Qt::Key_2);
   sendMouse(cloud, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
-  sendMouse(cloud, QEvent::MouseMove, QPointF(corner.x(), centre.y()), Qt::NoButton, Qt::LeftButton);
+  sendMouse(cloud, QEvent::MouseMove, QPointF(corner.x(), centre.y()), Qt::NoButton,
+            Qt::LeftButton);
   sendMouse(cloud, QEvent::MouseMove, corner, Qt::NoButton, Qt::LeftButton);
   ASSERT_EQ(outline.vertices().size(), 4u);
   EXPECT_EQ(outline.vertices().front(), outline.vertices().back());
@@ -428,7 +430,7 @@ TEST(StudioEditing, ExportWritesTheSavedScansInSemanticKittiLayout) {
   EXPECT_EQ(exported.semantic(101), 30u);
   EXPECT_GT(exported.instance(101), 0u);
   // The instance panel lists the new person instance (it refreshes on a short timer after edits,
-  // which the export may outrun).
+  // which the export may outrun: wait for that refresh).
   InstancePanelDock* panel = window->instancePanel();
   auto listed = [&] {
     for (int r = 0; r < panel->rowCount(); ++r) {
@@ -439,7 +441,7 @@ TEST(StudioEditing, ExportWritesTheSavedScansInSemanticKittiLayout) {
     }
     return false;
   };
-  for (int waited_ms = 0; !listed() && waited_ms < 5000; waited_ms += 20) QTest::qWait(20);
+  ASSERT_TRUE(test::waitForEditingPanels(*window));
   EXPECT_TRUE(listed());
 }
 
@@ -654,7 +656,7 @@ TEST(StudioEditing, InstancePanelMergesSplitsFramesAndDeletes) {
   const InstanceRef first{30, doc->labels().instance(parts[0][0])};
   const InstanceRef second{30, doc->labels().instance(parts[1][0])};
   ASSERT_NE(first.id, second.id);
-  QTest::qWait(300);  // the panel refreshes after the stroke
+  ASSERT_TRUE(test::waitForEditingPanels(*window));  // the panel refreshes after the stroke
   InstancePanelDock* panel = window->instancePanel();
   auto button = [&](const QString& text) {
     for (QPushButton* b : panel->findChildren<QPushButton*>()) {
@@ -767,11 +769,16 @@ TEST(StudioCrashChild, EditsWaitsForTheAutosaveAndHangs) {
             Qt::NoButton);
   const AnnotationDocument* doc = window->editing()->document();
   ASSERT_TRUE(doc->isDirty());
-  QTest::qWait(500);  // several autosave ticks: the journal is synced
+  // The autosave timer fsyncs the journal (records are in the file at once; this is the sync).
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return doc->journal() && !doc->journal()->hasUnsyncedRecords(); }, 30000));
   const std::string expected = std::string(dataset) + "/expected.label";
   ASSERT_TRUE(writeLabelFile(expected, doc->labels()));
   test::writeRawFile(std::string(dataset) + "/ready", "1", 1);
-  QTest::qWait(600000);  // until the parent kills it
+  // Hangs in the event loop until the parent kills it (or gives up after ten minutes).
+  QEventLoop hang;
+  QTimer::singleShot(600000, &hang, &QEventLoop::quit);
+  hang.exec();
 }
 
 TEST(StudioEditing, KilledSessionIsRecoveredFromTheAutosaveJournal) {
@@ -787,12 +794,8 @@ TEST(StudioEditing, KilledSessionIsRecoveredFromTheAutosaveJournal) {
   child.start(QCoreApplication::applicationFilePath(),
               {"--gtest_filter=StudioCrashChild.EditsWaitsForTheAutosaveAndHangs"});
   ASSERT_TRUE(child.waitForStarted(10000));
-  QElapsedTimer clock;
-  clock.start();
-  while (!fs::exists(dir.file("ready")) && clock.elapsed() < 60000 &&
-         child.state() == QProcess::Running) {
-    QTest::qWait(50);
-  }
+  (void)QTest::qWaitFor(  // the assertion below says which of the two ended the wait
+      [&] { return fs::exists(dir.file("ready")) || child.state() != QProcess::Running; }, 60000);
   ASSERT_TRUE(fs::exists(dir.file("ready"))) << "the child did not finish its edits";
   ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
   ASSERT_TRUE(child.waitForFinished(10000));

@@ -99,6 +99,7 @@ void PredictionRun::work(std::string model_path, std::vector<PredictionJob> jobs
     emit scanPredicted(job.index, std::move(result));
     const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
     emit progress(done + 1, total, elapsed / (done + 1) * (total - done - 1));
+    if (scan_done_hook_) scan_done_hook_(done + 1);
   }
   emit finished(false, QString());
 }

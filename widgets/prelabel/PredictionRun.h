@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -43,6 +44,9 @@ class PredictionRun : public QObject {
   void cancel();
   bool isRunning() const;
   void waitForFinished();
+  // For tests: runs on the worker after each scan's result is sent and before the cancel check
+  // for the next scan, so a test can cancel at an exact point of the run. Not while running.
+  void setScanDoneHook(std::function<void(int done)> hook) { scan_done_hook_ = std::move(hook); }
 
  signals:
   void progress(int done, int total, double eta_seconds);  // eta < 0: not known yet
@@ -59,6 +63,7 @@ class PredictionRun : public QObject {
   inference::PredictorOptions options_;
   bool write_files_ = false;
   std::atomic<bool> cancel_{false};
+  std::function<void(int)> scan_done_hook_;
   QFuture<void> future_;
   std::mutex predictor_mutex_;
   std::shared_ptr<const inference::Predictor> predictor_;

@@ -126,6 +126,9 @@ class MainWindow : public QMainWindow {
   AnnotationController* editing() const { return editing_; }
   ClassPaletteDock* palette() const { return palette_; }
   InstancePanelDock* instancePanel() const { return instance_panel_; }
+  // True while the instance list and class counts wait for their debounced refresh after an
+  // edit (tests wait for false instead of sleeping).
+  bool editingPanelsPending() const;
   EditFilterDock* editFilters() const { return edit_filters_; }
   void setEditTool(EditTool tool);
   EditTool editTool() const { return edit_tool_; }

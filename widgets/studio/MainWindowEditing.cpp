@@ -546,6 +546,10 @@ void MainWindow::onLabelsChanged(const std::vector<uint32_t>& points) {
   panel_refresh_->start();
 }
 
+bool MainWindow::editingPanelsPending() const {
+  return panel_refresh_ && panel_refresh_->isActive();
+}
+
 void MainWindow::refreshEditingPanels() {
   const AnnotationDocument* doc = editing_->document();
   if (!doc || !current_) {
