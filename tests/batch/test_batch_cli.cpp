@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "inference/ModelFile.h"
 #include "model/io/LabelFile.h"
@@ -138,12 +137,14 @@ TEST_F(BatchCli, CompleteOutputsAreSkippedWrongSizedOnesRedoneAndForceRedoesAll)
   EXPECT_EQ(j["scans_skipped"], kScans - 1);
   EXPECT_EQ(filesUnder(folder), referenceFiles());
 
-  const auto before = fs::last_write_time(folder + "/sequences/00/predictions/000000.label");
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // Dated an hour back, so that a rewrite shows as a later time on any file system's clock.
+  const std::string first = folder + "/sequences/00/predictions/000000.label";
+  const auto before = fs::last_write_time(first) - std::chrono::hours(1);
+  fs::last_write_time(first, before);
   j = parseJson(lps(predictArgs(folder) + " --force --json"));
   EXPECT_EQ(j["scans"], kScans);
   EXPECT_EQ(j["scans_skipped"], 0);
-  EXPECT_GT(fs::last_write_time(folder + "/sequences/00/predictions/000000.label"), before);
+  EXPECT_GT(fs::last_write_time(first), before);
   EXPECT_EQ(filesUnder(folder), referenceFiles());
 }
 
