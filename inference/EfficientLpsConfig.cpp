@@ -136,6 +136,17 @@ Result<EfficientLpsConfig> EfficientLpsConfig::fromJson(const std::string& text)
     return badInput(std::string("architecture is not valid JSON: ") + e.what());
   }
   if (!j.is_object()) return badInput("architecture JSON is not an object");
+  // The keys toJson writes are the known ones: a misspelt or foreign key would otherwise be
+  // dropped silently and the network built with that option's default.
+  const nlohmann::json known = nlohmann::json::parse(EfficientLpsConfig().toJson());
+  for (const auto& item : j.items()) {
+    if (!known.contains(item.key())) {
+      std::string names;
+      for (const auto& k : known.items()) names += (names.empty() ? "" : ", ") + k.key();
+      return badInput("architecture key '" + item.key() + "' is unknown (known keys: " + names +
+                      ")");
+    }
+  }
   EfficientLpsConfig c;
   std::string e;
   std::string fusion = toString(c.range_fusion);

@@ -39,6 +39,19 @@ Result<Predictor> Predictor::load(const std::string& weights_path, const LabelSc
                     " classes, schema " + schema.name() + " has " +
                     std::to_string(schema.numLearningClasses()));
   }
+  // Same counts are not enough: a model trained on another schema with as many classes would
+  // predict every class under another name.
+  if (!net->metadata.schema_name.empty() && net->metadata.schema_name != schema.name()) {
+    return badInput(weights_path + ": the model was made for schema '" +
+                    net->metadata.schema_name + "', the schema in use is '" + schema.name() + "'");
+  }
+  for (int c = 0; c < schema.numLearningClasses(); ++c) {
+    if (net->metadata.class_names[c] != schema.learningName(c)) {
+      return badInput(weights_path + ": the model's class " + std::to_string(c) + " is '" +
+                      net->metadata.class_names[c] + "', schema " + schema.name() + " has '" +
+                      schema.learningName(c) + "'");
+    }
+  }
   if (net->config.thing_classes != schema.thingClasses()) {
     return badInput(weights_path + ": the model's thing classes differ from schema " +
                     schema.name() + "'s");

@@ -120,6 +120,12 @@ TEST(ArchitectureConfig, JsonRoundTripAndValidation) {
   EXPECT_FALSE(EfficientLpsConfig::fromJson("{not json"));
   EXPECT_FALSE(EfficientLpsConfig::fromJson(R"({"pcm_kernel": 4})"));
   EXPECT_FALSE(EfficientLpsConfig::fromJson(R"({"range_fusion": "multiply"})"));
+  // An unknown key (here a misspelt encoder_depth) is refused and named, not ignored.
+  auto misspelt = EfficientLpsConfig::fromJson(R"({"encoder_dept": 1.4})");
+  ASSERT_FALSE(misspelt);
+  EXPECT_NE(misspelt.message().find("'encoder_dept' is unknown"), std::string::npos)
+      << misspelt.message();
+  EXPECT_NE(misspelt.message().find("encoder_depth"), std::string::npos) << misspelt.message();
   EXPECT_FALSE(EfficientLpsConfig::fromPreset("b7"));
 }
 

@@ -4,6 +4,7 @@
 
 #include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "model/io/AtomicFile.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/support/TestData.h"
@@ -64,6 +65,46 @@ TEST(Predictor, RejectsMissingModelAndEmptyScan) {
   auto predictor = Predictor::load(model, *schema);
   ASSERT_TRUE(predictor);
   EXPECT_FALSE(predictor->predict(Scan{}));
+}
+
+// `text` with its first `from` replaced by `to` (which must occur).
+std::string replacedOnce(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+TEST(Predictor, RefusesAModelMadeForAnotherSchema) {
+  auto schema = LabelSchema::load(defaultSchemaPath());
+  ASSERT_TRUE(schema);
+  auto yaml = readWholeFile(defaultSchemaPath());
+  ASSERT_TRUE(yaml);
+  // Same class count and thing classes, so only the names tell the schemas apart.
+  auto renamed = LabelSchema::parse(
+      replacedOnce(*yaml, "name: semantic-kitti", "name: my-kitti"), "renamed.yaml");
+  auto relabelled =
+      LabelSchema::parse(replacedOnce(*yaml, "40: \"road\"", "40: \"street\""), "relabelled.yaml");
+  ASSERT_TRUE(renamed) << renamed.message();
+  ASSERT_TRUE(relabelled) << relabelled.message();
+  ASSERT_EQ(relabelled->name(), schema->name());
+  test::TempDir dir;
+  const std::string model = dir.file("lite.h5");
+  auto config = EfficientLpsConfig::lite();
+  config.setInputSize(64, 128).setProjection(64, 128);
+  ASSERT_TRUE(createRandomModel(config, *schema, 4, model));
+  ASSERT_TRUE(Predictor::load(model, *schema));
+
+  auto other_name = Predictor::load(model, *renamed);
+  ASSERT_FALSE(other_name);
+  EXPECT_NE(other_name.message().find("made for schema 'semantic-kitti', the schema in use is "
+                                      "'my-kitti'"),
+            std::string::npos)
+      << other_name.message();
+  auto other_class = Predictor::load(model, *relabelled);
+  ASSERT_FALSE(other_class);
+  EXPECT_NE(other_class.message().find("class 9 is 'road', schema semantic-kitti has 'street'"),
+            std::string::npos)
+      << other_class.message();
 }
 
 }  // namespace
