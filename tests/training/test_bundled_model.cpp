@@ -1,7 +1,13 @@
 // The bundled model and its card (resources/models/README.md) belong together: the card names
-// the file's SHA-256, and `lps predict` + `lps eval` with the file give the card's figures,
-// digit for digit, on the held-out simulated sequence (regenerated: same seed, same bytes) and on
-// the real labelled scans.
+// the file's SHA-256 (checked exactly), and `lps predict` + `lps eval` with the file give the
+// card's figures on the held-out simulated sequence (regenerated with the same seed) and on the
+// real labelled scans, each within kFigureTolerance percentage points.
+//
+// Why a tolerance: another BLAS, CPU (its summation order) or libm moves logits and simulated
+// ranges in their last bits, and a point whose two top classes are that close flips. A few
+// flipped points move the figures (printed to 0.1) by hundredths unless they carry a segment
+// across the 0.5 IoU match threshold; 0.5 points leaves room for that and still catches a
+// different model (the card's third training cycle moved held-out PQ by 9 points).
 
 #include <gtest/gtest.h>
 
@@ -9,6 +15,8 @@
 #include <iterator>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "inference/pseudo/Sha256.h"
 #include "model/io/ResourcePaths.h"
@@ -17,6 +25,8 @@
 
 namespace lps {
 namespace {
+
+constexpr double kFigureTolerance = 0.5;  // percentage points, each of the seven figures
 
 std::string card() {
   std::ifstream in(resourcePath("models/README.md"));
@@ -52,11 +62,22 @@ std::vector<std::string> cardRow(const std::string& row_start) {
   return std::vector<std::string>(cells.begin() + 1, cells.end());
 }
 
+// Each measured figure equals the card's within kFigureTolerance.
+void expectFiguresNearCard(const std::vector<std::string>& measured,
+                           const std::vector<std::string>& card_row) {
+  ASSERT_EQ(measured.size(), card_row.size()) << "lps eval printed no headline figures";
+  const char* names[] = {"PQ", "PQ-dagger", "SQ", "RQ", "PQ th", "PQ st", "mIoU"};
+  for (std::size_t i = 0; i < card_row.size(); ++i) {
+    EXPECT_NEAR(std::stod(measured[i]), std::stod(card_row[i]), kFigureTolerance)
+        << names[i] << ": measured " << measured[i] << ", card " << card_row[i];
+  }
+}
+
 std::vector<std::string> predictAndEvaluate(const test::TempDir& dir, const std::string& dataset) {
   const std::string model = resourcePath("models/efficientlps-lite.h5");
-  const auto predicted = test::runCommand(test::lpsBinary() + " predict --model " + model +
-                                          " --dataset " + dataset + " --out " + dir.file("pred") +
-                                          " --threads 1");
+  const auto predicted =
+      test::runCommand(test::lpsBinary() + " predict --model " + model + " --dataset " + dataset +
+                       " --out " + dir.file("pred") + " --threads 1");
   EXPECT_EQ(predicted.exit_code, 0) << predicted.err;
   const auto evaluated = test::runCommand(test::lpsBinary() + " eval --dataset " + dataset +
                                           " --predictions " + dir.file("pred"));
@@ -80,7 +101,7 @@ TEST(BundledModel, ReproducesTheCardsHeldOutSimulatedFigures) {
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const auto expected = cardRow("held-out simulated sequence 08");
   ASSERT_EQ(expected.size(), 7u);
-  EXPECT_EQ(predictAndEvaluate(dir, dir.file("heldout")), expected);
+  expectFiguresNearCard(predictAndEvaluate(dir, dir.file("heldout")), expected);
 }
 
 TEST(BundledModel, ReproducesTheCardsRealScanFigures) {
@@ -88,7 +109,7 @@ TEST(BundledModel, ReproducesTheCardsRealScanFigures) {
   test::TempDir dir;
   const auto expected = cardRow("real SemanticKITTI 00/000000-000002");
   ASSERT_EQ(expected.size(), 7u);
-  EXPECT_EQ(predictAndEvaluate(dir, test::sharedData("semantickitti")), expected);
+  expectFiguresNearCard(predictAndEvaluate(dir, test::sharedData("semantickitti")), expected);
 }
 
 }  // namespace
