@@ -18,6 +18,13 @@ endif()
 
 option(LPS_BUILD_GUI "Build the Qt/VTK GUI (lps-studio, lps_widgets)" ON)
 option(LPS_BUILD_TESTS "Build tests and benchmarks" ON)
+# Without it: no LibTorch, no network commands in lps, no pre-labelling in the GUI (e.g. for a
+# quick sanitizer build of model/ and its tests).
+option(LPS_WITH_INFERENCE "Build the EfficientLPS network (lps_inference, needs LibTorch)" ON)
+# Sanitizers for every target, e.g. -DLPS_SANITIZE=address,undefined (app/scripts/sanitize.sh).
+set(LPS_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+# libFuzzer executables of the fuzz targets (tests/fuzz), clang only.
+option(LPS_FUZZ "Build the fuzz targets as libFuzzer executables (clang)" OFF)
 
 # Path of the shared test data (real scans); tests skip when it is absent.
 set(LPS_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with real test data")
@@ -31,9 +38,17 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(LPS_SANITIZE)
+  # No recovery: the first report fails the test that triggered it.
+  add_compile_options(-fsanitize=${LPS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${LPS_SANITIZE})
+endif()
+if(LPS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
+endif()
 
 # Imported targets are directory-scoped: find the big frameworks here so every folder sees them.
-if(EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
+if(LPS_WITH_INFERENCE AND EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
   find_package(Torch REQUIRED)
 endif()
 if(LPS_BUILD_GUI)
@@ -41,7 +56,7 @@ if(LPS_BUILD_GUI)
 endif()
 
 add_subdirectory(model)
-if(EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
+if(LPS_WITH_INFERENCE AND EXISTS ${CMAKE_SOURCE_DIR}/inference/CMakeLists.txt)
   add_subdirectory(inference)
 endif()
 if(LPS_BUILD_GUI)

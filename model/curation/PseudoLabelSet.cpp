@@ -29,6 +29,11 @@ Result<PseudoLabelSet> PseudoLabelSet::open(const std::string& root) {
     set.model_ = m.value("model", "");
     set.model_sha256_ = m.value("model_sha256", "");
     set.source_dataset_ = m.value("source_dataset", "");
+    // A count: a negative or fractional value (which the JSON library would wrap or cast
+    // out of range) is a damaged manifest.
+    if (m.contains("p_limit") && !m["p_limit"].is_number_unsigned()) {
+      return badInput(manifest_path + ": p_limit is not a whole number of points");
+    }
     set.generation_.p_limit = m.value("p_limit", std::size_t{0});
     if (m.contains("params")) {
       set.generation_.softmax_threshold = m["params"].value("softmax_threshold", 0.0);

@@ -12,11 +12,14 @@ namespace {
 
 // REFERENCE.md: the 8 SemanticKITTI thing classes, used when a schema file has no `things` key.
 const std::set<std::string>& semanticKittiThingNames() {
-  static const std::set<std::string> names = {"car",    "bicycle",    "motorcycle", "truck",
-                                              "other-vehicle", "person", "bicyclist",
-                                              "motorcyclist"};
+  static const std::set<std::string> names = {"car",       "bicycle",       "motorcycle",
+                                              "truck",     "other-vehicle", "person",
+                                              "bicyclist", "motorcyclist"};
   return names;
 }
+
+// Learning ids index per-class tables; SemanticKITTI has 20, nuScenes 17.
+constexpr int kMaxLearningId = 1023;
 
 Error schemaError(const std::string& origin, const std::string& what) {
   return badInput("label schema " + origin + ": " + what);
@@ -41,12 +44,14 @@ Result<LabelSchema> LabelSchema::parse(const std::string& yaml_text, const std::
   } catch (const YAML::Exception& e) {
     return schemaError(origin, std::string("YAML syntax error: ") + e.what());
   }
-  for (const char* key : {"labels", "color_map", "learning_map", "learning_map_inv"}) {
-    if (!root[key] || !root[key].IsMap()) {
-      return schemaError(origin, std::string("missing map '") + key + "'");
-    }
-  }
+  // Subscripting a scalar or sequence node throws, so the top level is checked first.
+  if (!root.IsMap()) return schemaError(origin, "the file is not a YAML map of schema keys");
   try {
+    for (const char* key : {"labels", "color_map", "learning_map", "learning_map_inv"}) {
+      if (!root[key] || !root[key].IsMap()) {
+        return schemaError(origin, std::string("missing map '") + key + "'");
+      }
+    }
     s.name_ = root["name"] ? root["name"].as<std::string>() : std::string("semantic-kitti");
     for (const auto& kv : root["labels"]) {
       s.names_[kv.first.as<uint32_t>()] = kv.second.as<std::string>();
@@ -54,9 +59,11 @@ Result<LabelSchema> LabelSchema::parse(const std::string& yaml_text, const std::
     for (const auto& kv : root["color_map"]) {
       const auto bgr = kv.second.as<std::vector<int>>();
       if (bgr.size() != 3) return schemaError(origin, "color_map entry is not [b, g, r]");
-      s.colors_[kv.first.as<uint32_t>()] = Rgb{static_cast<uint8_t>(bgr[2]),
-                                               static_cast<uint8_t>(bgr[1]),
-                                               static_cast<uint8_t>(bgr[0])};
+      for (int v : bgr) {
+        if (v < 0 || v > 255) return schemaError(origin, "color_map value outside 0..255");
+      }
+      s.colors_[kv.first.as<uint32_t>()] = Rgb{
+          static_cast<uint8_t>(bgr[2]), static_cast<uint8_t>(bgr[1]), static_cast<uint8_t>(bgr[0])};
     }
     if (root["content"]) {
       for (const auto& kv : root["content"]) {
@@ -66,20 +73,30 @@ Result<LabelSchema> LabelSchema::parse(const std::string& yaml_text, const std::
     int max_learning = -1;
     for (const auto& kv : root["learning_map"]) {
       const int l = kv.second.as<int>();
-      if (l < 0) return schemaError(origin, "negative learning id in learning_map");
+      if (l < 0 || l > kMaxLearningId) {
+        return schemaError(origin, "learning id " + std::to_string(l) +
+                                       " in learning_map is outside 0.." +
+                                       std::to_string(kMaxLearningId));
+      }
       s.learning_map_[kv.first.as<uint32_t>()] = l;
       max_learning = std::max(max_learning, l);
     }
     std::map<int, uint32_t> inv;
     for (const auto& kv : root["learning_map_inv"]) {
-      inv[kv.first.as<int>()] = kv.second.as<uint32_t>();
+      const int l = kv.first.as<int>();
+      if (l < 0 || l > kMaxLearningId) {
+        return schemaError(origin, "learning id " + std::to_string(l) +
+                                       " in learning_map_inv is outside 0.." +
+                                       std::to_string(kMaxLearningId));
+      }
+      inv[l] = kv.second.as<uint32_t>();
     }
     const int n = std::max(max_learning + 1, inv.empty() ? 0 : inv.rbegin()->first + 1);
     s.learning_to_raw_.assign(n, 0);
     for (int l = 0; l < n; ++l) {
       if (!inv.count(l)) {
-        return schemaError(origin, "learning_map_inv has no entry for learning id " +
-                                       std::to_string(l));
+        return schemaError(origin,
+                           "learning_map_inv has no entry for learning id " + std::to_string(l));
       }
       s.learning_to_raw_[l] = inv[l];
     }

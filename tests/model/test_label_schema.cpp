@@ -23,11 +23,10 @@ TEST(LabelSchema, LearningMapIsTheReferenceTable) {
   ASSERT_TRUE(s) << s.message();
   // REFERENCE.md section 1, every entry.
   const std::vector<std::pair<uint32_t, int>> expected = {
-      {0, 0},    {1, 0},    {52, 0},   {99, 0},   {10, 1},   {11, 2},   {13, 5},   {15, 3},
-      {16, 5},   {18, 4},   {20, 5},   {30, 6},   {31, 7},   {32, 8},   {40, 9},   {44, 10},
-      {48, 11},  {49, 12},  {50, 13},  {51, 14},  {60, 9},   {70, 15},  {71, 16},  {72, 17},
-      {80, 18},  {81, 19},  {252, 1},  {253, 7},  {254, 6},  {255, 8},  {256, 5},  {257, 5},
-      {258, 4},  {259, 5}};
+      {0, 0},   {1, 0},   {52, 0},  {99, 0},  {10, 1},  {11, 2},  {13, 5},  {15, 3},  {16, 5},
+      {18, 4},  {20, 5},  {30, 6},  {31, 7},  {32, 8},  {40, 9},  {44, 10}, {48, 11}, {49, 12},
+      {50, 13}, {51, 14}, {60, 9},  {70, 15}, {71, 16}, {72, 17}, {80, 18}, {81, 19}, {252, 1},
+      {253, 7}, {254, 6}, {255, 8}, {256, 5}, {257, 5}, {258, 4}, {259, 5}};
   for (const auto& [raw, learning] : expected) EXPECT_EQ(s->toLearning(raw), learning) << raw;
   EXPECT_EQ(s->learningMap().size(), expected.size());
   EXPECT_EQ(s->toLearning(7), -1);
@@ -88,6 +87,35 @@ TEST(LabelSchema, BrokenFilesGiveMessages) {
       "hole.yaml");
   ASSERT_FALSE(hole);
   EXPECT_NE(hole.message().find("learning id 1"), std::string::npos);
+}
+
+// Found by the fuzz run (tests/fuzz): each once escaped as an exception or sized a table from an
+// unchecked id.
+TEST(LabelSchema, DamagedFilesAreErrorsNotExceptionsOrHugeTables) {
+  const std::string maps =
+      "labels: {0: a, 10: b}\ncolor_map: {0: [0,0,0], 10: [1,2,3]}\n"
+      "learning_map_inv: {0: 0, 1: 10}\n";
+  struct Case {
+    std::string yaml, expected;
+  };
+  const Case cases[] = {
+      {"# a schema cut off after its comment\nsemantic", "not a YAML map"},  // a scalar
+      {"- 1\n- 2\n", "not a YAML map"},
+      {maps + "learning_map: {0: 0, 10: 2000000000}\n", "learning id 2000000000 in learning_map"},
+      {"labels: {0: a}\ncolor_map: {0: [0,0,0]}\nlearning_map: {0: 0}\n"
+       "learning_map_inv: {0: 0, 2147483647: 1}\n",
+       "in learning_map_inv is outside"},
+      {"labels: {0: a}\ncolor_map: {0: [0,0,300]}\nlearning_map: {0: 0}\n"
+       "learning_map_inv: {0: 0}\n",
+       "outside 0..255"},
+  };
+  for (const Case& c : cases) {
+    Result<LabelSchema> s = badInput("not parsed");
+    EXPECT_NO_THROW(s = LabelSchema::parse(c.yaml, "damaged.yaml")) << c.yaml;
+    ASSERT_FALSE(s) << c.yaml;
+    EXPECT_NE(s.message().find(c.expected), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find("damaged.yaml"), std::string::npos) << s.message();
+  }
 }
 
 }  // namespace
