@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  cmake g++ make ccache pkg-config
+  cmake g++ make ccache pkg-config clang-format  # clang-format: the format check in .ci/run
   qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev libvtk9-dev
   libopencv-dev libhdf5-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtorch-dev libgtest-dev libgmock-dev libbenchmark-dev
