@@ -17,7 +17,8 @@ Result<PanopticLabels> readLabelFile(const std::string& path, std::size_t expect
                     std::to_string(expected_points) + " points");
   }
   std::vector<uint32_t> values(n);
-  std::memcpy(values.data(), bytes->data(), bytes->size());
+  // An empty file has no data(): memcpy from or to a null pointer is undefined even for 0 bytes.
+  if (n > 0) std::memcpy(values.data(), bytes->data(), bytes->size());
   return PanopticLabels(std::move(values));
 }
 

@@ -50,6 +50,19 @@ TEST(LabelFile, CountMismatchAndTruncationAreErrors) {
   EXPECT_NE(truncated.message().find("multiple of 4"), std::string::npos);
 }
 
+// An empty file once reached memcpy with a null pointer (UBSan, libFuzzer run of issue 21).
+TEST(LabelFile, AnEmptyFileHoldsNoLabels) {
+  test::TempDir dir;
+  test::writeRawFile(dir.file("empty.label"), "", 0);
+  auto any = readLabelFile(dir.file("empty.label"));
+  ASSERT_TRUE(any) << any.message();
+  EXPECT_EQ(any->size(), 0u);
+  auto counted = readLabelFile(dir.file("empty.label"), 5);
+  ASSERT_FALSE(counted);
+  EXPECT_NE(counted.message().find("holds 0 labels but the scan has 5 points"), std::string::npos)
+      << counted.message();
+}
+
 TEST(LabelFile, KeepsABackupWhenAsked) {
   test::TempDir dir;
   const std::string path = dir.file("x.label");
