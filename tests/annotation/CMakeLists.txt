@@ -10,4 +10,4 @@ lps_add_gtest(test_annotation
     test_scan_export.cpp
     test_provenance_file.cpp
     test_document_disk_changes.cpp
-  LIBS lps_model)
+  LIBS lps_model LABELS unit data)
