@@ -76,27 +76,8 @@ std::vector<uint32_t> editablePointsOfPixels(const RangeImage& image,
 
 std::vector<int> brushPixels(const RangeImage& image, int row, int col,
                              const BrushOptions& options) {
-  std::vector<int> pixels;
-  const float r = std::max(options.radius_pixels, 0.f);
-  const int reach = static_cast<int>(std::floor(r));
-  const int w = image.width();
-  // Beyond one image width every column has been visited already.
-  const int col_reach = std::min(reach, w);
-  for (int dr = -reach; dr <= reach; ++dr) {
-    const int rr = row + dr;
-    if (rr < 0 || rr >= image.height()) continue;
-    for (int dc = -col_reach; dc <= col_reach; ++dc) {
-      if (static_cast<float>(dr * dr + dc * dc) > r * r) continue;
-      const int cc = stepColumn(col, dc, w, options.wrap_columns);
-      if (cc < 0) continue;
-      const int pixel = image.pixelIndex(rr, cc);
-      if (image.pointCountAt(pixel) > 0) pixels.push_back(pixel);
-    }
-  }
-  // A disk wider than the panorama reaches some columns from both sides.
-  std::sort(pixels.begin(), pixels.end());
-  pixels.erase(std::unique(pixels.begin(), pixels.end()), pixels.end());
-  return pixels;
+  // A dab is a stroke that does not move.
+  return brushStrokePixels(image, row, col, row, col, options);
 }
 
 std::vector<int> brushStrokePixels(const RangeImage& image, int row0, int col0, int row1, int col1,

@@ -12,19 +12,11 @@
 #include "model/io/LabelFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
+#include "tests/support/KittiSchema.h"
 #include "tests/support/ScanFiles.h"
 #include "tests/support/TestData.h"
 
 namespace lps::test {
-
-inline const LabelSchema& kittiSchema() {
-  static const LabelSchema schema = [] {
-    auto s = LabelSchema::load(defaultSchemaPath());
-    if (!s) ADD_FAILURE() << s.message();
-    return s ? *s : LabelSchema{};
-  }();
-  return schema;
-}
 
 constexpr uint32_t L(uint32_t semantic, uint32_t instance) {
   return PanopticLabels::compose(semantic, instance);

@@ -13,6 +13,7 @@
 #include "model/projection/ProjectionMethods.h"
 #include "model/schema/LabelSchema.h"
 #include "model/simulation/SequenceSimulator.h"
+#include "tests/support/KittiSchema.h"
 #include "tests/support/TestData.h"
 
 namespace lps {
@@ -40,12 +41,6 @@ class SimulatedSequence : public ::testing::Test {
 };
 SequenceSimulator* SimulatedSequence::simulator_ = nullptr;
 std::vector<SimulatedScan>* SimulatedSequence::scans_ = nullptr;
-
-LabelSchema schema() {
-  auto s = LabelSchema::load(defaultSchemaPath());
-  EXPECT_TRUE(s) << s.message();
-  return *s;
-}
 
 TEST_F(SimulatedSequence, EveryPointHasALabelAndAFinitePosition) {
   for (const auto& s : scans()) {
@@ -107,7 +102,7 @@ TEST_F(SimulatedSequence, GroundPointsLieOnTheRelief) {
 }
 
 TEST_F(SimulatedSequence, ThingInstancesCarryOneClassAndStayAcrossScans) {
-  const LabelSchema sk = schema();
+  const LabelSchema& sk = test::kittiSchema();
   std::map<uint32_t, std::set<uint32_t>> classes_of_instance;
   std::map<uint32_t, int> scans_with_instance;
   for (const auto& s : scans()) {
@@ -142,7 +137,7 @@ TEST_F(SimulatedSequence, ThingInstancesCarryOneClassAndStayAcrossScans) {
 }
 
 TEST_F(SimulatedSequence, ClassSharesLookLikeSemanticKitti) {
-  const LabelSchema sk = schema();
+  const LabelSchema& sk = test::kittiSchema();
   std::map<int, double> count;
   double total = 0;
   for (const auto& s : scans()) {

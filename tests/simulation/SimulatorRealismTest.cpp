@@ -11,17 +11,12 @@
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
 #include "model/simulation/SequenceSimulator.h"
+#include "tests/support/KittiSchema.h"
 
 namespace lps {
 namespace {
 
 constexpr int kScans = 20;
-
-LabelSchema schema() {
-  auto s = LabelSchema::load(defaultSchemaPath());
-  EXPECT_TRUE(s) << s.message();
-  return *s;
-}
 
 // Learning class -> points over a whole simulated sequence.
 std::map<int, double> classCounts(const SequenceSimulator& simulator, const LabelSchema& sk) {
@@ -42,7 +37,7 @@ struct Sequence {
 class EverySequence : public ::testing::TestWithParam<Sequence> {};
 
 TEST_P(EverySequence, ShowsAllNineteenClasses) {
-  const LabelSchema sk = schema();
+  const LabelSchema& sk = test::kittiSchema();
   const SequenceSimulator simulator(SequenceSimulationOptions()
                                         .setScans(kScans)
                                         .setSeed(GetParam().seed)
@@ -64,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(SeedsAndStreetKinds, EverySequence,
                                            Sequence{5, StreetKind::kCountryRoad}));
 
 TEST(StreetKinds, EachHasItsOwnCharacter) {
-  const LabelSchema sk = schema();
+  const LabelSchema& sk = test::kittiSchema();
   auto shares = [&](StreetKind kind) {
     std::map<std::string, double> out;
     double total = 0.0;
@@ -95,7 +90,7 @@ TEST(ClassShares, PooledOverSeedsAreNearSemanticKittis) {
   // the 19 classes): road 20.5%, sidewalk 14.9%, building 13.7%, vegetation 27.6%. Eight
   // 20-scan sequences are too few for the issue's +-35% band on every seed, so the test holds
   // them to +-50%; README's 200-scan `lps stats` tables give the exact figures.
-  const LabelSchema sk = schema();
+  const LabelSchema& sk = test::kittiSchema();
   std::map<std::string, double> count;
   double total = 0.0;
   for (int number = 0; number < 8; ++number) {

@@ -4,6 +4,7 @@
 // callers use generateStreetScene().
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -85,6 +86,8 @@ class StreetBuilder {
   void buildSidewalks();
   void buildRelief();
   double lotFront(int side) const { return curb_ + sidewalk_w_[side] + verge_[side]; }
+  // Junctions and the streets crossing the main one take the wider of its two sidewalks.
+  double widestSidewalk() const { return std::max(sidewalk_w_[0], sidewalk_w_[1]); }
   static int sideIndex(double s) { return s > 0 ? 1 : 0; }
   std::vector<std::pair<double, double>> mainBlocks() const;
   bool nearCrossing(double x, double clearance) const;

@@ -105,7 +105,7 @@ void StreetBuilder::chooseCrossings() {
 
 std::vector<std::pair<double, double>> StreetBuilder::mainBlocks() const {
   std::vector<std::pair<double, double>> out;
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   double x = x_min_;
   for (const auto& c : crosses_) {
     const double lo = c.x - c.half_width - sidewalk;
@@ -117,7 +117,7 @@ std::vector<std::pair<double, double>> StreetBuilder::mainBlocks() const {
 }
 
 bool StreetBuilder::nearCrossing(double x, double clearance) const {
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   for (const auto& c : crosses_) {
     if (std::abs(x - c.x) < c.half_width + sidewalk + clearance) return true;
   }
@@ -160,7 +160,7 @@ void StreetBuilder::paintRoads() {
     }
   }
   if (median_ > 0.0) g.paint(x_min_, -median_, x_max_, median_, GroundKind::kTerrain);
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   for (const auto& c : crosses_) {
     g.paint(c.x - c.half_width, -y_extent_, c.x + c.half_width, y_extent_, GroundKind::kRoad);
     // Junction area reaches the main street's curbs.
@@ -173,7 +173,7 @@ void StreetBuilder::paintRoads() {
 void StreetBuilder::paintMarkings() {
   GroundMap& g = scene_.ground;
   const double w = 0.14;
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   for (const auto& [x0, x1] : mainBlocks()) {
     // Centre line (solid, dashed on narrow streets), lane separators (dashed), edge lines.
     const double centre_dash = kind_ == StreetKind::kResidential ? 3.0 : x1 - x0;
@@ -233,7 +233,7 @@ void StreetBuilder::buildSidewalks() {
       slab(strip.x0, std::min(a, b), strip.x1, std::max(a, b));
     }
   }
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   if (kind_ == StreetKind::kCountryRoad) return;  // farm tracks have no sidewalks
   for (const auto& c : crosses_) {
     for (double sx : {-1.0, 1.0}) {

@@ -59,7 +59,7 @@ void StreetBuilder::buildFrontages() {
                 rng_.uniform(5.0, 9.0));
   }
   // Frontages along the crossing streets, behind the corner lots.
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   for (const auto& c : crosses_) {
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
@@ -77,7 +77,7 @@ void StreetBuilder::buildFrontages() {
 void StreetBuilder::closeStreetEnds() {
   // Real streets bend: 40-75 m ahead of the route's end and behind its start, buildings or a
   // wood close the view down the street, so that the beams near the horizon find something.
-  const double reach = curb_ + std::max(sidewalk_w_[0], sidewalk_w_[1]) + 12.0;
+  const double reach = curb_ + widestSidewalk() + 12.0;
   for (double x : {o_.route_length + rng_.uniform(40.0, 75.0), -rng_.uniform(40.0, 75.0)}) {
     const double dir = x > 0 ? 1.0 : -1.0;
     const Frontage across{{x, -reach}, {0, 1}, {dir, 0}, 2.0 * reach};

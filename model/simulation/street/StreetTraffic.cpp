@@ -120,7 +120,7 @@ void StreetBuilder::placeParkedVehicles() {
     }
   }
   // Kerbside parking along the crossing streets.
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   for (const auto& c : crosses_) {
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
@@ -224,7 +224,7 @@ void StreetBuilder::placeTraffic() {
 void StreetBuilder::placePeople() {
   int placed = 0;
   // A group waiting at each crossing near the route, walkers along the sidewalks.
-  const double sidewalk = std::max(sidewalk_w_[0], sidewalk_w_[1]);
+  const double sidewalk = widestSidewalk();
   for (const auto& c : crosses_) {
     if (placed >= o_.pedestrians || kind_ == StreetKind::kCountryRoad) break;
     const double sx = rng_.chance(0.5) ? -1.0 : 1.0, sy = rng_.chance(0.5) ? -1.0 : 1.0;
