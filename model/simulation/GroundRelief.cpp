@@ -51,6 +51,33 @@ std::vector<float> chamferDistance(const std::vector<uint8_t>& marked, int colum
   return d;
 }
 
+// The zero of `gap` between lo (gap > 0) and hi (gap < 0), to 1e-6 m. The gap along a ray is
+// piecewise quadratic (bilinear cells), so the Illinois variant of regula falsi lands in a few
+// evaluations where bisection needs about 15; bisection steps take over if it stalls.
+template <class Gap>
+double crossingInBracket(const Gap& gap, double lo, double f_lo, double hi, double f_hi) {
+  Eigen::Vector2d unused;
+  int same_side = 0;  // consecutive updates of the same end
+  for (int k = 0; k < 60 && hi - lo > 1e-6; ++k) {
+    double mid = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    if (!(mid > lo && mid < hi) || std::abs(same_side) > 3) mid = 0.5 * (lo + hi);
+    const double f = gap(mid, unused);
+    if (std::abs(f) < 1e-7) return mid;
+    if (f < 0.0) {
+      hi = mid;
+      f_hi = f;
+      same_side = same_side < 0 ? same_side - 1 : -1;
+      if (same_side < -1) f_lo *= 0.5;  // Illinois: pull the stale end's value in
+    } else {
+      lo = mid;
+      f_lo = f;
+      same_side = same_side > 0 ? same_side + 1 : 1;
+      if (same_side > 1) f_hi *= 0.5;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 GroundRelief::GroundRelief(const GroundReliefOptions& options, const GroundMap& ground,
@@ -236,7 +263,8 @@ bool GroundRelief::intersect(const SceneRay& ray, double min_distance, double ma
   Eigen::Vector2d g;
   double above = gap(t, g);
   if (above < 0.0) return false;  // starts under the ground
-  // Steps of at least 2 cm keep grazing rays moving; a crossing inside one is bisected.
+  // Steps of at least 2 cm keep grazing rays moving; a crossing inside one is found by regula
+  // falsi.
   const double min_step = 0.02;
   for (int iteration = 0; iteration < 5000 && above > 1e-5; ++iteration) {
     const double x = o.x() + t * d.x(), y = o.y() + t * d.y();
@@ -255,12 +283,7 @@ bool GroundRelief::intersect(const SceneRay& ray, double min_distance, double ma
     Eigen::Vector2d next_g;
     const double next_above = gap(next, next_g);
     if (next_above < 0.0) {
-      double lo = t, hi = next;
-      for (int k = 0; k < 40 && hi - lo > 1e-6; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (gap(mid, g) < 0.0 ? hi : lo) = mid;
-      }
-      t = 0.5 * (lo + hi);
+      t = crossingInBracket(gap, t, above, next, next_above);
       above = 0.0;
       break;
     }

@@ -18,6 +18,38 @@ double yawDegrees(double x, double y) {
   return yaw < 0.0 ? yaw + 360.0 : yaw;
 }
 
+// The sensor's path during one sweep: GroundPose::advanced's motion, with the start heading's
+// cosine and sine computed once, and the heading's handed out with the position, so that a
+// firing costs one sincos for its heading (none when driving straight).
+class SweepMotion {
+ public:
+  SweepMotion(const GroundPose& start, double speed, double yaw_rate)
+      : start_(start),
+        speed_(speed),
+        yaw_rate_(yaw_rate),
+        c0_(std::cos(start.heading)),
+        s0_(std::sin(start.heading)) {}
+
+  void at(double dt, double& x, double& y, double& c, double& s) const {
+    if (std::abs(yaw_rate_) < 1e-9) {
+      x = start_.x + speed_ * dt * c0_;
+      y = start_.y + speed_ * dt * s0_;
+      c = c0_;
+      s = s0_;
+      return;
+    }
+    const double heading = start_.heading + yaw_rate_ * dt;
+    c = std::cos(heading);
+    s = std::sin(heading);
+    x = start_.x + speed_ / yaw_rate_ * (s - s0_);
+    y = start_.y + speed_ / yaw_rate_ * (c0_ - c);
+  }
+
+ private:
+  GroundPose start_;
+  double speed_, yaw_rate_, c0_, s0_;
+};
+
 }  // namespace
 
 GroundPose GroundPose::advanced(double speed, double yaw_rate, double dt) const {
@@ -41,7 +73,11 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
   const int firings = sensor.firingsPerRevolution();
   const double period = 1.0 / sensor.rotation_hz;
   const double step = sensor.azimuth_step_degrees;
-  out.scan.points.reserve(static_cast<std::size_t>(elevations.size()) * firings * 3 / 4);
+  const std::size_t expected = static_cast<std::size_t>(elevations.size()) * firings * 3 / 4;
+  out.scan.points.reserve(expected);
+  out.labels.values().reserve(expected);
+  out.beams.reserve(expected);
+  const SweepMotion motion(pose, options.speed, options.yaw_rate);
   SimRandom calibration(0x415A'494Dull);  // per-laser azimuth offsets, fixed like the elevations
   const double ref_c = std::cos(pose.heading), ref_s = std::sin(pose.heading);
   const Eigen::Vector3d reference(pose.x, pose.y,
@@ -61,12 +97,14 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
       // Firing time: the head starts facing backwards, faces forward half a period later.
       const double turned = std::fmod(yaw + 180.0, 360.0) / 360.0;
       const double dt = (turned - 0.5) * period;
-      const GroundPose at = pose.advanced(options.speed, options.yaw_rate, dt);
-      const double a = yaw * kDegree + at.heading;
+      double x, y, heading_c, heading_s;
+      motion.at(dt, x, y, heading_c, heading_s);
+      const double yaw_c = std::cos(yaw * kDegree), yaw_s = std::sin(yaw * kDegree);
       SceneRay ray;
-      ray.origin =
-          Eigen::Vector3d(at.x, at.y, target.groundHeight(at.x, at.y) + sensor.mount_height);
-      ray.direction = Eigen::Vector3d(ce * std::cos(a), ce * std::sin(a), se);
+      ray.origin = Eigen::Vector3d(x, y, target.groundHeight(x, y) + sensor.mount_height);
+      // Direction at azimuth yaw + heading, by the angle sum.
+      ray.direction = Eigen::Vector3d(ce * (yaw_c * heading_c - yaw_s * heading_s),
+                                      ce * (yaw_s * heading_c + yaw_c * heading_s), se);
       // All draws of a firing happen before any is used, so a dropout or a pass-through does
       // not change which numbers the following firings get.
       const double lost = rng.uniform();
@@ -111,8 +149,7 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
         local =
             Eigen::Vector3d(ref_c * d.x() + ref_s * d.y(), -ref_s * d.x() + ref_c * d.y(), d.z());
       } else {
-        local =
-            range * Eigen::Vector3d(ce * std::cos(yaw * kDegree), ce * std::sin(yaw * kDegree), se);
+        local = range * Eigen::Vector3d(ce * yaw_c, ce * yaw_s, se);
       }
       const double distance = local.norm();
       if (distance <= sensor.min_range || distance >= sensor.max_range) continue;

@@ -52,6 +52,8 @@ RayCaster::RayCaster(std::vector<ScenePrimitive> primitives, const GroundMap* gr
       relief_(relief),
       cell_(options.cell_size) {
   build_id_ = next_build_id++;
+  yaw_trig_.reserve(primitives_.size());
+  for (const auto& p : primitives_) yaw_trig_.push_back({std::cos(p.yaw), std::sin(p.yaw)});
   double max_x = 0.0, max_y = 0.0;
   if (primitives_.empty()) {
     columns_ = rows_ = 0;
@@ -204,7 +206,8 @@ bool RayCaster::cast(const SceneRay& ray, double min_distance, double max_distan
             marks.marks[index] = marks.stamp;
             double t;
             Eigen::Vector3d normal;
-            if (primitives_[index].intersect(ray, min_distance, best, t, normal)) {
+            const auto& [c, s] = yaw_trig_[index];
+            if (primitives_[index].intersect(ray, min_distance, best, t, normal, c, s)) {
               fillHit(primitives_[index], t, normal, hit);
               best = t;
               found = true;

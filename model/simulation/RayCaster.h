@@ -4,6 +4,7 @@
 // walks the cells it crosses in order (2D DDA) and stops as soon as the nearest hit lies inside the
 // current cell.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +47,7 @@ class RayCaster {
                RayHit& hit) const;
 
   std::vector<ScenePrimitive> primitives_;
+  std::vector<std::array<double, 2>> yaw_trig_;  // cos and sin of each primitive's yaw
   void fillGroundHit(const SceneRay& ray, double distance, RayHit& hit) const;
   bool groundDistance(const SceneRay& ray, double min_distance, double max_distance,
                       double& distance) const;

@@ -16,8 +16,7 @@ Eigen::Vector3d toWorld(const Eigen::Vector3d& v, double cos_yaw, double sin_yaw
 }
 
 bool intersectBox(const ScenePrimitive& p, const SceneRay& ray, double t_min, double t_max,
-                  double& distance, Eigen::Vector3d& normal) {
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+                  double& distance, Eigen::Vector3d& normal, double c, double s) {
   const Eigen::Vector3d o = toLocal(ray.origin - p.center, c, s);
   const Eigen::Vector3d d = toLocal(ray.direction, c, s);
   double t_near = -std::numeric_limits<double>::infinity();
@@ -89,8 +88,7 @@ bool intersectCylinder(const ScenePrimitive& p, const SceneRay& ray, double t_mi
 }
 
 bool intersectEllipsoid(const ScenePrimitive& p, const SceneRay& ray, double t_min, double t_max,
-                        double& distance, Eigen::Vector3d& normal) {
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+                        double& distance, Eigen::Vector3d& normal, double c, double s) {
   const Eigen::Vector3d o = toLocal(ray.origin - p.center, c, s).cwiseQuotient(p.half_size);
   const Eigen::Vector3d d = toLocal(ray.direction, c, s).cwiseQuotient(p.half_size);
   const double a = d.squaredNorm();
@@ -136,13 +134,21 @@ ScenePrimitive ScenePrimitive::ellipsoid(const Eigen::Vector3d& center,
 
 bool ScenePrimitive::intersect(const SceneRay& ray, double min_distance, double max_distance,
                                double& distance, Eigen::Vector3d& normal) const {
+  return intersect(ray, min_distance, max_distance, distance, normal, std::cos(yaw), std::sin(yaw));
+}
+
+bool ScenePrimitive::intersect(const SceneRay& ray, double min_distance, double max_distance,
+                               double& distance, Eigen::Vector3d& normal, double cos_yaw,
+                               double sin_yaw) const {
   switch (shape) {
     case PrimitiveShape::kBox:
-      return intersectBox(*this, ray, min_distance, max_distance, distance, normal);
+      return intersectBox(*this, ray, min_distance, max_distance, distance, normal, cos_yaw,
+                          sin_yaw);
     case PrimitiveShape::kCylinder:
       return intersectCylinder(*this, ray, min_distance, max_distance, distance, normal);
     case PrimitiveShape::kEllipsoid:
-      return intersectEllipsoid(*this, ray, min_distance, max_distance, distance, normal);
+      return intersectEllipsoid(*this, ray, min_distance, max_distance, distance, normal, cos_yaw,
+                                sin_yaw);
   }
   return false;
 }

@@ -48,6 +48,10 @@ struct ScenePrimitive {
   // Rays starting inside a solid do not hit it.
   bool intersect(const SceneRay& ray, double min_distance, double max_distance, double& distance,
                  Eigen::Vector3d& normal) const;
+  // The same with cos(yaw) and sin(yaw) given: casters keep them, so that a ray's test of a
+  // turned solid needs no trigonometry.
+  bool intersect(const SceneRay& ray, double min_distance, double max_distance, double& distance,
+                 Eigen::Vector3d& normal, double cos_yaw, double sin_yaw) const;
 
   // Axis-aligned bounds in the world frame.
   Eigen::Vector3d boundsMin() const;
