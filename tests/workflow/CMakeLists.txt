@@ -4,6 +4,7 @@ lps_add_gtest(test_workflow
     test_scan_consistency.cpp
     test_sequence_consistency.cpp
     test_dataset_consistency.cpp
+    test_quick_fix.cpp
   LIBS lps_model LABELS unit data)
 
 # Runs the built `lps` binary.
@@ -11,3 +12,12 @@ lps_add_gtest(test_check_cli
   SOURCES test_check_cli.cpp
   LIBS lps_model nlohmann_json::nlohmann_json LABELS unit)
 add_dependencies(test_check_cli lps)
+
+# The Problems dock in the studio window (run under xvfb-run).
+if(TARGET lps_widgets)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+  lps_add_gtest(test_problems_dock
+    SOURCES ../widgets/studio_test_main.cpp test_problems_dock.cpp
+    LIBS lps_widgets Qt5::Test LABELS gui data)
+  set_target_properties(test_problems_dock PROPERTIES AUTOMOC ON)
+endif()

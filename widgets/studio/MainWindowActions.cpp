@@ -21,6 +21,7 @@
 #include "widgets/studio/ErrorReporter.h"
 #include "widgets/studio/MainWindow.h"
 #include "widgets/studio/RangeImagePanel.h"
+#include "widgets/workflow/ProblemsDock.h"
 
 namespace lps {
 
@@ -199,6 +200,7 @@ void MainWindow::createMenus() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addAction(clear_selection_);
   edit->addAction(show_all_classes_);
+  ProblemsDock::install(this, edit);  // consistency checks of the open scan, with quick fixes
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(previous_);

@@ -1,9 +1,6 @@
 // The editing half of the main window: tools in both views, palette and instance panel,
 // filters, undo/redo, saving with the unsaved-changes prompt, autosave recovery and export.
 
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
-
 #include <QApplication>
 #include <QDir>
 #include <QFileDialog>
@@ -25,6 +22,7 @@
 #include "model/viewing/ColourPatch.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "widgets/classes/ClassPanelDock.h"
+#include "widgets/cloudview/CameraFraming.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditFilterDock.h"
@@ -281,7 +279,7 @@ QString MainWindow::keyMapText() const {
       "H: range-image tools include hidden points behind a pixel\n"
       "Ctrl+Z: undo; Ctrl+Shift+Z or Ctrl+Y: redo\n"
       "Ctrl+S: save labels; Ctrl+Shift+S: save to another dataset; Ctrl+E: export\n"
-      "Alt+1..6: colour modes; F5 / F6 / F7: cameras; F8: orbit\n"
+      "Alt+1..6: colour modes; F5 / F6 / F7: cameras; F8: orbit; F9: problems\n"
       "Ctrl+P / Ctrl+Shift+P: predict scan / sequence; P: show prediction; L: low confidence\n"
       "  only; A / Shift+A / Alt+A: accept for unlabelled / all / selected instances;\n"
       "  Ctrl+U: next uncertain scan\n"
@@ -704,35 +702,7 @@ void MainWindow::updateHistoryActions() {
 void MainWindow::frameInstance(const InstanceRef& instance) {
   const AnnotationDocument* doc = editing_->document();
   if (!doc) return;
-  const std::vector<uint32_t> members = instanceMembers(doc->labels(), instance);
-  if (members.empty()) return;
-  double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
-  for (uint32_t p : members) {
-    const LidarPoint& q = doc->scan().points[p];
-    const double v[3] = {q.x, q.y, q.z};
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
-  }
-  double centre[3], extent = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    centre[a] = 0.5 * (lo[a] + hi[a]);
-    extent = std::max(extent, hi[a] - lo[a]);
-  }
-  // Keep the viewing direction, move so that the instance fills about a third of the view.
-  vtkCamera* camera = cloud_view_->renderer()->GetActiveCamera();
-  double position[3], focal[3];
-  camera->GetPosition(position);
-  camera->GetFocalPoint(focal);
-  double dir[3], norm = 0.0;
-  for (int a = 0; a < 3; ++a) {
-    dir[a] = position[a] - focal[a];
-    norm += dir[a] * dir[a];
-  }
-  norm = std::sqrt(std::max(norm, 1e-12));
-  const double distance = std::max(4.0, 3.0 * extent);
-  for (int a = 0; a < 3; ++a) position[a] = centre[a] + dir[a] / norm * distance;
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(position);
-  cloud_view_->requestRender();
+  framePoints(cloud_view_, doc->scan(), instanceMembers(doc->labels(), instance));
 }
 
 }  // namespace lps
