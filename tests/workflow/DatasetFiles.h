@@ -35,15 +35,15 @@ inline void writeSequence(const std::string& root, const std::string& name,
     std::ofstream(folder / "calib.txt") << "Tr: 1 0 0 0 0 1 0 0 0 0 1 0\n";
   }
   for (std::size_t f = 0; f < frames.size(); ++f) {
-    char stem[16];
-    std::snprintf(stem, sizeof(stem), "%06zu", f);
-    writeKittiBin((folder / "velodyne" / (std::string(stem) + ".bin")).string(),
+    const std::string digits = std::to_string(f);
+    const std::string stem = std::string(6 - digits.size(), '0') + digits;
+    writeKittiBin((folder / "velodyne" / (stem + ".bin")).string(),
                   frames[f].scan.scan.points);
     if (frames[f].with_labels) {
       PanopticLabels labels = frames[f].scan.labels;
       for (int k = 0; k < frames[f].extra_labels; ++k) labels.values().push_back(0);
       const auto written =
-          writeLabelFile((folder / "labels" / (std::string(stem) + ".label")).string(), labels);
+          writeLabelFile((folder / "labels" / (stem + ".label")).string(), labels);
       EXPECT_TRUE(written.isOk()) << written.message();
     }
     if (with_poses) poses << "1 0 0 " << frames[f].x << " 0 1 0 0 0 0 1 0\n";

@@ -35,11 +35,6 @@ std::string kinds(const std::vector<ConsistencyProblem>& all) {
   return s;
 }
 
-std::vector<uint32_t> sorted(std::vector<uint32_t> v) {
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
 TEST(ScanConsistency, TheCleanSceneHasNoProblems) {
   const auto found = check(test::cleanScene());
   EXPECT_TRUE(found.empty()) << kinds(found);
