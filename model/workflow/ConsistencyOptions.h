@@ -24,16 +24,34 @@ struct ConsistencyOptions {
   float flicker_voxel = 0.2f;
   uint32_t flicker_min_points = 2;
 
-  ConsistencyOptions& splitDistance(float v) { split_distance = v; return *this; }
-  ConsistencyOptions& minInstancePoints(uint32_t v) { min_instance_points = v; return *this; }
-  ConsistencyOptions& isolationRadius(float v) { isolation_radius = v; return *this; }
+  ConsistencyOptions& splitDistance(float v) {
+    split_distance = v;
+    return *this;
+  }
+  ConsistencyOptions& minInstancePoints(uint32_t v) {
+    min_instance_points = v;
+    return *this;
+  }
+  ConsistencyOptions& isolationRadius(float v) {
+    isolation_radius = v;
+    return *this;
+  }
   ConsistencyOptions& isolationMinNeighbours(uint32_t v) {
     isolation_min_neighbours = v;
     return *this;
   }
-  ConsistencyOptions& maxUnlabelledShare(double v) { max_unlabelled_share = v; return *this; }
-  ConsistencyOptions& flickerVoxel(float v) { flicker_voxel = v; return *this; }
-  ConsistencyOptions& flickerMinPoints(uint32_t v) { flicker_min_points = v; return *this; }
+  ConsistencyOptions& maxUnlabelledShare(double v) {
+    max_unlabelled_share = v;
+    return *this;
+  }
+  ConsistencyOptions& flickerVoxel(float v) {
+    flicker_voxel = v;
+    return *this;
+  }
+  ConsistencyOptions& flickerMinPoints(uint32_t v) {
+    flicker_min_points = v;
+    return *this;
+  }
 };
 
 }  // namespace lps

@@ -32,13 +32,13 @@ std::vector<ProblemKind> allProblemKinds();
 
 struct ConsistencyProblem {
   ProblemKind kind = ProblemKind::kThingWithoutInstance;
-  std::string scan;             // "NN/NNNNNN"; empty for a scan checked on its own
-  std::vector<uint32_t> points;  // the offending point indices, ascending
-  uint32_t instance = 0;        // 0 when the problem is not about one instance
+  std::string scan;                        // "NN/NNNNNN"; empty for a scan checked on its own
+  std::vector<uint32_t> points;            // the offending point indices, ascending
+  uint32_t instance = 0;                   // 0 when the problem is not about one instance
   std::optional<uint32_t> semantic;        // raw class the problem is about
   std::optional<uint32_t> other_semantic;  // the class it conflicts with (previous scan, ...)
-  double share = 0.0;           // kUnlabelledShare: unlabelled points / points
-  std::string detail;           // one sentence for a person
+  double share = 0.0;                      // kUnlabelledShare: unlabelled points / points
+  std::string detail;                      // one sentence for a person
 
   bool operator==(const ConsistencyProblem& o) const {
     return kind == o.kind && scan == o.scan && points == o.points && instance == o.instance &&

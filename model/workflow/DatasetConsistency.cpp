@@ -27,8 +27,7 @@ std::optional<std::size_t> poseIndex(const std::string& frame) {
 }
 
 // The labels, or none when the file's size does not match the scan (a problem already added).
-Result<std::optional<PanopticLabels>> readMatchingLabels(const ScanEntry& entry,
-                                                         std::size_t points,
+Result<std::optional<PanopticLabels>> readMatchingLabels(const ScanEntry& entry, std::size_t points,
                                                          std::vector<ConsistencyProblem>& out) {
   std::error_code ec;
   const auto bytes = std::filesystem::file_size(entry.label_path, ec);

@@ -28,10 +28,10 @@ std::string scanName(const ScanEntry& entry);
 // Bad input (an unreadable scan or label file, malformed poses) fails the whole run: it is a
 // problem of the run, not of the labels. A label file whose size is not a whole number of labels
 // or whose count differs from the scan is a point_count_mismatch.
-Result<DatasetCheckReport> checkDataset(
-    const SemanticKittiDataset& dataset, const LabelSchema& schema,
-    const ConsistencyOptions& options = {},
-    const std::function<void(const ScanEntry&)>& on_scan = {});
+Result<DatasetCheckReport> checkDataset(const SemanticKittiDataset& dataset,
+                                        const LabelSchema& schema,
+                                        const ConsistencyOptions& options = {},
+                                        const std::function<void(const ScanEntry&)>& on_scan = {});
 
 // The sequence checks of one scan, with `labels` as they are now (edited, perhaps), against the
 // labelled scan before it in its sequence: instance_class_change against that scan, and

@@ -8,9 +8,8 @@
 namespace lps {
 
 std::optional<InstanceRef> nearestInstance(const Scan& scan, const PanopticLabels& labels,
-                                           const std::vector<uint32_t>& points,
-                                           uint32_t semantic, uint32_t except_id,
-                                           float distance) {
+                                           const std::vector<uint32_t>& points, uint32_t semantic,
+                                           uint32_t except_id, float distance) {
   const uint32_t space = instanceSpaceOf(semantic);
   const VoxelNeighbourhood grid(scan.points, distance);
   std::map<uint32_t, std::size_t> near;  // id -> neighbouring points
@@ -40,11 +39,10 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
       const auto near = nearestInstance(document.scan(), document.labels(), points, semantic, 0,
                                         options.split_distance);
       if (near) {
-        return QuickFix{"Add the points to " + document.schema().rawName(semantic) + " " +
-                            std::to_string(near->id),
-                        [points, near](AnnotationDocument& d) {
-                          return d.addToInstance(points, *near);
-                        }};
+        return QuickFix{
+            "Add the points to " + document.schema().rawName(semantic) + " " +
+                std::to_string(near->id),
+            [points, near](AnnotationDocument& d) { return d.addToInstance(points, *near); }};
       }
       return QuickFix{"Give the points a new instance", [points, semantic](AnnotationDocument& d) {
                         return d.createInstance(points, semantic).status();
@@ -55,19 +53,18 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
                         return d.assignClass(points, semantic);
                       }};
     case ProblemKind::kIsolatedPoints:
-      return QuickFix{"Drop the stray label", [points](AnnotationDocument& d) {
-                        return d.assignClass(points, 0);
-                      }};
+      return QuickFix{"Drop the stray label",
+                      [points](AnnotationDocument& d) { return d.assignClass(points, 0); }};
     case ProblemKind::kSmallInstance: {
       const InstanceRef small{semantic, problem.instance};
       const auto near = nearestInstance(document.scan(), document.labels(), points, semantic,
                                         problem.instance, options.split_distance);
       if (!near || problem.instance == 0) return std::nullopt;
-      return QuickFix{"Merge into " + document.schema().rawName(semantic) + " " +
-                          std::to_string(near->id),
-                      [small, near](AnnotationDocument& d) {
-                        return d.mergeInstances({*near, small});
-                      }};
+      return QuickFix{
+          "Merge into " + document.schema().rawName(semantic) + " " + std::to_string(near->id),
+          [small, near](AnnotationDocument& d) {
+            return d.mergeInstances({*near, small});
+          }};
     }
     case ProblemKind::kInstanceSplit: {
       if (problem.instance == 0) return std::nullopt;

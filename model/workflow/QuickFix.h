@@ -32,8 +32,7 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
 // The instance of `semantic`'s id space (other than `except_id`) with the most points within
 // `distance` of `points`; none when no such point is near.
 std::optional<InstanceRef> nearestInstance(const Scan& scan, const PanopticLabels& labels,
-                                           const std::vector<uint32_t>& points,
-                                           uint32_t semantic, uint32_t except_id,
-                                           float distance);
+                                           const std::vector<uint32_t>& points, uint32_t semantic,
+                                           uint32_t except_id, float distance);
 
 }  // namespace lps

@@ -24,8 +24,7 @@ class RoleTable {
     for (std::size_t s = 0; s < roles_.size(); ++s) {
       if (roles_[s] == kUnset || roles_[s] == static_cast<int8_t>(ClassRole::kUnknown)) continue;
       const int learning = schema.toLearning(static_cast<uint32_t>(s));
-      if (learning < 0 || schema.isIgnored(learning))
-        ignored_.push_back(static_cast<uint32_t>(s));
+      if (learning < 0 || schema.isIgnored(learning)) ignored_.push_back(static_cast<uint32_t>(s));
     }
   }
   ClassRole of(uint32_t semantic) const { return static_cast<ClassRole>(roles_[semantic]); }
@@ -41,7 +40,8 @@ class RoleTable {
 };
 
 std::string className(const LabelSchema& schema, uint32_t semantic) {
-  return schema.knowsRaw(semantic) ? schema.rawName(semantic) : "raw id " + std::to_string(semantic);
+  return schema.knowsRaw(semantic) ? schema.rawName(semantic)
+                                   : "raw id " + std::to_string(semantic);
 }
 
 ConsistencyProblem problem(ProblemKind kind, const std::string& scan, std::vector<uint32_t> points,
@@ -62,7 +62,11 @@ class ScanChecker {
  public:
   ScanChecker(const Scan& scan, const PanopticLabels& labels, const LabelSchema& schema,
               const ConsistencyOptions& options, const std::string& name)
-      : scan_(scan), labels_(labels), schema_(schema), o_(options), name_(name),
+      : scan_(scan),
+        labels_(labels),
+        schema_(schema),
+        o_(options),
+        name_(name),
         roles_(schema, labels) {}
 
   std::vector<ConsistencyProblem> run() {
@@ -74,10 +78,14 @@ class ScanChecker {
       const uint32_t p = static_cast<uint32_t>(i);
       const uint32_t s = labels_.semantic(i), id = labels_.instance(i);
       switch (roles_.of(s)) {
-        case ClassRole::kUnknown: unknown[s].push_back(p); break;
+        case ClassRole::kUnknown:
+          unknown[s].push_back(p);
+          break;
         case ClassRole::kThing:
-          if (id == 0) thing_without[s].push_back(p);
-          else instance_classes[id][s].push_back(p);
+          if (id == 0)
+            thing_without[s].push_back(p);
+          else
+            instance_classes[id][s].push_back(p);
           break;
         case ClassRole::kUnlabelled:
         case ClassRole::kStuff:
@@ -214,8 +222,9 @@ class ScanChecker {
       const uint32_t s = PanopticLabels::semanticOf(label), id = PanopticLabels::instanceOf(label);
       std::ostringstream detail;
       detail << points.size() << " " << className(schema_, s)
-             << (id ? " " + std::to_string(id) : std::string()) << " points whose neighbours within "
-             << o_.isolation_radius << " m all carry another label";
+             << (id ? " " + std::to_string(id) : std::string())
+             << " points whose neighbours within " << o_.isolation_radius
+             << " m all carry another label";
       add(ProblemKind::kIsolatedPoints, std::move(points), id, s, detail.str());
     }
   }
@@ -252,15 +261,16 @@ ClassRole classRole(const LabelSchema& schema, uint32_t semantic) {
 ConsistencyProblem pointCountMismatch(const std::string& scan_name, std::size_t scan_points,
                                       std::size_t label_points) {
   return problem(ProblemKind::kPointCountMismatch, scan_name, {}, 0, std::nullopt,
-                 "the label file holds " + std::to_string(label_points) +
-                     " labels, the scan " + std::to_string(scan_points) + " points");
+                 "the label file holds " + std::to_string(label_points) + " labels, the scan " +
+                     std::to_string(scan_points) + " points");
 }
 
 std::vector<ConsistencyProblem> checkScanLabels(const Scan& scan, const PanopticLabels& labels,
                                                 const LabelSchema& schema,
                                                 const ConsistencyOptions& options,
                                                 const std::string& scan_name) {
-  if (labels.size() != scan.size()) return {pointCountMismatch(scan_name, scan.size(), labels.size())};
+  if (labels.size() != scan.size())
+    return {pointCountMismatch(scan_name, scan.size(), labels.size())};
   return ScanChecker(scan, labels, schema, options, scan_name).run();
 }
 

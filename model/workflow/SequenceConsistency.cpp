@@ -12,7 +12,8 @@ namespace lps {
 namespace {
 
 std::string className(const LabelSchema& schema, uint32_t semantic) {
-  return schema.knowsRaw(semantic) ? schema.rawName(semantic) : "raw id " + std::to_string(semantic);
+  return schema.knowsRaw(semantic) ? schema.rawName(semantic)
+                                   : "raw id " + std::to_string(semantic);
 }
 
 bool isStaticLabelled(const LabelSchema& schema, uint32_t semantic) {
@@ -52,11 +53,12 @@ std::unordered_map<uint64_t, VoxelClass> voxelClasses(const RegisteredLabels& r,
     if (!st->second) continue;
     const LidarPoint& p = r.scan->points[i];
     if (!p.isFinite()) continue;
-    const Eigen::Vector3d world =
-        (r.pose * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
+    const Eigen::Vector3d world = (r.pose * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>();
     VoxelClass& v = voxels[voxelKey(world, edge)];
-    if (v.count == 0) v.semantic = s;
-    else if (v.semantic != s) v.pure = false;
+    if (v.count == 0)
+      v.semantic = s;
+    else if (v.semantic != s)
+      v.pure = false;
     ++v.count;
     if (keep_points) v.points.push_back(static_cast<uint32_t>(i));
   }

@@ -27,7 +27,8 @@ const RealFrames& frames() {
   static const RealFrames f = [] {
     RealFrames r;
     auto schema = lps::LabelSchema::load(lps::defaultSchemaPath());
-    auto dataset = lps::SemanticKittiDataset::open(lps::test::sharedData("semantickitti_seq00_run"));
+    auto dataset =
+        lps::SemanticKittiDataset::open(lps::test::sharedData("semantickitti_seq00_run"));
     if (!schema || !dataset) return r;
     r.schema = std::move(*schema);
     const auto& scans = dataset->sequences().at(0).scans;

@@ -17,7 +17,7 @@ namespace lps::test {
 struct SequenceFrame {
   PlantedScan scan;
   bool with_labels = true;
-  double x = 0.0;  // the sensor's position along x in the sequence frame
+  double x = 0.0;        // the sensor's position along x in the sequence frame
   int extra_labels = 0;  // labels beyond the point count (a mismatching file)
 };
 
@@ -37,13 +37,11 @@ inline void writeSequence(const std::string& root, const std::string& name,
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const std::string digits = std::to_string(f);
     const std::string stem = std::string(6 - digits.size(), '0') + digits;
-    writeKittiBin((folder / "velodyne" / (stem + ".bin")).string(),
-                  frames[f].scan.scan.points);
+    writeKittiBin((folder / "velodyne" / (stem + ".bin")).string(), frames[f].scan.scan.points);
     if (frames[f].with_labels) {
       PanopticLabels labels = frames[f].scan.labels;
       for (int k = 0; k < frames[f].extra_labels; ++k) labels.values().push_back(0);
-      const auto written =
-          writeLabelFile((folder / "labels" / (stem + ".label")).string(), labels);
+      const auto written = writeLabelFile((folder / "labels" / (stem + ".label")).string(), labels);
       EXPECT_TRUE(written.isOk()) << written.message();
     }
     if (with_poses) poses << "1 0 0 " << frames[f].x << " 0 1 0 0 0 0 1 0\n";

@@ -11,8 +11,8 @@
 namespace lps::test {
 
 // Raw SemanticKITTI ids used below.
-constexpr uint32_t kUnlabelledId = 0, kCarId = 10, kPersonId = 30, kRoadId = 40,
-                   kBuildingId = 50, kVegetationId = 70, kMovingCarId = 252;
+constexpr uint32_t kUnlabelledId = 0, kCarId = 10, kPersonId = 30, kRoadId = 40, kBuildingId = 50,
+                   kVegetationId = 70, kMovingCarId = 252;
 
 struct PlantedScan {
   Scan scan;

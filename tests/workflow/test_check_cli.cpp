@@ -22,8 +22,8 @@ std::set<std::string> keysOf(const nlohmann::json& j) {
 }
 
 const std::set<std::string> kKinds = {
-    "thing_without_instance", "stuff_with_instance", "instance_multiple_classes",
-    "instance_split",         "small_instance",      "isolated_points",
+    "thing_without_instance", "stuff_with_instance",  "instance_multiple_classes",
+    "instance_split",         "small_instance",       "isolated_points",
     "unlabelled_share",       "point_count_mismatch", "unknown_label",
     "instance_class_change",  "class_flicker"};
 
@@ -33,9 +33,9 @@ TEST(CheckCli, CleanDatasetExitsZeroWithAllCountsZero) {
   const auto r = runCheck("'" + dir.path() + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(keysOf(j), (std::set<std::string>{"dataset", "scans_checked", "scans_without_labels",
-                                              "sequences_without_poses", "thresholds", "counts",
-                                              "problems"}));
+  EXPECT_EQ(keysOf(j),
+            (std::set<std::string>{"dataset", "scans_checked", "scans_without_labels",
+                                   "sequences_without_poses", "thresholds", "counts", "problems"}));
   EXPECT_EQ(j["scans_checked"], 2);
   EXPECT_TRUE(j["problems"].empty());
   EXPECT_EQ(keysOf(j["counts"]), kKinds);
@@ -46,8 +46,8 @@ TEST(CheckCli, CleanDatasetExitsZeroWithAllCountsZero) {
 TEST(CheckCli, PlantedProblemsAsJsonObjectsAndExitOne) {
   test::TempDir dir;
   test::PlantedScan small = test::cleanScene();
-  const auto tiny = small.addGrid(10.f, 10.f, -1.5f, 2, 2, 2, 0.1f,
-                                  PanopticLabels::compose(test::kPersonId, 3));
+  const auto tiny =
+      small.addGrid(10.f, 10.f, -1.5f, 2, 2, 2, 0.1f, PanopticLabels::compose(test::kPersonId, 3));
   test::PlantedScan unknown = test::cleanScene();
   unknown.relabel({41, 42}, 999);
   test::writeSequence(dir.path(), "03", {{test::cleanScene()}, {small}, {unknown}});
@@ -56,9 +56,9 @@ TEST(CheckCli, PlantedProblemsAsJsonObjectsAndExitOne) {
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["problems"].size(), 2u) << r.out;
   const auto& p = j["problems"][0];
-  EXPECT_EQ(keysOf(p), (std::set<std::string>{"scan", "kind", "points", "instance", "class",
-                                              "class_name", "other_class", "detail",
-                                              "point_indices"}));
+  EXPECT_EQ(keysOf(p),
+            (std::set<std::string>{"scan", "kind", "points", "instance", "class", "class_name",
+                                   "other_class", "detail", "point_indices"}));
   EXPECT_EQ(p["scan"], "03/000001");
   EXPECT_EQ(p["kind"], "small_instance");
   EXPECT_EQ(p["points"], 8);
@@ -93,8 +93,8 @@ TEST(CheckCli, SequenceKindsAndAMismatchingLabelFile) {
   ASSERT_EQ(r.exit_code, 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::vector<std::string> kinds;
-  for (const auto& p : j["problems"]) kinds.push_back(p["scan"].get<std::string>() + " " +
-                                                      p["kind"].get<std::string>());
+  for (const auto& p : j["problems"])
+    kinds.push_back(p["scan"].get<std::string>() + " " + p["kind"].get<std::string>());
   EXPECT_EQ(kinds, (std::vector<std::string>{"07/000001 instance_class_change",
                                              "07/000002 point_count_mismatch"}));
   EXPECT_EQ(j["problems"][0]["other_class"], 10);

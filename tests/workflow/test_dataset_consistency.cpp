@@ -43,8 +43,8 @@ TEST(DatasetConsistency, FindsTheSequenceProblemsPlantedInAHandMadeSequence) {
   auto report = checkDataset(*dataset, test::kittiSchema(), {},
                              [&](const ScanEntry& e) { visited.push_back(scanName(e)); });
   ASSERT_TRUE(report.isOk()) << report.message();
-  EXPECT_EQ(visited, (std::vector<std::string>{"04/000000", "04/000002", "04/000003",
-                                               "04/000004"}));
+  EXPECT_EQ(visited,
+            (std::vector<std::string>{"04/000000", "04/000002", "04/000003", "04/000004"}));
   EXPECT_EQ(report->scans_checked, 4u);
   EXPECT_EQ(report->scans_without_labels, 1u);
   EXPECT_TRUE(report->sequences_without_poses.empty());

@@ -55,12 +55,12 @@ TEST(ProblemsDock, ListsClicksAndFixesOnTheRealRun) {
   // The dock shows what the model finds: the scan's checks, then those against frame 0.
   const AnnotationDocument* doc = window->editing()->document();
   ASSERT_NE(doc, nullptr);
-  auto expected = checkScanLabels(doc->scan(), doc->labels(), doc->schema(), dock->options(),
-                                  "00/000001");
+  auto expected =
+      checkScanLabels(doc->scan(), doc->labels(), doc->schema(), dock->options(), "00/000001");
   auto dataset = SemanticKittiDataset::open(dir.path());
   ASSERT_TRUE(dataset.isOk());
-  auto sequence = checkAgainstPreviousScan(*dataset, dataset->sequences()[0].scans[1],
-                                           doc->scan(), doc->labels(), doc->schema());
+  auto sequence = checkAgainstPreviousScan(*dataset, dataset->sequences()[0].scans[1], doc->scan(),
+                                           doc->labels(), doc->schema());
   ASSERT_TRUE(sequence.isOk()) << sequence.message();
   expected.insert(expected.end(), sequence->begin(), sequence->end());
   EXPECT_EQ(dock->problems(), expected);
@@ -89,8 +89,7 @@ TEST(ProblemsDock, ListsClicksAndFixesOnTheRealRun) {
   ASSERT_TRUE(dock->applyFix(row));
   EXPECT_EQ(doc->history().size(), steps + 1);
   EXPECT_EQ(doc->labels().raw(planted), kRoad);
-  QTRY_VERIFY_WITH_TIMEOUT(!dock->isChecking() && dock->problems().size() < expected.size(),
-                           60000);
+  QTRY_VERIFY_WITH_TIMEOUT(!dock->isChecking() && dock->problems().size() < expected.size(), 60000);
   EXPECT_LT(rowOf(*dock, ProblemKind::kStuffWithInstance, 7), 0);
 
   ASSERT_TRUE(window->editing()->undo());

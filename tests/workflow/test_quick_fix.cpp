@@ -116,8 +116,8 @@ TEST(CheckAgainstPreviousScan, ComparesWithTheLabelledScanBefore) {
   const ScanEntry& entry = dataset->sequences()[0].scans[2];
   PanopticLabels edited = frames[2].scan.labels;
   for (uint32_t p = 0; p < 32; ++p) edited.set(p, test::kVegetationId, 0);  // one voxel column
-  auto found = checkAgainstPreviousScan(*dataset, entry, frames[2].scan.scan, edited,
-                                        test::kittiSchema());
+  auto found =
+      checkAgainstPreviousScan(*dataset, entry, frames[2].scan.scan, edited, test::kittiSchema());
   ASSERT_TRUE(found.isOk()) << found.message();
   ASSERT_EQ(found->size(), 2u);
   EXPECT_EQ((*found)[0].kind, ProblemKind::kInstanceClassChange);
@@ -125,8 +125,8 @@ TEST(CheckAgainstPreviousScan, ComparesWithTheLabelledScanBefore) {
   EXPECT_EQ((*found)[1].points.size(), 32u);
   // The first scan has none before it.
   const ScanEntry& first = dataset->sequences()[0].scans[0];
-  auto none = checkAgainstPreviousScan(*dataset, first, frames[0].scan.scan,
-                                       frames[0].scan.labels, test::kittiSchema());
+  auto none = checkAgainstPreviousScan(*dataset, first, frames[0].scan.scan, frames[0].scan.labels,
+                                       test::kittiSchema());
   ASSERT_TRUE(none.isOk());
   EXPECT_TRUE(none->empty());
 }

@@ -111,8 +111,8 @@ TEST(ScanConsistency, InstanceInDistantPiecesReportsAllButTheLargest) {
 
 TEST(ScanConsistency, SmallInstancesBelowTheMinimum) {
   PlantedScan s = test::cleanScene();
-  const auto tiny = s.addGrid(10.f, 10.f, -1.5f, 2, 2, 2, 0.1f,
-                              PanopticLabels::compose(test::kPersonId, 3));
+  const auto tiny =
+      s.addGrid(10.f, 10.f, -1.5f, 2, 2, 2, 0.1f, PanopticLabels::compose(test::kPersonId, 3));
   const auto found = check(s);
   ASSERT_EQ(found.size(), 1u) << kinds(found);
   EXPECT_EQ(found[0].kind, ProblemKind::kSmallInstance);
@@ -146,10 +146,11 @@ std::set<uint32_t> bruteForceIsolated(const PlantedScan& s, const ConsistencyOpt
     for (uint32_t j = 0; j < s.labels.size(); ++j) {
       const LidarPoint &p = s.scan.points[i], &q = s.scan.points[j];
       const float dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
-      if (j == i || dx * dx + dy * dy + dz * dz > o.isolation_radius * o.isolation_radius)
-        continue;
-      if (s.labels.raw(j) == s.labels.raw(i)) same = true;
-      else ++others;
+      if (j == i || dx * dx + dy * dy + dz * dz > o.isolation_radius * o.isolation_radius) continue;
+      if (s.labels.raw(j) == s.labels.raw(i))
+        same = true;
+      else
+        ++others;
     }
     if (!same && others >= o.isolation_min_neighbours) out.insert(i);
   }
@@ -159,12 +160,13 @@ std::set<uint32_t> bruteForceIsolated(const PlantedScan& s, const ConsistencyOpt
 TEST(ScanConsistency, IsolatedPointsMatchBruteForceOnRandomClouds) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> coord(0.f, 3.f);
-  const std::vector<uint32_t> palette = {0, 40, 50, 70, PanopticLabels::compose(10, 1),
-                                         PanopticLabels::compose(10, 2)};
+  const std::vector<uint32_t> palette = {
+      0, 40, 50, 70, PanopticLabels::compose(10, 1), PanopticLabels::compose(10, 2)};
   std::uniform_int_distribution<std::size_t> pick(0, palette.size() - 1);
   for (float radius : {0.2f, 0.4f}) {
     PlantedScan s;
-    for (int i = 0; i < 500; ++i) s.addPoint(coord(rng), coord(rng), coord(rng), palette[pick(rng)]);
+    for (int i = 0; i < 500; ++i)
+      s.addPoint(coord(rng), coord(rng), coord(rng), palette[pick(rng)]);
     const auto o = ConsistencyOptions().isolationRadius(radius).isolationMinNeighbours(2);
     std::set<uint32_t> found;
     for (const auto& p : ofKind(check(s, o), ProblemKind::kIsolatedPoints))
@@ -217,11 +219,11 @@ TEST(ScanConsistency, KindNamesRoundTrip) {
     names.insert(problemKindName(k));
     EXPECT_EQ(problemKindFromName(problemKindName(k)), k);
   }
-  EXPECT_EQ(names, (std::set<std::string>{
-                       "thing_without_instance", "stuff_with_instance",
-                       "instance_multiple_classes", "instance_split", "small_instance",
-                       "isolated_points", "unlabelled_share", "point_count_mismatch",
-                       "unknown_label", "instance_class_change", "class_flicker"}));
+  EXPECT_EQ(names,
+            (std::set<std::string>{"thing_without_instance", "stuff_with_instance",
+                                   "instance_multiple_classes", "instance_split", "small_instance",
+                                   "isolated_points", "unlabelled_share", "point_count_mismatch",
+                                   "unknown_label", "instance_class_change", "class_flicker"}));
   EXPECT_FALSE(problemKindFromName("flicker").has_value());
 }
 

@@ -77,8 +77,8 @@ TEST(ClassFlicker, StaticPointsWhoseClassFlipsInTheSameWorldVoxels) {
 
   // Without registration the scans do not overlap there, so nothing flips.
   const RegisteredLabels unregistered{&after.scan, &after.labels, Eigen::Matrix4d::Identity()};
-  EXPECT_TRUE(classFlicker(a, unregistered, test::kittiSchema(), ConsistencyOptions(), "", "")
-                  .empty());
+  EXPECT_TRUE(
+      classFlicker(a, unregistered, test::kittiSchema(), ConsistencyOptions(), "", "").empty());
 }
 
 TEST(ClassFlicker, MovingClassesAndMixedVoxelsDoNotCount) {

@@ -17,8 +17,7 @@ std::vector<uint32_t> bruteForceNeighbours(const std::vector<LidarPoint>& points
   for (uint32_t j = 0; j < points.size(); ++j) {
     const LidarPoint& q = points[j];
     const float dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
-    if (j != i && q.isFinite() && dx * dx + dy * dy + dz * dz <= radius * radius)
-      out.push_back(j);
+    if (j != i && q.isFinite() && dx * dx + dy * dy + dz * dz <= radius * radius) out.push_back(j);
   }
   return out;
 }

@@ -45,8 +45,8 @@ ProblemsDock::ProblemsDock(MainWindow* window)
   summary_ = new QLabel(tr("No scan open"), body);
   summary_->setWordWrap(true);
   table_ = new QTableWidget(0, kColumns, body);
-  table_->setHorizontalHeaderLabels({tr("Kind"), tr("Points"), tr("Instance"), tr("Class"),
-                                     tr("Detail")});
+  table_->setHorizontalHeaderLabels(
+      {tr("Kind"), tr("Points"), tr("Instance"), tr("Class"), tr("Detail")});
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -148,8 +148,8 @@ void ProblemsDock::startCheck() {
     outcome->problems = checkScanLabels(outcome->scan->scan, labels, schema, options, name);
     if (!dataset_root.empty() && !entry.sequence.empty()) {
       auto dataset = SemanticKittiDataset::open(dataset_root, {entry.sequence});
-      auto found = dataset ? checkAgainstPreviousScan(*dataset, entry, outcome->scan->scan,
-                                                      labels, schema, options)
+      auto found = dataset ? checkAgainstPreviousScan(*dataset, entry, outcome->scan->scan, labels,
+                                                      schema, options)
                            : Result<std::vector<ConsistencyProblem>>(dataset.error());
       if (found) {
         for (auto& p : *found) outcome->problems.push_back(std::move(p));
@@ -171,7 +171,8 @@ void ProblemsDock::onChecked() {
     fillTable();
     QString text = problems_.empty() ? tr("No problems in this scan")
                                      : tr("%n problem(s) in this scan", "", int(problems_.size()));
-    if (!outcome->warning.isEmpty()) text += tr(" (sequence checks skipped: %1)").arg(outcome->warning);
+    if (!outcome->warning.isEmpty())
+      text += tr(" (sequence checks skipped: %1)").arg(outcome->warning);
     summary_->setText(text);
   }
   // Labels that changed meanwhile (or another scan) are checked again.
