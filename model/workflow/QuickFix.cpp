@@ -1,11 +1,31 @@
 #include "model/workflow/QuickFix.h"
 
+#include <algorithm>
 #include <map>
 
 #include "model/annotation/MovingClasses.h"
 #include "model/workflow/VoxelNeighbourhood.h"
 
 namespace lps {
+namespace {
+
+// The smallest id above every id in use, else the smallest free one.
+std::optional<uint32_t> idUnusedByAnyClass(const PanopticLabels& labels) {
+  std::vector<bool> used(kMaxInstanceId + 1, false);
+  uint32_t largest = 0;
+  for (uint32_t value : labels.values()) {
+    const uint32_t id = PanopticLabels::instanceOf(value);
+    used[id] = true;
+    largest = std::max(largest, id);
+  }
+  if (largest < kMaxInstanceId) return largest + 1;
+  for (uint32_t id = 1; id <= kMaxInstanceId; ++id) {
+    if (!used[id]) return id;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 std::optional<InstanceRef> nearestInstance(const Scan& scan, const PanopticLabels& labels,
                                            const std::vector<uint32_t>& points, uint32_t semantic,
@@ -44,9 +64,12 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
                 std::to_string(near->id),
             [points, near](AnnotationDocument& d) { return d.addToInstance(points, *near); }};
       }
-      return QuickFix{"Give the points a new instance", [points, semantic](AnnotationDocument& d) {
-                        return d.createInstance(points, semantic).status();
-                      }};
+      // An id no class uses in this scan: one also used by another class would be reported as
+      // instance_multiple_classes (createInstance only avoids the ids of the same class).
+      const std::optional<uint32_t> id = idUnusedByAnyClass(document.labels());
+      if (!id) return std::nullopt;
+      return QuickFix{"Give the points a new instance",
+                      [points, id](AnnotationDocument& d) { return d.setInstanceId(points, *id); }};
     }
     case ProblemKind::kStuffWithInstance:
       return QuickFix{"Clear the instance id", [points, semantic](AnnotationDocument& d) {

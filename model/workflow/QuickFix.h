@@ -2,7 +2,7 @@
 // The quick fix of a consistency problem where one is obvious, as one edit (one undo step) of
 // the scan's AnnotationDocument:
 // - thing_without_instance: the points join the instance of their class they touch (within the
-//   split distance), else become a new instance;
+//   split distance), else become a new instance with an id no class of the scan uses;
 // - stuff_with_instance: the points keep their class and lose the instance id;
 // - isolated_points: the stray label is dropped (the points become unlabelled);
 // - small_instance: the instance is merged into the instance of its class it touches;

@@ -30,7 +30,9 @@ std::vector<ConsistencyProblem> check(const AnnotationDocument& doc) {
 
 // Applies the fix of the only problem and checks that the scan is clean, and that one undo
 // brings the problem back.
-void fixTheOnlyProblem(const PlantedScan& s, ProblemKind kind, const std::string& fix_name) {
+// `fixed`, when given, receives the labels after the fix.
+void fixTheOnlyProblem(const PlantedScan& s, ProblemKind kind, const std::string& fix_name,
+                       PanopticLabels* fixed = nullptr) {
   test::TempDir dir;
   AnnotationDocument doc = documentOf(s, dir);
   const auto before = check(doc);
@@ -43,6 +45,7 @@ void fixTheOnlyProblem(const PlantedScan& s, ProblemKind kind, const std::string
   ASSERT_TRUE(applied.isOk()) << applied.message();
   EXPECT_TRUE(check(doc).empty()) << check(doc)[0].detail;
   EXPECT_EQ(doc.history().size(), 1u);
+  if (fixed) *fixed = doc.labels();
   ASSERT_TRUE(doc.undo());
   EXPECT_EQ(doc.labels(), s.labels);
 }
@@ -55,8 +58,13 @@ TEST(QuickFix, ThingPointsTouchingAnInstanceJoinIt) {
 
 TEST(QuickFix, ThingPointsAloneBecomeANewInstance) {
   PlantedScan s = test::cleanScene();
-  s.addGrid(10.f, 10.f, -1.5f, 3, 3, 2, 0.1f, test::kCarId);
-  fixTheOnlyProblem(s, ProblemKind::kThingWithoutInstance, "Give the points a new instance");
+  // Person 3 takes the id the car class would pick next: the new car must not share it.
+  s.addGrid(20.f, 20.f, -1.5f, 3, 3, 2, 0.1f, PanopticLabels::compose(test::kPersonId, 3));
+  const auto stray = s.addGrid(10.f, 10.f, -1.5f, 3, 3, 2, 0.1f, test::kCarId);
+  PanopticLabels fixed;
+  fixTheOnlyProblem(s, ProblemKind::kThingWithoutInstance, "Give the points a new instance",
+                    &fixed);
+  for (uint32_t p : stray) EXPECT_EQ(fixed.raw(p), PanopticLabels::compose(test::kCarId, 4));
 }
 
 TEST(QuickFix, StuffPointsLoseTheirInstanceId) {
