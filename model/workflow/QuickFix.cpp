@@ -4,6 +4,7 @@
 #include <map>
 
 #include "model/annotation/MovingClasses.h"
+#include "model/annotation/PointComponents.h"
 #include "model/workflow/VoxelNeighbourhood.h"
 
 namespace lps {
@@ -23,6 +24,26 @@ std::optional<uint32_t> idUnusedByAnyClass(const PanopticLabels& labels) {
     if (!used[id]) return id;
   }
   return std::nullopt;
+}
+
+// Like AnnotationDocument::splitInstanceByConnectivity (the largest piece keeps the id), but the
+// pieces get ids no class uses, so that the fix makes no instance_multiple_classes; one step.
+Status splitOffDistantPieces(AnnotationDocument& doc, const InstanceRef& instance, float distance) {
+  const std::vector<uint32_t> members = instanceMembers(doc.labels(), instance);
+  const PointComponents parts = connectedComponents(doc.scan().points, members, distance);
+  if (parts.count < 2) return Status::ok();
+  std::vector<std::vector<uint32_t>> pieces(parts.count);
+  for (std::size_t k = 0; k < members.size(); ++k)
+    pieces[parts.component_of[k]].push_back(members[k]);
+  doc.beginStroke();
+  Status status;
+  for (uint32_t c = 1; c < parts.count && status.isOk(); ++c) {
+    const std::optional<uint32_t> id = idUnusedByAnyClass(doc.labels());
+    status = id ? doc.setInstanceId(pieces[c], *id)
+                : Status(badInput("no free instance id left in this scan"));
+  }
+  doc.endStroke();
+  return status;
 }
 
 }  // namespace
@@ -95,7 +116,7 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
       const float distance = options.split_distance;
       return QuickFix{"Make the distant pieces instances of their own",
                       [instance, distance](AnnotationDocument& d) {
-                        return d.splitInstanceByConnectivity(instance, distance).status();
+                        return splitOffDistantPieces(d, instance, distance);
                       }};
     }
     default:

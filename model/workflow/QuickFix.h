@@ -6,7 +6,7 @@
 // - stuff_with_instance: the points keep their class and lose the instance id;
 // - isolated_points: the stray label is dropped (the points become unlabelled);
 // - small_instance: the instance is merged into the instance of its class it touches;
-// - instance_split: the distant pieces become instances of their own.
+// - instance_split: the distant pieces become instances of their own (ids no class uses).
 // Other kinds need a person's judgement (which class is right) and have none.
 
 #include <functional>

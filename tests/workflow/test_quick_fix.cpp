@@ -93,9 +93,18 @@ TEST(QuickFix, ASmallPieceBesideAnInstanceIsMergedIntoIt) {
 
 TEST(QuickFix, DistantPiecesBecomeInstancesOfTheirOwn) {
   PlantedScan s = test::cleanScene();
-  s.addGrid(10.f, 0.f, -1.5f, 3, 2, 2, 0.1f, PanopticLabels::compose(test::kCarId, 1));
+  s.addGrid(20.f, 20.f, -1.5f, 3, 3, 2, 0.1f, PanopticLabels::compose(test::kPersonId, 3));
+  const auto near =
+      s.addGrid(10.f, 0.f, -1.5f, 3, 2, 2, 0.1f, PanopticLabels::compose(test::kCarId, 1));
+  const auto far =
+      s.addGrid(20.f, 0.f, -1.5f, 3, 2, 2, 0.1f, PanopticLabels::compose(test::kCarId, 1));
+  PanopticLabels fixed;
   fixTheOnlyProblem(s, ProblemKind::kInstanceSplit,
-                    "Make the distant pieces instances of their own");
+                    "Make the distant pieces instances of their own", &fixed);
+  // Ids 4 and 5: person 3 holds the id the car class alone would have given.
+  for (uint32_t p : near) EXPECT_EQ(fixed.instance(p), 4u);
+  for (uint32_t p : far) EXPECT_EQ(fixed.instance(p), 5u);
+  EXPECT_EQ(fixed.instance(1800), 1u);  // the largest piece keeps its id
 }
 
 TEST(QuickFix, NoneWhereAPersonMustJudge) {
