@@ -1,0 +1,55 @@
+#include "model/assist/GroundScore.h"
+
+#include <string>
+
+namespace lps {
+
+bool isGroundClass(uint32_t s) {
+  return s == 40 || s == 44 || s == 48 || s == 49 || s == 72 || s == 60;
+}
+
+bool isUnscoredForGround(uint32_t s) { return s == 70; }
+
+double GroundScore::precision() const {
+  const uint64_t predicted = true_positives + false_positives;
+  return predicted ? static_cast<double>(true_positives) / predicted : 0.0;
+}
+
+double GroundScore::recall() const {
+  const uint64_t actual = true_positives + false_negatives;
+  return actual ? static_cast<double>(true_positives) / actual : 0.0;
+}
+
+double GroundScore::f1() const {
+  const double p = precision(), r = recall();
+  return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
+}
+
+GroundScore& GroundScore::operator+=(const GroundScore& o) {
+  true_positives += o.true_positives;
+  false_positives += o.false_positives;
+  false_negatives += o.false_negatives;
+  true_negatives += o.true_negatives;
+  return *this;
+}
+
+Result<GroundScore> scoreGround(const std::vector<uint8_t>& is_ground,
+                                const PanopticLabels& labels) {
+  if (is_ground.size() != labels.size()) {
+    return badInput("ground mask has " + std::to_string(is_ground.size()) +
+                    " points but the labels have " + std::to_string(labels.size()));
+  }
+  GroundScore s;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const uint32_t c = labels.semantic(i);
+    if (isUnscoredForGround(c)) continue;
+    const bool truth = isGroundClass(c), said = is_ground[i] != 0;
+    if (truth && said) ++s.true_positives;
+    if (!truth && said) ++s.false_positives;
+    if (truth && !said) ++s.false_negatives;
+    if (!truth && !said) ++s.true_negatives;
+  }
+  return s;
+}
+
+}  // namespace lps

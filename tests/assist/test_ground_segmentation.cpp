@@ -1,0 +1,136 @@
+// Ground segmentation on hand-made scenes whose ground is known by construction, the scoring
+// protocol on a hand-worked example, and the real labelled scans as a floor.
+
+#include <gtest/gtest.h>
+
+#include "model/assist/GroundScore.h"
+#include "model/assist/GroundSegmentation.h"
+#include "model/io/SemanticKittiDataset.h"
+#include "tests/assist/HandMadeGround.h"
+#include "tests/support/TestData.h"
+
+namespace lps {
+namespace {
+
+GroundScore scoreAgainst(const std::vector<uint8_t>& said, const std::vector<uint8_t>& truth) {
+  GroundScore s;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] && said[i]) ++s.true_positives;
+    if (!truth[i] && said[i]) ++s.false_positives;
+    if (truth[i] && !said[i]) ++s.false_negatives;
+  }
+  return s;
+}
+
+TEST(GroundSegmentation, TiltedPlaneWithCurbIsGroundAndTheBoxesAreNot) {
+  test::TaggedScene scene = test::tiltedGroundWithCurb();
+  // A car body 0.35 m over the road (ground at x = 12 is at -1.13) and a kiosk standing 0.3 m
+  // over the sidewalk (at x = -16: -1.73 - 0.8 + 0.15 = -2.38).
+  test::addBox(scene, 8.f, -3.f, -0.78f, 12.f, -1.2f, 0.4f);
+  test::addBox(scene, -20.f, 6.f, -2.05f, -16.f, 9.f, 1.f);
+  const GroundSegmentation g = segmentGround(scene.scan);
+  ASSERT_EQ(g.is_ground.size(), scene.scan.size());
+  const GroundScore s = scoreAgainst(g.is_ground, scene.is_ground);
+  EXPECT_GE(s.recall(), 0.98) << s.false_negatives << " ground points missed";
+  EXPECT_EQ(s.false_positives, 0u);
+}
+
+TEST(GroundSegmentation, EstimatesTheSensorHeightFromTheGroundNearTheCar) {
+  for (float h : {1.2f, 1.73f, 2.5f}) {
+    const test::TaggedScene scene = test::tiltedGroundWithCurb(h, 0.f, 0.f);
+    EXPECT_NEAR(segmentGround(scene.scan).sensor_height, h, 1e-3f) << h;
+  }
+}
+
+TEST(GroundSegmentation, EveryPlanePointIsGroundOnAFlatFloor) {
+  const test::TaggedScene scene = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f);
+  const GroundSegmentation g = segmentGround(scene.scan);
+  EXPECT_EQ(g.groundCount(), scene.scan.size());
+  for (const GroundPlane& p : g.bins) {
+    if (p.points == 0) continue;
+    EXPECT_NEAR(p.nz, 1.f, 1e-4f);
+    EXPECT_NEAR(p.d, 1.73f, 1e-3f);  // z = -1.73: 0 x + 0 y + 1 z + 1.73 = 0
+  }
+}
+
+TEST(GroundSegmentation, AWallIsNeverGround) {
+  test::TaggedScene scene;
+  // Only a wall 6 m ahead, 4 m high: every bin that sees it holds a vertical plane.
+  for (float y = -10.f; y <= 10.f; y += 0.05f) {
+    for (float z = -1.73f; z <= 2.3f; z += 0.05f) test::addPoint(scene, 6.f, y, z, false);
+  }
+  EXPECT_EQ(
+      segmentGround(scene.scan, GroundSegmentationOptions().sensorHeight(1.73f)).groundCount(), 0u);
+}
+
+TEST(GroundSegmentation, AnElevatedUnevenPlaneNearTheSensorIsRefused) {
+  test::TaggedScene scene = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f, 0.f, 30.f);
+  // Only the part of the floor away from a bush-top: an upright but bumpy surface 1.2 m above
+  // the ground, 4 to 7 m ahead, with nothing below it that the sensor could see.
+  test::TaggedScene with_bush;
+  for (std::size_t i = 0; i < scene.scan.size(); ++i) {
+    const LidarPoint& p = scene.scan.points[i];
+    if (p.x > 3.f && p.x < 8.f && std::abs(p.y) < 3.f) continue;
+    test::addPoint(with_bush, p.x, p.y, p.z, true);
+  }
+  for (float x = 4.f; x < 7.f; x += 0.05f) {
+    for (float y = -2.f; y < 2.f; y += 0.05f) {
+      const float bump = 0.15f * std::sin(7 * x) * std::cos(5 * y);
+      test::addPoint(with_bush, x, y, -1.73f + 1.2f + bump, false);
+    }
+  }
+  const GroundSegmentation g = segmentGround(with_bush.scan);
+  const GroundScore s = scoreAgainst(g.is_ground, with_bush.is_ground);
+  EXPECT_EQ(s.false_positives, 0u);
+  EXPECT_GE(s.recall(), 0.99);
+}
+
+TEST(GroundSegmentation, NonFiniteAndFarPointsAreNotGround) {
+  test::TaggedScene scene = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f, 0.f, 20.f);
+  const float nan = std::nanf("");
+  scene.scan.points.push_back({nan, 1.f, -1.73f, 0.f});
+  scene.scan.points.push_back({500.f, 0.f, -1.73f, 0.f});
+  scene.scan.points.push_back({0.5f, 0.5f, -1.73f, 0.f});  // inside min_range: the car itself
+  const GroundSegmentation g = segmentGround(scene.scan);
+  const std::size_t n = scene.scan.size();
+  EXPECT_EQ(g.is_ground[n - 3], 0);
+  EXPECT_EQ(g.is_ground[n - 2], 0);
+  EXPECT_EQ(g.is_ground[n - 1], 0);
+  EXPECT_EQ(segmentGround(Scan()).groundCount(), 0u);
+}
+
+TEST(GroundScore, FollowsThePaperProtocolOnAHandWorkedExample) {
+  // road, sidewalk, terrain, lane-marking, car, building, vegetation, vegetation, unlabelled
+  const PanopticLabels labels(
+      std::vector<uint32_t>{40, 48, 72, 60, 10 | (3u << 16), 50, 70, 70, 0});
+  const std::vector<uint8_t> mask = {1, 1, 0, 1, 1, 0, 1, 0, 0};
+  auto s = scoreGround(mask, labels);
+  ASSERT_TRUE(s) << s.message();
+  EXPECT_EQ(s->true_positives, 3u);   // road, sidewalk, lane-marking
+  EXPECT_EQ(s->false_negatives, 1u);  // terrain
+  EXPECT_EQ(s->false_positives, 1u);  // car; vegetation is not scored
+  EXPECT_EQ(s->true_negatives, 2u);   // building, unlabelled
+  EXPECT_DOUBLE_EQ(s->precision(), 0.75);
+  EXPECT_DOUBLE_EQ(s->recall(), 0.75);
+  EXPECT_DOUBLE_EQ(s->f1(), 0.75);
+  EXPECT_FALSE(scoreGround({1, 0}, labels));
+}
+
+TEST(GroundSegmentationRealData, ScoresWellOnTheLabelledScans) {
+  LPS_REQUIRE_SHARED_DATA();
+  auto dataset = SemanticKittiDataset::open(test::sharedData("semantickitti"), {"00"});
+  ASSERT_TRUE(dataset) << dataset.message();
+  GroundScore total;
+  for (const ScanEntry& e : dataset->allScans()) {
+    auto scan = SemanticKittiDataset::loadScan(e);
+    ASSERT_TRUE(scan) << scan.message();
+    auto labels = SemanticKittiDataset::loadLabels(e, scan->size());
+    ASSERT_TRUE(labels) << labels.message();
+    total += *scoreGround(segmentGround(*scan).is_ground, *labels);
+  }
+  // A floor well under the measured figures in README, so that a regression shows.
+  EXPECT_GT(total.f1(), 0.97);
+}
+
+}  // namespace
+}  // namespace lps
