@@ -7,3 +7,12 @@ lps_add_gtest(test_assist_cli
   SOURCES test_assist_cli.cpp
   LIBS lps_model nlohmann_json::nlohmann_json LABELS unit data)
 add_dependencies(test_assist_cli lps)
+
+# "Label ground" in the window (run under xvfb-run; skips without a display).
+if(TARGET lps_widgets)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+  lps_add_gtest(test_assist_gui
+    SOURCES ../widgets/studio_test_main.cpp test_ground_labelling_gui.cpp
+    LIBS lps_widgets Qt5::Test LABELS gui data)
+  set_target_properties(test_assist_gui PROPERTIES AUTOMOC ON)
+endif()

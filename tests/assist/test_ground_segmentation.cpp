@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model/assist/GroundLabelPlan.h"
 #include "model/assist/GroundScore.h"
 #include "model/assist/GroundSegmentation.h"
 #include "model/io/SemanticKittiDataset.h"
@@ -114,6 +115,17 @@ TEST(GroundScore, FollowsThePaperProtocolOnAHandWorkedExample) {
   EXPECT_DOUBLE_EQ(s->recall(), 0.75);
   EXPECT_DOUBLE_EQ(s->f1(), 0.75);
   EXPECT_FALSE(scoreGround({1, 0}, labels));
+}
+
+TEST(GroundLabelPlan, KeepsPredictedGroundClassesAndSkipsLockedPoints) {
+  const std::vector<uint8_t> ground = {1, 1, 1, 0, 1};
+  const PanopticLabels prediction(std::vector<uint32_t>{40, 10, 72, 48, 44});
+  const GroundLabelPlan all = planGroundLabels(ground, 49, nullptr);
+  EXPECT_EQ(all.points, (std::vector<uint32_t>{0, 1, 2, 4}));
+  EXPECT_EQ(all.labels, (std::vector<uint32_t>{49, 49, 49, 49}));
+  const GroundLabelPlan split = planGroundLabels(ground, 49, &prediction, {1, 1, 1, 1, 0});
+  EXPECT_EQ(split.points, (std::vector<uint32_t>{0, 1, 2}));
+  EXPECT_EQ(split.labels, (std::vector<uint32_t>{40, 49, 72}));
 }
 
 TEST(GroundSegmentationRealData, ScoresWellOnTheLabelledScans) {

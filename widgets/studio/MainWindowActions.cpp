@@ -9,6 +9,7 @@
 #include <QSplitter>
 #include <QToolBar>
 
+#include "widgets/assist/GroundLabelling.h"
 #include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
@@ -224,6 +225,9 @@ void MainWindow::createMenus() {
 #ifdef LPS_WITH_INFERENCE
   Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
 #endif
+
+  QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
+  GroundLabelling::install(this, assist);  // label the scan's ground in one step
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);

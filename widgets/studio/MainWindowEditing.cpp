@@ -285,6 +285,8 @@ QString MainWindow::keyMapText() const {
       "Ctrl+P / Ctrl+Shift+P: predict scan / sequence; P: show prediction; L: low confidence\n"
       "  only; A / Shift+A / Alt+A: accept for unlabelled / all / selected instances;\n"
       "  Ctrl+U: next uncertain scan\n"
+      "G: label the ground with the palette class; Shift+G: as road / sidewalk / terrain /\n"
+      "  parking where the prediction says so\n"
       "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
       "Ctrl+1 / 2 / 3: both views, range image, 3D view; Esc: clear selection; F1: keys");
 }

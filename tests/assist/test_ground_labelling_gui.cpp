@@ -1,0 +1,113 @@
+// "Label ground" in the lps-studio window (run under xvfb-run): the G and Shift+G keys label
+// exactly the points segmentGround finds, as one undo step, with the prediction's road /
+// sidewalk / terrain / parking where it has them.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QSignalSpy>
+#include <QTest>
+#include <filesystem>
+
+#include "model/assist/GroundSegmentation.h"
+#include "model/io/LabelFile.h"
+#include "model/io/PointCloudReaders.h"
+#include "tests/support/TestData.h"
+#include "tests/widgets/StudioTestSupport.h"
+#include "widgets/assist/GroundLabelling.h"
+
+namespace lps {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kScan0 = "semantickitti/sequences/00/velodyne/000000.bin";
+const char* kLabels0 = "semantickitti/sequences/00/labels/000000.label";
+
+// A dataset holding scan 0 without labels: every point starts unlabelled.
+std::unique_ptr<MainWindow> openUnlabelledScan(const test::TempDir& dir) {
+  fs::create_directories(dir.file("sequences/00/velodyne"));
+  fs::copy_file(test::sharedData(kScan0), dir.file("sequences/00/velodyne/000000.bin"));
+  auto window = std::make_unique<MainWindow>(
+      test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  window->resize(1200, 800);
+  window->show();
+  EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+  QApplication::setActiveWindow(window.get());
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  EXPECT_TRUE(window->openPath(QString::fromStdString(dir.path())));
+  EXPECT_TRUE(test::waitForScan(*window, shown, 0));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window->editing()->document() != nullptr; }, 30000));
+  return window;
+}
+
+std::vector<uint8_t> groundOfScan0() {
+  auto scan = readPointCloud(test::sharedData(kScan0));
+  EXPECT_TRUE(scan) << scan.message();
+  return scan ? segmentGround(*scan).is_ground : std::vector<uint8_t>();
+}
+
+TEST(GroundLabellingWindow, GLabelsTheGroundWithThePaletteClassInOneUndoStep) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  auto window = openUnlabelledScan(dir);
+  AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  const std::vector<uint8_t> ground = groundOfScan0();
+  ASSERT_EQ(ground.size(), doc->size());
+  window->editing()->setCurrentClass(72);  // terrain
+  QTest::keyClick(window.get(), Qt::Key_G);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return doc->canUndo(); }, 10000));
+  std::size_t labelled = 0;
+  for (std::size_t i = 0; i < doc->size(); ++i) {
+    ASSERT_EQ(doc->labels().raw(i), ground[i] ? 72u : 0u) << "point " << i;
+    labelled += ground[i];
+  }
+  EXPECT_GT(labelled, doc->size() / 3);
+  EXPECT_EQ(doc->undoName(), "Label ground");
+  ASSERT_TRUE(doc->undo());
+  EXPECT_FALSE(doc->canUndo());  // one step
+  for (std::size_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), 0u);
+}
+
+TEST(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  auto window = openUnlabelledScan(dir);
+  AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  GroundLabelling* tool = GroundLabelling::of(window.get());
+  ASSERT_NE(tool, nullptr);
+
+  window->editing()->setCurrentClass(10);  // car: not a ground class
+  EXPECT_FALSE(tool->labelGround());
+  window->editing()->setCurrentClass(49);         // other-ground
+  EXPECT_FALSE(tool->labelGroundByPrediction());  // no prediction yet
+  EXPECT_FALSE(doc->canUndo());
+
+  // The ground truth stands in for a network's prediction.
+  auto truth = readLabelFile(test::sharedData(kLabels0), doc->size());
+  ASSERT_TRUE(truth) << truth.message();
+  ASSERT_TRUE(window->attachPrediction(0, *truth, {}));
+  doc = window->editing()->document();
+  QTest::keyClick(window.get(), Qt::Key_G, Qt::ShiftModifier);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return doc->canUndo(); }, 10000));
+  const std::vector<uint8_t> ground = groundOfScan0();
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < doc->size(); ++i) {
+    const uint32_t predicted = truth->semantic(i);
+    const uint32_t expected =
+        !ground[i]                                                                   ? 0u
+        : (predicted == 40 || predicted == 44 || predicted == 48 || predicted == 72) ? predicted
+                                                                                     : 49u;
+    ASSERT_EQ(doc->labels().raw(i), expected) << "point " << i;
+    kept += ground[i] && expected != 49u;
+  }
+  EXPECT_GT(kept, doc->size() / 4);
+  EXPECT_EQ(doc->undoName(), "Label ground (prediction)");
+}
+
+}  // namespace
+}  // namespace lps
