@@ -1,20 +1,26 @@
-// "Label ground" in the lps-studio window (run under xvfb-run): the G and Shift+G keys label
+// The Assist tools in the lps-studio window (run under xvfb-run): the G and Shift+G keys label
 // exactly the points segmentGround finds, as one undo step, with the prediction's road /
-// sidewalk / terrain / parking where it has them.
+// sidewalk / terrain / parking where it has them; the cluster tool (C) previews and picks
+// exactly the cluster clusterObjects finds.
 
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
 #include <filesystem>
 
 #include "model/assist/GroundSegmentation.h"
+#include "model/assist/ObjectClusters.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
 #include "tests/support/TestData.h"
 #include "tests/widgets/StudioTestSupport.h"
+#include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
+#include "widgets/rangeview/RangeImageView.h"
+#include "widgets/selection/ViewSelectionModel.h"
 
 namespace lps {
 namespace {
@@ -107,6 +113,62 @@ TEST(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) 
   }
   EXPECT_GT(kept, doc->size() / 4);
   EXPECT_EQ(doc->undoName(), "Label ground (prediction)");
+}
+
+}  // namespace
+}  // namespace lps
+
+namespace lps {
+namespace {
+
+TEST(ClusterPickingWindow, HoverPreviewsTheClusterAndAClickMakesItAnInstance) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  auto window = openUnlabelledScan(dir);
+  AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  ClusterPicking* tool = ClusterPicking::of(window.get());
+  ASSERT_NE(tool, nullptr);
+
+  // Independently: the clusters of the scan, and a pixel whose closest point is a large car.
+  auto scan = readPointCloud(test::sharedData(kScan0));
+  ASSERT_TRUE(scan) << scan.message();
+  auto truth = readLabelFile(test::sharedData(kLabels0), scan->size());
+  ASSERT_TRUE(truth) << truth.message();
+  const ObjectClusters clusters = clusterObjects(*scan, segmentGround(*scan).is_ground);
+  const RangeImage& image = window->currentScan()->image;
+  int pixel = -1;
+  for (int p = 0; p < image.pixelCount() && pixel < 0; ++p) {
+    const int32_t point = image.closestPoint(p);
+    if (point >= 0 && truth->semantic(point) == 10 && clusters.cluster_of_point[point] != 0 &&
+        clusters.sizes[clusters.cluster_of_point[point] - 1] > 200) {
+      pixel = p;
+    }
+  }
+  ASSERT_GE(pixel, 0);
+  const uint32_t id = clusters.cluster_of_point[image.closestPoint(pixel)];
+  std::vector<uint32_t> expected;
+  for (std::size_t i = 0; i < scan->size(); ++i) {
+    if (clusters.cluster_of_point[i] == id) expected.push_back(static_cast<uint32_t>(i));
+  }
+
+  QTest::keyClick(window.get(), Qt::Key_C);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return tool->isActive(); }, 5000));
+  window->selection()->hoverPixel(pixel);
+  EXPECT_EQ(tool->preview(), expected);
+
+  window->editing()->setCurrentClass(10);
+  emit window->rangeView()->pixelClicked(pixel);
+  ASSERT_TRUE(doc->canUndo());
+  const uint32_t made = doc->labels().instance(expected.front());
+  EXPECT_GT(made, 0u);
+  for (std::size_t i = 0; i < doc->size(); ++i) {
+    const bool in = std::binary_search(expected.begin(), expected.end(), static_cast<uint32_t>(i));
+    ASSERT_EQ(doc->labels().raw(i), in ? PanopticLabels::compose(10, made) : 0u) << i;
+  }
+  ASSERT_TRUE(doc->undo());
+  EXPECT_FALSE(doc->canUndo());  // one step
 }
 
 }  // namespace

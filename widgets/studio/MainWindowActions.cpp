@@ -9,6 +9,7 @@
 #include <QSplitter>
 #include <QToolBar>
 
+#include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
 #include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/classes/ClassPanelDock.h"
@@ -228,6 +229,7 @@ void MainWindow::createMenus() {
 
   QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
   GroundLabelling::install(this, assist);  // label the scan's ground in one step
+  ClusterPicking::install(this, assist);   // one click: an object cluster becomes an instance
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);

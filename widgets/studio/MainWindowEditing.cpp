@@ -287,6 +287,8 @@ QString MainWindow::keyMapText() const {
       "  Ctrl+U: next uncertain scan\n"
       "G: label the ground with the palette class; Shift+G: as road / sidewalk / terrain /\n"
       "  parking where the prediction says so\n"
+      "C: cluster tool: the object under the cursor is previewed; click: new instance of the\n"
+      "  palette class; Shift+click: add to the active instance\n"
       "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
       "Ctrl+1 / 2 / 3: both views, range image, 3D view; Esc: clear selection; F1: keys");
 }
