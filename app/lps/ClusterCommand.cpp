@@ -33,6 +33,7 @@ struct ClusterTotals {
   std::size_t scans = 0, clusters = 0, scored_scans = 0;
   double seconds = 0;  // ground and clusters
   ClusterScore score;
+  nlohmann::json per_scan = nlohmann::json::array();
 };
 
 Status processScan(const ScanEntry& entry, const ClusterOptions& o, const LabelSchema& schema,
@@ -46,6 +47,11 @@ Status processScan(const ScanEntry& entry, const ClusterOptions& o, const LabelS
   totals.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++totals.scans;
   totals.clusters += clusters.count;
+  nlohmann::json sizes = clusters.sizes;
+  totals.per_scan.push_back({{"sequence", entry.sequence},
+                             {"frame", entry.frame},
+                             {"clusters", clusters.count},
+                             {"cluster_points", std::move(sizes)}});
   if (entry.has_labels) {
     auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
     if (!labels) return labels.error();
@@ -97,6 +103,7 @@ int runCluster(const ClusterOptions& o) {
     j["clusters_per_scan"] = per_scan;
     j["ms_per_scan"] = ms_per_scan;
     j["scored_scans"] = t.scored_scans;
+    j["per_scan"] = t.per_scan;
     if (t.scored_scans) {
       j["min_points"] = o.min_points;
       j["classes"] = nlohmann::json::object();
@@ -151,8 +158,9 @@ void addClusterCommand(CLI::App& app, Runner& run) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_flag("--json", options->json,
-                "Print one JSON object: clusters, ms_per_scan (one thread, ground + clusters) and, "
-                "with labels, thing_recall, over_segmented, under_segmented, per class");
+                "Print one JSON object: clusters, ms_per_scan (one thread, ground + clusters), "
+                "per_scan (points of each cluster, by id) and, with labels, thing_recall, "
+                "over_segmented, under_segmented, per class");
   cmd->callback([options, &run] { run = [options] { return runCluster(*options); }; });
 }
 

@@ -76,6 +76,15 @@ TEST(ClusterCli, ReportsThingRecallAndWritesInstanceIds) {
     largest = std::max(largest, PanopticLabels::instanceOf(v));
   }
   EXPECT_GT(largest, 10u);
+  // per_scan lists each cluster's size by id: the file holds the same.
+  const auto& scan1 = j["per_scan"][1];
+  EXPECT_EQ(scan1["frame"], "000001");
+  ASSERT_EQ(scan1["clusters"].get<uint32_t>(), largest);
+  std::vector<uint32_t> counted(largest, 0);
+  for (uint32_t v : ids->values()) {
+    if (PanopticLabels::instanceOf(v)) ++counted[PanopticLabels::instanceOf(v) - 1];
+  }
+  EXPECT_EQ(scan1["cluster_points"].get<std::vector<uint32_t>>(), counted);
 }
 
 }  // namespace
