@@ -9,9 +9,9 @@
 #include <QSplitter>
 #include <QToolBar>
 
+#include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
-#include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
