@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace lps {
@@ -213,6 +214,50 @@ float estimateSensorHeight(const std::vector<LidarPoint>& pts,
   return std::max(0.1f, -lows[lows.size() / 2]);
 }
 
+// The feet of things that stand on the ground (a wall, a fence, a wheel, a leg) lie inside the
+// plane's band only because the band is thick. In a small column of space that holds such a
+// thing (non-ground points that start near the lowest ground point and rise well above it),
+// the ground points that already climb above that lowest point are its foot. Flat ground
+// under a bush stays: its points do not climb.
+void clearStandingFeet(const std::vector<LidarPoint>& pts, const GroundSegmentationOptions& o,
+                       std::vector<uint8_t>& is_ground) {
+  struct Column {
+    float ground = std::numeric_limits<float>::max();  // lowest ground point
+    float start = std::numeric_limits<float>::max();   // lowest non-ground point above it
+    float top = -std::numeric_limits<float>::max();    // highest one up to kReach above it
+  };
+  constexpr float kReach = 2.5f;
+  const int side = static_cast<int>(std::ceil(2 * o.max_range / o.foot_cell));
+  const float inv = 1.f / o.foot_cell;
+  std::vector<int32_t> column_of(pts.size(), -1);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!pts[i].isFinite()) continue;
+    const int cx = static_cast<int>(std::floor((pts[i].x + o.max_range) * inv));
+    const int cy = static_cast<int>(std::floor((pts[i].y + o.max_range) * inv));
+    if (cx >= 0 && cy >= 0 && cx < side && cy < side) column_of[i] = cy * side + cx;
+  }
+  std::vector<Column> columns(static_cast<std::size_t>(side) * side);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (is_ground[i])
+      columns[column_of[i]].ground = std::min(columns[column_of[i]].ground, pts[i].z);
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (is_ground[i] || column_of[i] < 0) continue;
+    Column& c = columns[column_of[i]];
+    const float above = pts[i].z - c.ground;  // huge negative where the column has no ground
+    if (above < 0.f || above > kReach) continue;
+    c.start = std::min(c.start, above);
+    c.top = std::max(c.top, above);
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (!is_ground[i]) continue;
+    const Column& c = columns[column_of[i]];
+    if (c.start <= o.foot_start && c.top >= o.foot_height && pts[i].z > c.ground + o.foot_lift) {
+      is_ground[i] = 0;
+    }
+  }
+}
+
 }  // namespace
 
 std::size_t GroundSegmentation::groundCount() const {
@@ -296,6 +341,7 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
       }
     }
   }
+  if (o.foot_cell > 0.f) clearStandingFeet(pts, o, out.is_ground);
   return out;
 }
 

@@ -5,7 +5,9 @@
 // bin's plane is refused as ground when it stands too steep, or, near the sensor, lies too high
 // above the sensor's own ground and is not flat. The elevation limits adapt to the scan: they
 // start from the sensor height (estimated from the scan when not given) and follow the bins that
-// were accepted with certainty. Pure function of the scan; no state carries between scans.
+// were accepted with certainty. Last, the feet of walls, fences and wheels, which a plane band
+// cannot tell from the ground, are taken out column by column. Pure function of the scan; no state
+// carries between scans.
 
 #include <array>
 #include <cstdint>
@@ -47,6 +49,14 @@ struct GroundSegmentationOptions {
   // Bins with too few points for a plane of their own test their points against the plane of
   // the next ground bin towards the sensor.
   bool borrow_inner_plane = true;
+  // Feet of things standing on the ground: in a `foot_cell` square column of space (metres;
+  // 0 = off) whose non-ground points start within `foot_start` of its lowest ground point and
+  // reach `foot_height` above it, ground points more than `foot_lift` above that lowest point
+  // are the thing's foot, not ground. Chosen on simulated sequences (README).
+  float foot_cell = 0.2f;
+  float foot_start = 0.3f;
+  float foot_height = 0.5f;
+  float foot_lift = 0.05f;
   // Adaptive limit per near ring: mean + this many standard deviations of the elevation of the
   // bins accepted there, never above the initial limit.
   float adaptive_sigmas = 2.f;
@@ -69,6 +79,10 @@ struct GroundSegmentationOptions {
   }
   GroundSegmentationOptions& seedMargin(float v) {
     seed_margin = v;
+    return *this;
+  }
+  GroundSegmentationOptions& footCell(float v) {
+    foot_cell = v;
     return *this;
   }
   GroundSegmentationOptions& minUpright(float v) {

@@ -86,6 +86,27 @@ TEST(GroundSegmentation, AnElevatedUnevenPlaneNearTheSensorIsRefused) {
   EXPECT_GE(s.recall(), 0.99);
 }
 
+TEST(GroundSegmentation, TheFootOfAWallIsNotGroundButTheFloorBesideItIs) {
+  test::TaggedScene scene = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f, 0.f, 30.f, 0.2f);
+  // A low wall 8 m ahead standing on the floor, 21 columns of points from 3 cm above the floor
+  // up to 1 m: its lowest rows (3, 7, 11 cm) lie inside the plane's 12.5 cm band.
+  const int columns = 21;
+  for (int k = 0; k < columns; ++k) {
+    for (float z = 0.03f; z <= 1.f; z += 0.04f) {
+      test::addPoint(scene, 8.f, -1.f + 0.1f * k, -1.73f + z, false);
+    }
+  }
+  const GroundScore with_feet = scoreAgainst(segmentGround(scene.scan).is_ground, scene.is_ground);
+  const GroundScore without =
+      scoreAgainst(segmentGround(scene.scan, GroundSegmentationOptions().footCell(0.f)).is_ground,
+                   scene.is_ground);
+  EXPECT_GE(without.false_positives, 3u * columns);
+  // With the column check only the 3 cm row stays (within foot_lift of the floor).
+  EXPECT_LE(with_feet.false_positives, 1u * columns);
+  EXPECT_EQ(with_feet.false_negatives, without.false_negatives);  // the floor stays whole
+  EXPECT_GE(with_feet.recall(), 0.999);
+}
+
 TEST(GroundSegmentation, NonFiniteAndFarPointsAreNotGround) {
   test::TaggedScene scene = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f, 0.f, 20.f);
   const float nan = std::nanf("");
