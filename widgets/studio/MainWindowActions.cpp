@@ -10,6 +10,8 @@
 #include <QToolBar>
 
 #include "widgets/aggregation/AggregationMenu.h"
+#include "widgets/assist/ClusterPicking.h"
+#include "widgets/assist/GroundLabelling.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
@@ -226,6 +228,10 @@ void MainWindow::createMenus() {
 #ifdef LPS_WITH_INFERENCE
   Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
 #endif
+
+  QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
+  GroundLabelling::install(this, assist);  // label the scan's ground in one step
+  ClusterPicking::install(this, assist);   // one click: an object cluster becomes an instance
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);
