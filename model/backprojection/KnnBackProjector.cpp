@@ -3,8 +3,51 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace lps {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// Pixel ranges (+inf where empty or outside) and labels with a border of window cells on every
+// side, so that each window is `window` runs of contiguous cells and no loop tests bounds.
+// Border columns hold the wrapped columns when the image wraps.
+struct PaddedImage {
+  int stride = 0;  // padded width
+  int before = 0;  // border rows / columns before the image
+  std::vector<float> range;
+  std::vector<uint32_t> label;
+
+  PaddedImage(const RangeImage& image, const std::vector<uint32_t>& pixel_labels, int window,
+              bool wrap) {
+    const int H = image.height(), W = image.width();
+    before = window / 2;
+    const int after = window - 1 - before;
+    stride = W + before + after;
+    const int rows = H + before + after;
+    range.assign(static_cast<std::size_t>(rows) * stride, kInf);
+    label.assign(range.size(), 0);
+    for (int r = 0; r < H; ++r) {
+      float* range_row = range.data() + static_cast<std::size_t>(r + before) * stride;
+      uint32_t* label_row = label.data() + static_cast<std::size_t>(r + before) * stride;
+      for (int pc = 0; pc < stride; ++pc) {
+        int c = pc - before;
+        if (wrap) c = (c + W) % W;
+        if (c < 0 || c >= W) continue;
+        const int p = image.pixelIndex(r, c);
+        if (image.closestPoint(p) < 0) continue;
+        range_row[pc] = image.range(p);
+        label_row[pc] = pixel_labels[p];
+      }
+    }
+  }
+  std::size_t indexOf(int row, int col) const {
+    return static_cast<std::size_t>(row) * stride + col;  // top-left cell of the pixel's window
+  }
+};
+
+}  // namespace
 
 KnnBackProjector::KnnBackProjector(KnnBackProjectionOptions options) : options_(options) {
   const int w = options_.window;
@@ -22,81 +65,165 @@ KnnBackProjector::KnnBackProjector(KnnBackProjectionOptions options) : options_(
   for (int i = 0; i < w * w; ++i) weights_[i] = static_cast<float>(1.0 - g[i] / sum);
 }
 
+namespace {
+
+// Votes for the points of a band of rows; one per thread, each with its own scratch.
+class WindowVoter {
+ public:
+  WindowVoter(const RangeImage& image, const PaddedImage& padded,
+              const std::vector<float>& weights, const KnnBackProjectionOptions& options,
+              BackProjectedLabels& out)
+      : image_(image),
+        padded_(padded),
+        weights_(weights),
+        out_(out),
+        cells_(options.window * options.window),
+        centre_((options.window / 2) * options.window + options.window / 2),
+        k_(std::min(options.k, cells_)),
+        cutoff_(static_cast<float>(options.cutoff)),
+        cell_offset_(cells_),
+        best_d_(k_),
+        best_label_(k_) {
+    for (int dr = 0; dr < options.window; ++dr) {
+      for (int dc = 0; dc < options.window; ++dc) {
+        cell_offset_[dr * options.window + dc] = dr * padded.stride + dc;
+      }
+    }
+  }
+
+  // The closest point of each pixel has the pixel's own range, so a block of pixels of one row
+  // is screened together in loops over contiguous columns that vectorise: how many cells pass
+  // the cutoff, and whether any of them has a label other than the centre's. Where all voters
+  // agree, the vote is that label with min(voters, k) votes, as the full selection would give.
+  void voteRows(int row_begin, int row_end) {
+    const int W = image_.width();
+    const auto& ranges = image_.pointRanges();
+    for (int r = row_begin; r < row_end; ++r) {
+      for (int c0 = 0; c0 < W; c0 += kBlock) {
+        const int count = std::min(kBlock, W - c0);
+        const std::size_t window0 = padded_.indexOf(r, c0);
+        screenBlock(window0, count);
+        for (int c = 0; c < count; ++c) {
+          const int pixel = image_.pixelIndex(r, c0 + c);
+          const int32_t* begin = image_.pointsAtBegin(pixel);
+          const int32_t* end = image_.pointsAtEnd(pixel);
+          if (begin == end) continue;
+          if (voters_[c] > 0 && !disagree_[c]) {
+            writeVote(*begin, centre_label_[c], std::min(voters_[c], k_));
+          } else {
+            voteOnWindow(*begin, window0 + c, own_[c]);
+          }
+          // Points hidden behind the closest one have ranges of their own.
+          for (const int32_t* p = begin + 1; p < end; ++p) {
+            voteOnWindow(*p, window0 + c, ranges[*p]);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr int kBlock = 256;
+
+  void screenBlock(std::size_t window0, int count) {
+    const float* centre_range = padded_.range.data() + window0 + cell_offset_[centre_];
+    const uint32_t* centre_labels = padded_.label.data() + window0 + cell_offset_[centre_];
+    for (int c = 0; c < count; ++c) {
+      own_[c] = centre_range[c];
+      centre_label_[c] = centre_labels[c];
+      voters_[c] = 0;
+      disagree_[c] = 0;
+    }
+    for (int j = 0; j < cells_; ++j) {
+      const float* cell_range = padded_.range.data() + window0 + cell_offset_[j];
+      const uint32_t* cell_label = padded_.label.data() + window0 + cell_offset_[j];
+      const float weight = weights_[j];
+      const float cutoff = cutoff_;
+      for (int c = 0; c < count; ++c) {
+        const float d = std::abs(cell_range[c] - own_[c]) * weight;
+        const int32_t votes = d <= cutoff;
+        voters_[c] += votes;
+        disagree_[c] |= votes & (cell_label[c] != centre_label_[c]);
+      }
+    }
+  }
+
+  // Exact k nearest for one point: cells in index order, inserting only when strictly smaller
+  // keeps ties in cell order; majority vote, ties to the smaller label.
+  void voteOnWindow(std::size_t point, std::size_t window_index, float own) {
+    const float* window_range = padded_.range.data() + window_index;
+    const uint32_t* window_label = padded_.label.data() + window_index;
+    int kept = 0;
+    for (int j = 0; j < cells_; ++j) {
+      const float d =
+          j == centre_ ? 0.f : std::abs(window_range[cell_offset_[j]] - own) * weights_[j];
+      if (!(d <= cutoff_)) continue;  // cannot vote (also empty pixels)
+      if (kept == k_ && !(d < best_d_[k_ - 1])) continue;
+      int i = kept < k_ ? kept++ : k_ - 1;
+      for (; i > 0 && d < best_d_[i - 1]; --i) {
+        best_d_[i] = best_d_[i - 1];
+        best_label_[i] = best_label_[i - 1];
+      }
+      best_d_[i] = d;
+      best_label_[i] = window_label[cell_offset_[j]];
+    }
+    if (kept == 0) return;
+    std::sort(best_label_.begin(), best_label_.begin() + kept);
+    uint32_t best = best_label_[0];
+    int best_votes = 0;
+    for (int j = 0; j < kept;) {
+      int e = j;
+      while (e < kept && best_label_[e] == best_label_[j]) ++e;
+      if (e - j > best_votes) {
+        best_votes = e - j;
+        best = best_label_[j];
+      }
+      j = e;
+    }
+    writeVote(point, best, best_votes);
+  }
+
+  void writeVote(std::size_t point, uint32_t label, int votes) {
+    out_.labels[point] = label;
+    out_.vote_share[point] = static_cast<float>(votes) / static_cast<float>(k_);
+  }
+
+  const RangeImage& image_;
+  const PaddedImage& padded_;
+  const std::vector<float>& weights_;
+  BackProjectedLabels& out_;
+  const int cells_, centre_, k_;
+  const float cutoff_;
+  std::vector<std::ptrdiff_t> cell_offset_;
+  std::vector<float> best_d_;
+  std::vector<uint32_t> best_label_;
+  float own_[kBlock];
+  uint32_t centre_label_[kBlock];
+  int32_t voters_[kBlock], disagree_[kBlock];
+};
+
+}  // namespace
+
 BackProjectedLabels KnnBackProjector::project(const RangeImage& image,
                                               const std::vector<uint32_t>& pixel_labels) const {
   const int H = image.height(), W = image.width();
-  const int win = options_.window, half = win / 2, cells = win * win;
-  const int k = std::min(options_.k, cells);
-  const float cutoff = static_cast<float>(options_.cutoff);
-  constexpr float kInf = std::numeric_limits<float>::infinity();
   const std::size_t n = image.pointCount();
   BackProjectedLabels out;
   out.labels.assign(n, 0);
   out.vote_share.assign(n, 0.f);
-  const auto& ranges = image.pointRanges();
-
-  // Range per pixel with +inf where empty, so the inner loop needs no occupancy test.
-  std::vector<float> pixel_range(image.pixelCount());
-  for (int p = 0; p < image.pixelCount(); ++p) {
-    pixel_range[p] = image.closestPoint(p) >= 0 ? image.range(p) : kInf;
+  if (options_.k < 1 || options_.window < 1 || H == 0 || W == 0) return out;
+  const PaddedImage padded(image, pixel_labels, options_.window, options_.wrap_columns);
+  // Every point is written by the band of its pixel's row only, so bands need no locking.
+  const int bands = std::clamp(options_.threads, 1, H);
+  std::vector<std::thread> workers;
+  for (int b = 1; b < bands; ++b) {
+    workers.emplace_back([&, b] {
+      WindowVoter(image, padded, weights_, options_, out).voteRows(H * b / bands,
+                                                                   H * (b + 1) / bands);
+    });
   }
-  std::vector<int> column_of(win);
-  std::vector<float> best_d(k + 1);
-  std::vector<int> best_pixel(k + 1);
-  std::vector<uint32_t> voters(k);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int pixel = image.pixelOfPoint(i);
-    if (pixel < 0) continue;
-    const int row = pixel / W, col = pixel % W;
-    const float own = ranges[i];
-    for (int dc = 0; dc < win; ++dc) {
-      int c = col + dc - half;
-      if (options_.wrap_columns) c = (c + W) % W;
-      column_of[dc] = (c >= 0 && c < W) ? c : -1;
-    }
-    // Keep the k smallest (distance, cell) in a sorted array; cells arrive in index order,
-    // so inserting only when strictly smaller keeps ties in cell order.
-    int kept = 0;
-    for (int dr = 0; dr < win; ++dr) {
-      const int r = row + dr - half;
-      if (r < 0 || r >= H) continue;
-      for (int dc = 0; dc < win; ++dc) {
-        const int c = column_of[dc];
-        if (c < 0) continue;
-        const int q = r * W + c;
-        const float d = (dr == half && dc == half) ? 0.f
-                                                   : std::abs(pixel_range[q] - own) *
-                                                         weights_[dr * win + dc];
-        if (!(d <= cutoff)) continue;  // cannot vote: skip early (also empty pixels)
-        if (kept == k && !(d < best_d[k - 1])) continue;
-        int j = kept < k ? kept++ : k - 1;
-        while (j > 0 && d < best_d[j - 1]) {
-          best_d[j] = best_d[j - 1];
-          best_pixel[j] = best_pixel[j - 1];
-          --j;
-        }
-        best_d[j] = d;
-        best_pixel[j] = q;
-      }
-    }
-    if (kept == 0) continue;
-    // Majority vote, ties to the smaller label.
-    for (int j = 0; j < kept; ++j) voters[j] = pixel_labels[best_pixel[j]];
-    std::sort(voters.begin(), voters.begin() + kept);
-    uint32_t best = voters[0];
-    int best_votes = 0;
-    for (int j = 0; j < kept;) {
-      int e = j;
-      while (e < kept && voters[e] == voters[j]) ++e;
-      if (e - j > best_votes) {
-        best_votes = e - j;
-        best = voters[j];
-      }
-      j = e;
-    }
-    out.labels[i] = best;
-    out.vote_share[i] = static_cast<float>(best_votes) / static_cast<float>(k);
-  }
+  WindowVoter(image, padded, weights_, options_, out).voteRows(0, H / bands);
+  for (auto& w : workers) w.join();
   return out;
 }
 

@@ -5,45 +5,70 @@
 
 namespace lps {
 
+namespace {
+
+// Stable insertion sort by range: pixels hold a handful of points, and std::stable_sort would
+// allocate a buffer for each of them.
+void sortByRange(int32_t* begin, int32_t* end, const float* ranges) {
+  for (int32_t* i = begin + 1; i < end; ++i) {
+    const int32_t point = *i;
+    const float range = ranges[point];
+    int32_t* j = i;
+    for (; j > begin && range < ranges[*(j - 1)]; --j) *j = *(j - 1);
+    *j = point;
+  }
+}
+
+}  // namespace
+
 RangeImage RangeImage::build(const Scan& scan, const PixelAssignment& a) {
   RangeImage img;
   img.height_ = a.height;
   img.width_ = a.width;
   const int pixels = a.height * a.width;
   const std::size_t n = scan.size();
-  img.pixel_of_point_.assign(n, -1);
-  img.point_ranges_.assign(n, 0.f);
+  const LidarPoint* points = scan.points.data();
+  img.pixel_of_point_.resize(n);
+  img.point_ranges_.resize(n);
   img.offsets_.assign(pixels + 1, 0);
+  float* ranges = img.point_ranges_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    if (scan.points[i].isFinite()) img.point_ranges_[i] = scan.points[i].range();
-    if (!a.hasPixel(i)) continue;
-    const int p = a.row[i] * a.width + a.column[i];
-    img.pixel_of_point_[i] = p;
-    ++img.offsets_[p + 1];
+    ranges[i] = points[i].isFinite() ? points[i].range() : 0.f;
+  }
+  int32_t* pixel_of_point = img.pixel_of_point_.data();
+  int32_t* count = img.offsets_.data() + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int32_t row = a.row[i];
+    const int32_t p = row >= 0 ? row * a.width + a.column[i] : -1;
+    pixel_of_point[i] = p;
+    if (p >= 0) ++count[p];
   }
   for (int p = 0; p < pixels; ++p) img.offsets_[p + 1] += img.offsets_[p];
   img.points_.resize(img.offsets_[pixels]);
-  std::vector<int32_t> fill(img.offsets_.begin(), img.offsets_.end() - 1);
+  // Scatter with offsets_[p] as the cursor of pixel p, which leaves it at the start of p + 1;
+  // one shift restores it.
+  int32_t* cursor = img.offsets_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const int p = img.pixel_of_point_[i];
-    if (p >= 0) img.points_[fill[p]++] = static_cast<int32_t>(i);
+    const int32_t p = pixel_of_point[i];
+    if (p >= 0) img.points_[cursor[p]++] = static_cast<int32_t>(i);
   }
-  const auto& ranges = img.point_ranges_;
+  std::copy_backward(img.offsets_.begin(), img.offsets_.end() - 1, img.offsets_.end());
+  img.offsets_[0] = 0;
   img.channels_.assign(static_cast<std::size_t>(kRangeImageChannels) * pixels, 0.f);
+  float* channel = img.channels_.data();
+  const int32_t* offsets = img.offsets_.data();
+  int32_t* pixel_points = img.points_.data();
   for (int p = 0; p < pixels; ++p) {
-    int32_t* begin = img.points_.data() + img.offsets_[p];
-    int32_t* end = img.points_.data() + img.offsets_[p + 1];
+    const int32_t begin = offsets[p], end = offsets[p + 1];
     if (begin == end) continue;
-    if (end - begin > 1) {
-      // Stable on ties so that equal ranges keep file order.
-      std::stable_sort(begin, end, [&](int32_t l, int32_t r) { return ranges[l] < ranges[r]; });
-    }
-    const LidarPoint& q = scan.points[*begin];
-    img.channels_[0 * pixels + p] = ranges[*begin];
-    img.channels_[1 * pixels + p] = q.intensity;
-    img.channels_[2 * pixels + p] = q.x;
-    img.channels_[3 * pixels + p] = q.y;
-    img.channels_[4 * pixels + p] = q.z;
+    if (end - begin > 1) sortByRange(pixel_points + begin, pixel_points + end, ranges);
+    const int32_t closest = pixel_points[begin];
+    const LidarPoint& q = points[closest];
+    channel[0 * pixels + p] = ranges[closest];
+    channel[1 * pixels + p] = q.intensity;
+    channel[2 * pixels + p] = q.x;
+    channel[3 * pixels + p] = q.y;
+    channel[4 * pixels + p] = q.z;
   }
   return img;
 }

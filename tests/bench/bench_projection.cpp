@@ -1,4 +1,5 @@
 // Scan unfolding + range image, and kNN back-projection, on the real 124,668-point scan.
+// Reference figures for the same scan on the same machine: tests/bench/unfolding_reference.py.
 
 #include <benchmark/benchmark.h>
 
@@ -28,6 +29,28 @@ void BM_UnfoldAndBuildRangeImage(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(scan.size());
 }
 BENCHMARK(BM_UnfoldAndBuildRangeImage)->Unit(benchmark::kMillisecond);
+
+// The two halves of the one above.
+void BM_UnfoldScan(benchmark::State& state) {
+  const lps::Scan& scan = realScan();
+  if (scan.size() == 0) return state.SkipWithError("shared data not found");
+  for (auto _ : state) {
+    auto assignment = lps::unfoldScan(scan);
+    benchmark::DoNotOptimize(assignment.column.data());
+  }
+}
+BENCHMARK(BM_UnfoldScan)->Unit(benchmark::kMillisecond);
+
+void BM_BuildRangeImage(benchmark::State& state) {
+  const lps::Scan& scan = realScan();
+  if (scan.size() == 0) return state.SkipWithError("shared data not found");
+  const lps::PixelAssignment assignment = lps::unfoldScan(scan);
+  for (auto _ : state) {
+    auto image = lps::RangeImage::build(scan, assignment);
+    benchmark::DoNotOptimize(image.channels().data());
+  }
+}
+BENCHMARK(BM_BuildRangeImage)->Unit(benchmark::kMillisecond);
 
 void BM_KnnBackProjection(benchmark::State& state) {
   const lps::Scan& scan = realScan();

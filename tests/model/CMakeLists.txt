@@ -6,4 +6,6 @@ lps_add_gtest(test_model_foundation
     test_dataset.cpp
     test_projection.cpp
     test_knn_backprojection.cpp
+    test_projection_exactness.cpp
+    test_knn_exactness.cpp
   LIBS lps_model LABELS unit data)
