@@ -12,9 +12,9 @@ set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(lps_model PRIVATE
   LPS_SOURCE_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
   LPS_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/lps-studio")
-# Lets the compiler turn the branch-free float selects of these loops into vector code; results
-# are unchanged (it only stops the compiler from preserving floating-point exception flags).
+# Lets the compiler turn the branch-free float selects and square roots of these loops into
+# vector code. Values are unchanged: the flags only drop floating-point exception flags and errno.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU")
   set_source_files_properties(projection/ProjectionMethods.cpp projection/RangeImage.cpp
-    backprojection/KnnBackProjector.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+    backprojection/KnnBackProjector.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 endif()

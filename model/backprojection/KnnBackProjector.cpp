@@ -82,8 +82,9 @@ class WindowVoter {
         k_(std::min(options.k, cells_)),
         cutoff_(static_cast<float>(options.cutoff)),
         cell_offset_(cells_),
+        cell_d_(cells_),
         best_d_(k_),
-        best_label_(k_) {
+        best_label_(cells_) {
     for (int dr = 0; dr < options.window; ++dr) {
       for (int dc = 0; dc < options.window; ++dc) {
         cell_offset_[dr * options.window + dc] = dr * padded.stride + dc;
@@ -135,48 +136,88 @@ class WindowVoter {
       disagree_[c] = 0;
     }
     for (int j = 0; j < cells_; ++j) {
-      const float* cell_range = padded_.range.data() + window0 + cell_offset_[j];
-      const uint32_t* cell_label = padded_.label.data() + window0 + cell_offset_[j];
-      const float weight = weights_[j];
-      const float cutoff = cutoff_;
-      for (int c = 0; c < count; ++c) {
-        const float d = std::abs(cell_range[c] - own_[c]) * weight;
-        const int32_t votes = d <= cutoff;
-        voters_[c] += votes;
-        disagree_[c] |= votes & (cell_label[c] != centre_label_[c]);
-      }
+      screenCell(padded_.range.data() + window0 + cell_offset_[j],
+                 padded_.label.data() + window0 + cell_offset_[j], own_, centre_label_,
+                 weights_[j], cutoff_, count, voters_, disagree_);
     }
   }
 
-  // Exact k nearest for one point: cells in index order, inserting only when strictly smaller
-  // keeps ties in cell order; majority vote, ties to the smaller label.
+  // One window cell for a block of pixels; restrict lets the compiler vectorise without
+  // run-time overlap checks.
+  static void screenCell(const float* __restrict cell_range, const uint32_t* __restrict cell_label,
+                         const float* __restrict own, const uint32_t* __restrict centre_label,
+                         float weight, float cutoff, int count, int32_t* __restrict voters,
+                         int32_t* __restrict disagree) {
+    for (int c = 0; c < count; ++c) {
+      const float d = std::abs(cell_range[c] - own[c]) * weight;
+      const int32_t votes = d <= cutoff;
+      voters[c] += votes;
+      disagree[c] |= votes & (cell_label[c] != centre_label[c]);
+    }
+  }
+
+  // One point against its window: the same screen as screenBlock, and for windows whose voters
+  // disagree the exact k nearest (cells in index order, inserting only when strictly smaller
+  // keeps ties in cell order; all of them when there are no more than k).
   void voteOnWindow(std::size_t point, std::size_t window_index, float own) {
     const float* window_range = padded_.range.data() + window_index;
     const uint32_t* window_label = padded_.label.data() + window_index;
-    int kept = 0;
-    for (int j = 0; j < cells_; ++j) {
-      const float d =
-          j == centre_ ? 0.f : std::abs(window_range[cell_offset_[j]] - own) * weights_[j];
-      if (!(d <= cutoff_)) continue;  // cannot vote (also empty pixels)
-      if (kept == k_ && !(d < best_d_[k_ - 1])) continue;
-      int i = kept < k_ ? kept++ : k_ - 1;
-      for (; i > 0 && d < best_d_[i - 1]; --i) {
-        best_d_[i] = best_d_[i - 1];
-        best_label_[i] = best_label_[i - 1];
-      }
-      best_d_[i] = d;
-      best_label_[i] = window_label[cell_offset_[j]];
+    const std::ptrdiff_t* offset = cell_offset_.data();
+    const float* weight = weights_.data();
+    float* d = cell_d_.data();
+    const int cells = cells_, k = k_;
+    const float cutoff = cutoff_;
+    const uint32_t centre_label = window_label[offset[centre_]];
+    int32_t voters = 0, disagree = 0;
+    for (int j = 0; j < cells; ++j) {
+      d[j] = std::abs(window_range[offset[j]] - own) * weight[j];
     }
-    if (kept == 0) return;
-    std::sort(best_label_.begin(), best_label_.begin() + kept);
-    uint32_t best = best_label_[0];
+    d[centre_] = 0.f;
+    for (int j = 0; j < cells; ++j) {
+      const int32_t votes = d[j] <= cutoff;  // not for empty pixels (+inf) either
+      voters += votes;
+      disagree |= votes & (window_label[offset[j]] != centre_label);
+    }
+    if (voters == 0) return;
+    if (!disagree) {
+      writeVote(point, centre_label, std::min(voters, k));
+      return;
+    }
+    uint32_t* label = best_label_.data();
+    int kept = 0;
+    if (voters <= k) {
+      for (int j = 0; j < cells; ++j) {
+        if (d[j] <= cutoff) label[kept++] = window_label[offset[j]];
+      }
+    } else {
+      float* best_d = best_d_.data();
+      for (int j = 0; j < cells; ++j) {
+        const float dj = d[j];
+        if (!(dj <= cutoff)) continue;
+        if (kept == k && !(dj < best_d[k - 1])) continue;
+        int i = kept < k ? kept++ : k - 1;
+        for (; i > 0 && dj < best_d[i - 1]; --i) {
+          best_d[i] = best_d[i - 1];
+          label[i] = label[i - 1];
+        }
+        best_d[i] = dj;
+        label[i] = window_label[offset[j]];
+      }
+    }
+    vote(point, label, kept);
+  }
+
+  // Majority of labels[0, n), ties to the smaller label.
+  void vote(std::size_t point, uint32_t* labels, int n) {
+    std::sort(labels, labels + n);
+    uint32_t best = labels[0];
     int best_votes = 0;
-    for (int j = 0; j < kept;) {
+    for (int j = 0; j < n;) {
       int e = j;
-      while (e < kept && best_label_[e] == best_label_[j]) ++e;
+      while (e < n && labels[e] == labels[j]) ++e;
       if (e - j > best_votes) {
         best_votes = e - j;
-        best = best_label_[j];
+        best = labels[j];
       }
       j = e;
     }
@@ -195,8 +236,9 @@ class WindowVoter {
   const int cells_, centre_, k_;
   const float cutoff_;
   std::vector<std::ptrdiff_t> cell_offset_;
+  std::vector<float> cell_d_;
   std::vector<float> best_d_;
-  std::vector<uint32_t> best_label_;
+  std::vector<uint32_t> best_label_;  // voters' labels, up to one per cell
   float own_[kBlock];
   uint32_t centre_label_[kBlock];
   int32_t voters_[kBlock], disagree_[kBlock];

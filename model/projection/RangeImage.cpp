@@ -33,7 +33,11 @@ RangeImage RangeImage::build(const Scan& scan, const PixelAssignment& a) {
   img.offsets_.assign(pixels + 1, 0);
   float* ranges = img.point_ranges_.data();
   for (std::size_t i = 0; i < n; ++i) {
-    ranges[i] = points[i].isFinite() ? points[i].range() : 0.f;
+    const LidarPoint& q = points[i];
+    // v * 0 is 0 for finite v and NaN otherwise: isFinite() in a loop that vectorises.
+    const bool finite = (q.x * 0.f + q.y * 0.f + q.z * 0.f + q.intensity * 0.f) == 0.f;
+    const float range = q.range();
+    ranges[i] = finite ? range : 0.f;
   }
   int32_t* pixel_of_point = img.pixel_of_point_.data();
   int32_t* count = img.offsets_.data() + 1;
