@@ -5,6 +5,8 @@
 #include <limits>
 #include <thread>
 
+#include "model/core/VectorClones.h"
+
 namespace lps {
 namespace {
 
@@ -66,6 +68,21 @@ KnnBackProjector::KnnBackProjector(KnnBackProjectionOptions options) : options_(
 }
 
 namespace {
+
+// One window cell for a block of pixels of one row: d = |range - own| * weight; cells within
+// the cutoff vote, and note when their label is not the centre's. restrict lets the compiler
+// vectorise without run-time overlap checks.
+LPS_VECTOR_CLONES
+void screenCell(const float* __restrict cell_range, const uint32_t* __restrict cell_label,
+                const float* __restrict own, const uint32_t* __restrict centre_label, float weight,
+                float cutoff, int count, int32_t* __restrict voters, int32_t* __restrict disagree) {
+  for (int c = 0; c < count; ++c) {
+    const float d = std::abs(cell_range[c] - own[c]) * weight;
+    const int32_t votes = d <= cutoff;
+    voters[c] += votes;
+    disagree[c] |= votes & (cell_label[c] != centre_label[c]);
+  }
+}
 
 // Votes for the points of a band of rows; one per thread, each with its own scratch.
 class WindowVoter {
@@ -139,20 +156,6 @@ class WindowVoter {
       screenCell(padded_.range.data() + window0 + cell_offset_[j],
                  padded_.label.data() + window0 + cell_offset_[j], own_, centre_label_,
                  weights_[j], cutoff_, count, voters_, disagree_);
-    }
-  }
-
-  // One window cell for a block of pixels; restrict lets the compiler vectorise without
-  // run-time overlap checks.
-  static void screenCell(const float* __restrict cell_range, const uint32_t* __restrict cell_label,
-                         const float* __restrict own, const uint32_t* __restrict centre_label,
-                         float weight, float cutoff, int count, int32_t* __restrict voters,
-                         int32_t* __restrict disagree) {
-    for (int c = 0; c < count; ++c) {
-      const float d = std::abs(cell_range[c] - own[c]) * weight;
-      const int32_t votes = d <= cutoff;
-      voters[c] += votes;
-      disagree[c] |= votes & (cell_label[c] != centre_label[c]);
     }
   }
 

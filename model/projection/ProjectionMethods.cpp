@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/core/VectorClones.h"
 #include "model/projection/FastAtan2.h"
 
 namespace lps {
@@ -17,6 +18,30 @@ PixelAssignment emptyAssignment(std::size_t n, int height, int width) {
   a.row.assign(n, -1);
   a.column.assign(n, -1);
   return a;
+}
+
+// For a chunk of points: finiteness, yaw in [0, 360) degrees, and the column where it is at
+// least `column_margin` inside a pixel (-1 elsewhere), all from fastAtan2 in float.
+LPS_VECTOR_CLONES
+void approximateAngles(const LidarPoint* __restrict points, std::size_t count, int width,
+                       float column_margin, float* __restrict yaw_of,
+                       int32_t* __restrict column_of, int32_t* __restrict finite) {
+  const float w = static_cast<float>(width);
+  for (std::size_t j = 0; j < count; ++j) {
+    const LidarPoint& p = points[j];
+    // v * 0 is 0 for finite v and NaN for inf / NaN: isFinite() without branches.
+    finite[j] = (p.x * 0.f + p.y * 0.f + p.z * 0.f + p.intensity * 0.f) == 0.f;
+    const float phi = fastAtan2(p.y, p.x);
+    const float yaw = phi * static_cast<float>(180.0 / kPi);
+    yaw_of[j] = yaw < 0.f ? yaw + 360.f : yaw;
+    const float u_any = (0.5f - phi * static_cast<float>(0.5 / kPi)) * w;
+    const float u = u_any > -1.f && u_any < w + 1.f ? u_any : 0.f;  // NaN for non-finite
+    // u > -1, so truncating u + 1 floors it.
+    const int32_t column = static_cast<int32_t>(u + 1.f) - 1;
+    const float inside = u - static_cast<float>(column);
+    const int32_t clamped = std::clamp(column, 0, width - 1);
+    column_of[j] = inside > column_margin && inside < 1.f - column_margin ? clamped : -1;
+  }
 }
 
 }  // namespace
@@ -35,7 +60,6 @@ PixelAssignment unfoldScan(const Scan& scan, const ScanUnfoldingOptions& options
   // near the threshold, a column near a pixel edge. So every point lands exactly where the
   // exact formula puts it.
   constexpr double kUlp = 1.0 / (1 << 23);
-  const float width = static_cast<float>(options.width);
   const float jump = static_cast<float>(options.yaw_jump_degrees);
   const float yaw_margin = static_cast<float>(
       2.0 * (kFastAtan2ErrorBound * 180.0 / kPi + 4.0 * 360.0 * kUlp) + 2.0 * 360.0 * kUlp +
@@ -62,21 +86,7 @@ PixelAssignment unfoldScan(const Scan& scan, const ScanUnfoldingOptions& options
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t count = std::min(kChunk, n - begin);
     const LidarPoint* points = scan.points.data() + begin;
-    for (std::size_t j = 0; j < count; ++j) {
-      const LidarPoint& p = points[j];
-      // v * 0 is 0 for finite v and NaN for inf / NaN: isFinite() without branches.
-      finite[j] = (p.x * 0.f + p.y * 0.f + p.z * 0.f + p.intensity * 0.f) == 0.f;
-      const float phi = fastAtan2(p.y, p.x);
-      const float yaw = phi * static_cast<float>(180.0 / kPi);
-      yaw_of[j] = yaw < 0.f ? yaw + 360.f : yaw;
-      const float u_any = (0.5f - phi * static_cast<float>(0.5 / kPi)) * width;
-      const float u = u_any > -1.f && u_any < width + 1.f ? u_any : 0.f;  // NaN for non-finite
-      // u > -1, so truncating u + 1 floors it.
-      const int32_t column = static_cast<int32_t>(u + 1.f) - 1;
-      const float inside = u - static_cast<float>(column);
-      const int32_t clamped = std::clamp(column, 0, options.width - 1);
-      column_of[j] = inside > column_margin && inside < 1.f - column_margin ? clamped : -1;
-    }
+    approximateAngles(points, count, options.width, column_margin, yaw_of, column_of, finite);
     for (std::size_t j = 0; j < count; ++j) {
       if (!finite[j]) continue;
       const std::size_t i = begin + j;

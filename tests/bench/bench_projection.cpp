@@ -52,6 +52,7 @@ void BM_BuildRangeImage(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildRangeImage)->Unit(benchmark::kMillisecond);
 
+// Argument: threads (bands of rows).
 void BM_KnnBackProjection(benchmark::State& state) {
   const lps::Scan& scan = realScan();
   if (scan.size() == 0) return state.SkipWithError("shared data not found");
@@ -59,13 +60,14 @@ void BM_KnnBackProjection(benchmark::State& state) {
       lps::test::sharedData("semantickitti/sequences/00/labels/000000.label"), scan.size());
   const auto projected = lps::projectScan(scan, lps::ProjectionConfig());
   const auto pixel_labels = projected.image.pixelLabels(labels->values());
-  const lps::KnnBackProjector projector;
+  const lps::KnnBackProjector projector(
+      lps::KnnBackProjectionOptions().setThreads(static_cast<int>(state.range(0))));
   for (auto _ : state) {
     auto out = projector.project(projected.image, pixel_labels);
     benchmark::DoNotOptimize(out.labels.data());
   }
 }
-BENCHMARK(BM_KnnBackProjection)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KnnBackProjection)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

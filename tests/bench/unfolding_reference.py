@@ -58,12 +58,14 @@ def spherical_projection(points, width=2048, height=64, fov_up=3.0, fov_down=-25
 
 
 def time_ms(function, repetitions):
-    times = []
+    """Median wall and CPU time of one call, like Google Benchmark's Time and CPU columns."""
+    wall, cpu = [], []
     for _ in range(repetitions):
-        start = time.perf_counter()
+        start_wall, start_cpu = time.perf_counter(), time.process_time()
         function()
-        times.append((time.perf_counter() - start) * 1000.0)
-    return np.median(times), np.min(times)
+        wall.append((time.perf_counter() - start_wall) * 1000.0)
+        cpu.append((time.process_time() - start_cpu) * 1000.0)
+    return np.median(wall), np.median(cpu)
 
 
 def main():
@@ -77,8 +79,8 @@ def main():
           f"{np.count_nonzero(image[0])} occupied pixels; numpy {np.__version__}")
     for name, function in (("unfolding + range image", lambda: unfold_and_project(points)),
                            ("spherical projection", lambda: spherical_projection(points))):
-        median, best = time_ms(function, args.repetitions)
-        print(f"numpy {name}: median {median:.1f} ms, min {best:.1f} ms "
+        wall, cpu = time_ms(function, args.repetitions)
+        print(f"numpy {name}: median wall {wall:.1f} ms, CPU {cpu:.1f} ms "
               f"({args.repetitions} repetitions)")
 
 
