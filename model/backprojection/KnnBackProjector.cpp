@@ -87,9 +87,8 @@ void screenCell(const float* __restrict cell_range, const uint32_t* __restrict c
 // Votes for the points of a band of rows; one per thread, each with its own scratch.
 class WindowVoter {
  public:
-  WindowVoter(const RangeImage& image, const PaddedImage& padded,
-              const std::vector<float>& weights, const KnnBackProjectionOptions& options,
-              BackProjectedLabels& out)
+  WindowVoter(const RangeImage& image, const PaddedImage& padded, const std::vector<float>& weights,
+              const KnnBackProjectionOptions& options, BackProjectedLabels& out)
       : image_(image),
         padded_(padded),
         weights_(weights),
@@ -154,8 +153,8 @@ class WindowVoter {
     }
     for (int j = 0; j < cells_; ++j) {
       screenCell(padded_.range.data() + window0 + cell_offset_[j],
-                 padded_.label.data() + window0 + cell_offset_[j], own_, centre_label_,
-                 weights_[j], cutoff_, count, voters_, disagree_);
+                 padded_.label.data() + window0 + cell_offset_[j], own_, centre_label_, weights_[j],
+                 cutoff_, count, voters_, disagree_);
     }
   }
 
@@ -263,8 +262,8 @@ BackProjectedLabels KnnBackProjector::project(const RangeImage& image,
   std::vector<std::thread> workers;
   for (int b = 1; b < bands; ++b) {
     workers.emplace_back([&, b] {
-      WindowVoter(image, padded, weights_, options_, out).voteRows(H * b / bands,
-                                                                   H * (b + 1) / bands);
+      WindowVoter(image, padded, weights_, options_, out)
+          .voteRows(H * b / bands, H * (b + 1) / bands);
     });
   }
   WindowVoter(image, padded, weights_, options_, out).voteRows(0, H / bands);

@@ -24,8 +24,8 @@ PixelAssignment emptyAssignment(std::size_t n, int height, int width) {
 // least `column_margin` inside a pixel (-1 elsewhere), all from fastAtan2 in float.
 LPS_VECTOR_CLONES
 void approximateAngles(const LidarPoint* __restrict points, std::size_t count, int width,
-                       float column_margin, float* __restrict yaw_of,
-                       int32_t* __restrict column_of, int32_t* __restrict finite) {
+                       float column_margin, float* __restrict yaw_of, int32_t* __restrict column_of,
+                       int32_t* __restrict finite) {
   const float w = static_cast<float>(width);
   for (std::size_t j = 0; j < count; ++j) {
     const LidarPoint& p = points[j];
@@ -61,12 +61,11 @@ PixelAssignment unfoldScan(const Scan& scan, const ScanUnfoldingOptions& options
   // exact formula puts it.
   constexpr double kUlp = 1.0 / (1 << 23);
   const float jump = static_cast<float>(options.yaw_jump_degrees);
-  const float yaw_margin = static_cast<float>(
-      2.0 * (kFastAtan2ErrorBound * 180.0 / kPi + 4.0 * 360.0 * kUlp) + 2.0 * 360.0 * kUlp +
-      std::abs(options.yaw_jump_degrees - jump));
-  const float column_margin =
-      static_cast<float>(kFastAtan2ErrorBound * options.width / (2.0 * kPi) +
-                         8.0 * options.width * kUlp);
+  const float yaw_margin =
+      static_cast<float>(2.0 * (kFastAtan2ErrorBound * 180.0 / kPi + 4.0 * 360.0 * kUlp) +
+                         2.0 * 360.0 * kUlp + std::abs(options.yaw_jump_degrees - jump));
+  const float column_margin = static_cast<float>(
+      kFastAtan2ErrorBound * options.width / (2.0 * kPi) + 8.0 * options.width * kUlp);
   auto exactPhi = [&](std::size_t i) {
     return std::atan2(static_cast<double>(scan.points[i].y), static_cast<double>(scan.points[i].x));
   };

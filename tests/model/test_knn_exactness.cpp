@@ -121,16 +121,15 @@ TEST(KnnBackProjector, RealScansGiveBitForBitTheFirstImplementationsVotes) {
         KnnBackProjectionOptions().setWindow(3).setK(3).setCutoff(0.3),
         KnnBackProjectionOptions().setWindow(7).setK(7).setCutoff(2.0),
         KnnBackProjectionOptions().setWindow(4).setK(5),  // even window: centre off the middle
-        KnnBackProjectionOptions().setThreads(3),          // bands of rows in parallel
+        KnnBackProjectionOptions().setThreads(3),         // bands of rows in parallel
     };
     for (const auto& o : options) {
       const KnnBackProjector projector(o);
       for (const std::vector<uint32_t>* pixel_labels : {&gt_pixels, &std::as_const(noisy_pixels)}) {
-        const std::string what = std::string(frame) + " window " + std::to_string(o.window) +
-                                 " k " + std::to_string(o.k) + " wrap " +
-                                 std::to_string(o.wrap_columns) + " threads " +
-                                 std::to_string(o.threads) +
-                                 (pixel_labels == &gt_pixels ? " gt" : " noisy");
+        const std::string what =
+            std::string(frame) + " window " + std::to_string(o.window) + " k " +
+            std::to_string(o.k) + " wrap " + std::to_string(o.wrap_columns) + " threads " +
+            std::to_string(o.threads) + (pixel_labels == &gt_pixels ? " gt" : " noisy");
         expectBitIdentical(projector.project(img, *pixel_labels),
                            referenceProject(img, *pixel_labels, o, projector.windowWeights()),
                            what);

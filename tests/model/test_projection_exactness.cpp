@@ -44,8 +44,8 @@ PixelAssignment exactUnfolding(const Scan& scan, int width = 2048, int rows = 64
     previous_yaw = yaw;
     if (row >= rows) continue;
     a.row[i] = row;
-    a.column[i] = std::clamp(static_cast<int>(std::floor(0.5 * (1.0 - phi / kPi) * width)), 0,
-                             width - 1);
+    a.column[i] =
+        std::clamp(static_cast<int>(std::floor(0.5 * (1.0 - phi / kPi) * width)), 0, width - 1);
   }
   a.rows_found = first ? 0 : row + 1;
   return a;
@@ -81,7 +81,7 @@ TEST(FastAtan2, StaysFarInsideItsErrorBound) {
   for (float y : {0.f, -0.f, 1.f, -1.f}) {
     for (float x : {0.f, -0.f, 1.f, -1.f}) check(y, x);
   }
-  EXPECT_EQ(std::signbit(fastAtan2(-0.f, 1.f)), true);   // same signs of zero as std::atan2
+  EXPECT_EQ(std::signbit(fastAtan2(-0.f, 1.f)), true);  // same signs of zero as std::atan2
   EXPECT_FLOAT_EQ(fastAtan2(0.f, -0.f), static_cast<float>(kPi));
   std::cout << "[ measured ] fastAtan2 max error " << worst << " rad\n";
 }
