@@ -9,7 +9,8 @@
 //   of points already in the same id space (car <-> moving car) and sets 0 for the others: an id
 //   of another class space means nothing in this one. New instances come only from
 //   createInstance / addToInstance / splits.
-// - Fresh instance ids are unused in the class's id space of this scan (freeInstanceId).
+// - Fresh instance ids are unused by every class of this scan (freeInstanceId), so one id never
+//   names a car and a person.
 // - Merge keeps the id and class of the first instance. A split keeps the id on the largest part
 //   (connectivity) or the part on the negative side of the plane and gives the others fresh ids.
 
@@ -24,6 +25,7 @@
 #include "model/annotation/LabelDiff.h"
 #include "model/annotation/LabelFileStamp.h"
 #include "model/annotation/Provenance.h"
+#include "model/annotation/SmallInstances.h"
 #include "model/annotation/UndoHistory.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
@@ -64,11 +66,11 @@ class AnnotationDocument {
   static Result<AnnotationDocument> create(std::shared_ptr<const Scan> scan, PanopticLabels labels,
                                            LabelSchema schema, std::string label_path,
                                            std::vector<Provenance> provenance = {},
-                                           Provenance loaded_as = Provenance::kManual);
+                                           Provenance loaded_as = Provenance::kGroundTruth);
   // Reads the scan and, when it exists, the label file (else every point starts unlabelled).
   static Result<AnnotationDocument> open(const std::string& scan_path,
                                          const std::string& label_path, LabelSchema schema,
-                                         Provenance loaded_as = Provenance::kManual);
+                                         Provenance loaded_as = Provenance::kGroundTruth);
 
   AnnotationDocument(AnnotationDocument&&) = default;
   AnnotationDocument& operator=(AnnotationDocument&&) = default;
@@ -99,9 +101,12 @@ class AnnotationDocument {
   Status adoptLabels(const PointSet& points, const std::vector<uint32_t>& labels,
                      Provenance provenance, const std::string& name);
   Status mergeInstances(const std::vector<InstanceRef>& instances);
-  // Fresh ids of the new parts, in order of part size.
-  Result<std::vector<uint32_t>> splitInstanceByConnectivity(const InstanceRef& instance,
-                                                            float distance);
+  // Fresh ids of the new parts that remain, in order of part size. Parts below `size` (none by
+  // default; the GUI's instance panel asks for 20 points) join the nearest instance of the class
+  // (usually another part) or become unlabelled, in the same undo step.
+  Result<std::vector<uint32_t>> splitInstanceByConnectivity(
+      const InstanceRef& instance, float distance,
+      const MinimumInstanceSize& size = MinimumInstanceSize().minPoints(0));
   // Fresh id of the positive side.
   Result<uint32_t> splitInstanceByPlane(const InstanceRef& instance, const SplitPlane& plane);
   // Points become `replacement` (0 unlabelled, or a stuff class), instance 0.

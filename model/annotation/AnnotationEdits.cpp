@@ -200,7 +200,7 @@ Status AnnotationDocument::mergeInstances(const std::vector<InstanceRef>& instan
 }
 
 Result<std::vector<uint32_t>> AnnotationDocument::splitInstanceByConnectivity(
-    const InstanceRef& instance, float distance) {
+    const InstanceRef& instance, float distance, const MinimumInstanceSize& size) {
   if (!(distance > 0.f) || !std::isfinite(distance)) {
     return badInput("split distance must be a positive number of metres");
   }
@@ -213,16 +213,33 @@ Result<std::vector<uint32_t>> AnnotationDocument::splitInstanceByConnectivity(
   // Component 0 (the largest) keeps its id, so the instance the user knows stays put.
   std::vector<uint32_t> id_of_part(parts.count, instance.id);
   for (uint32_t c = 1; c < parts.count; ++c) id_of_part[c] = ids[c - 1];
-  LabelDiff diff;
+  PanopticLabels after = labels_;
   for (std::size_t k = 0; k < members.size(); ++k) {
     const uint32_t p = members[k];
-    const uint32_t before = labels_.raw(p);
-    const uint32_t after = PanopticLabels::compose(PanopticLabels::semanticOf(before),
-                                                   id_of_part[parts.component_of[k]]);
-    diff.add({p, before, after, provenance_[p], provenanceOfEdit(after)});
+    after.set(p, PanopticLabels::compose(labels_.semantic(p), id_of_part[parts.component_of[k]]));
   }
+  // Small new parts join their nearest neighbour (or go): no 1- or 2-point instances.
+  std::vector<InstanceRef> new_parts;
+  for (uint32_t id : ids) new_parts.push_back({instance.semantic, id});
+  for (const auto& [p, label] : smallInstanceRelabels(scan_->points, after, new_parts, size)) {
+    after.set(p, label);
+  }
+  LabelDiff diff;
+  std::vector<uint32_t> remaining;
+  for (uint32_t p : members) {
+    const uint32_t before = labels_.raw(p), now = after.raw(p);
+    if (now != before) diff.add({p, before, now, provenance_[p], provenanceOfEdit(now)});
+    if (isInstanceMember(now, instance) || !PanopticLabels::instanceOf(now)) continue;
+    remaining.push_back(PanopticLabels::instanceOf(now));
+  }
+  std::vector<uint32_t> kept_ids;
+  for (uint32_t id : ids) {
+    if (std::find(remaining.begin(), remaining.end(), id) != remaining.end())
+      kept_ids.push_back(id);
+  }
+  if (diff.empty()) return kept_ids;
   commit("Split " + schema_.rawName(instance.semantic) + " " + std::to_string(instance.id), diff);
-  return ids;
+  return kept_ids;
 }
 
 Result<uint32_t> AnnotationDocument::splitInstanceByPlane(const InstanceRef& instance,

@@ -21,14 +21,14 @@ std::vector<uint32_t> instanceMembers(const PanopticLabels& labels, const Instan
   return out;
 }
 
-std::vector<uint32_t> freeInstanceIds(const PanopticLabels& labels, uint32_t semantic,
+std::vector<uint32_t> freeInstanceIds(const PanopticLabels& labels, uint32_t /*semantic*/,
                                       std::size_t count) {
-  const uint32_t space = instanceSpaceOf(semantic);
+  // Unused by every class of the scan: SemanticKITTI tools (and `lps check`'s
+  // instance_multiple_classes) read one id on two classes as one object with two classes.
   std::vector<bool> used(kMaxInstanceId + 1, false);
   used[0] = true;
   uint32_t largest = 0;
   for (uint32_t value : labels.values()) {
-    if (instanceSpaceOf(PanopticLabels::semanticOf(value)) != space) continue;
     const uint32_t id = PanopticLabels::instanceOf(value);
     used[id] = true;
     if (id > largest) largest = id;
@@ -55,6 +55,7 @@ std::vector<InstanceSummary> listInstances(const PanopticLabels& labels,
   struct Tally {
     std::map<uint32_t, uint32_t> per_class;  // so that the summary can name the majority class
     uint32_t manual = 0;
+    std::array<uint32_t, kProvenanceCount> provenance{};
   };
   std::map<std::pair<uint32_t, uint32_t>, Tally> tallies;  // (space, id)
   const bool with_provenance = provenance.size() == labels.size();
@@ -64,7 +65,10 @@ std::vector<InstanceSummary> listInstances(const PanopticLabels& labels,
     const uint32_t semantic = labels.semantic(i);
     Tally& t = tallies[{instanceSpaceOf(semantic), id}];
     ++t.per_class[semantic];
-    if (with_provenance && provenance[i] == Provenance::kManual) ++t.manual;
+    if (with_provenance) {
+      if (provenance[i] == Provenance::kManual) ++t.manual;
+      ++t.provenance[static_cast<int>(provenance[i])];
+    }
   }
   std::vector<InstanceSummary> out;
   out.reserve(tallies.size());
@@ -72,6 +76,7 @@ std::vector<InstanceSummary> listInstances(const PanopticLabels& labels,
     InstanceSummary s;
     s.ref.id = key.second;
     s.manual_count = tally.manual;
+    s.provenance_counts = tally.provenance;
     uint32_t best = 0;
     for (const auto& [semantic, n] : tally.per_class) {
       s.point_count += n;
@@ -83,6 +88,15 @@ std::vector<InstanceSummary> listInstances(const PanopticLabels& labels,
     out.push_back(s);
   }
   return out;
+}
+
+std::string provenanceSummary(const InstanceSummary& summary) {
+  int sources = 0, source = 0;
+  for (int k = 1; k < kProvenanceCount; ++k) {  // unlabelled points do not make an instance mixed
+    if (summary.provenance_counts[k] > 0) ++sources, source = k;
+  }
+  if (sources == 0) return std::string();
+  return sources == 1 ? provenanceName(static_cast<Provenance>(source)) : "mixed";
 }
 
 }  // namespace lps

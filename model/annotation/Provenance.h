@@ -6,7 +6,15 @@
 
 namespace lps {
 
-enum class Provenance : uint8_t { kUnlabelled = 0, kPredicted = 1, kPseudo = 2, kManual = 3 };
+// kGroundTruth (4) came last, so sidecars and journals written before it (values 0-3) still read.
+enum class Provenance : uint8_t {
+  kUnlabelled = 0,
+  kPredicted = 1,
+  kPseudo = 2,
+  kManual = 3,
+  kGroundTruth = 4,  // read from a label file without a sidecar: the dataset's own labels
+};
+constexpr int kProvenanceCount = 5;
 
 inline const char* provenanceName(Provenance p) {
   switch (p) {
@@ -18,10 +26,12 @@ inline const char* provenanceName(Provenance p) {
       return "pseudo";
     case Provenance::kManual:
       return "manual";
+    case Provenance::kGroundTruth:
+      return "ground truth";
   }
   return "unknown";
 }
 
-inline bool isValidProvenance(uint8_t value) { return value <= 3; }
+inline bool isValidProvenance(uint8_t value) { return value < kProvenanceCount; }
 
 }  // namespace lps

@@ -67,6 +67,33 @@ std::vector<uint32_t> keepEditable(std::vector<uint32_t> points,
   return points;
 }
 
+void enforceMinimumInstanceSize(const std::vector<LidarPoint>& cloud, const PanopticLabels& current,
+                                const std::vector<uint32_t>& points, std::vector<uint32_t>& labels,
+                                const MinimumInstanceSize& size) {
+  if (size.min_points <= 1 || points.size() != labels.size() || cloud.size() != current.size()) {
+    return;
+  }
+  PanopticLabels after = current;
+  std::set<SpaceId> accepted;
+  std::vector<InstanceRef> candidates;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    after.set(points[k], labels[k]);
+    const uint32_t id = PanopticLabels::instanceOf(labels[k]);
+    const uint32_t semantic = PanopticLabels::semanticOf(labels[k]);
+    if (id != 0 && accepted.insert({instanceSpaceOf(semantic), id}).second) {
+      candidates.push_back({semantic, id});
+    }
+  }
+  const auto relabels = smallInstanceRelabels(cloud, after, candidates, size);
+  if (relabels.empty()) return;
+  // Both lists are ascending by point: one merge pass.
+  std::size_t k = 0;
+  for (const auto& [p, label] : relabels) {
+    while (k < points.size() && points[k] < p) ++k;
+    if (k < points.size() && points[k] == p) labels[k] = label;
+  }
+}
+
 std::vector<uint32_t> acceptedLabels(const PanopticLabels& current,
                                      const PanopticLabels& prediction,
                                      const std::vector<uint32_t>& points) {

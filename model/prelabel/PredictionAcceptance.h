@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "model/annotation/InstanceIds.h"
+#include "model/annotation/SmallInstances.h"
 #include "model/core/PanopticLabels.h"
 
 namespace lps {
@@ -32,5 +33,13 @@ std::vector<uint32_t> keepEditable(std::vector<uint32_t> points,
 std::vector<uint32_t> acceptedLabels(const PanopticLabels& current,
                                      const PanopticLabels& prediction,
                                      const std::vector<uint32_t>& points);
+
+// The accepted instances (the ids in `labels`, parallel to `points`) with fewer than
+// `size.min_points` points once accepted join the nearest instance of their id space in the scan
+// as it will be, or become unlabelled (smallInstanceRelabels); `labels` is rewritten in place.
+// The network's 1- and 3-point "cars" never become instances.
+void enforceMinimumInstanceSize(const std::vector<LidarPoint>& cloud, const PanopticLabels& current,
+                                const std::vector<uint32_t>& points, std::vector<uint32_t>& labels,
+                                const MinimumInstanceSize& size);
 
 }  // namespace lps

@@ -9,5 +9,6 @@ lps_add_gtest(test_annotation
     test_history_and_classes.cpp
     test_scan_export.cpp
     test_provenance_file.cpp
+    test_small_instances.cpp
     test_document_disk_changes.cpp
   LIBS lps_model LABELS unit data)

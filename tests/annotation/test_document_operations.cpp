@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "model/annotation/AnnotationDocument.h"
 #include "model/annotation/InstanceIds.h"
 #include "tests/annotation/AnnotationFixtures.h"
@@ -51,18 +53,19 @@ TEST(AnnotationOperations, AssigningUnlabelledMarksPointsUnlabelled) {
   EXPECT_EQ(doc.provenance()[8], Provenance::kUnlabelled);
 }
 
-TEST(AnnotationOperations, NewInstanceGetsTheNextIdOfItsIdSpace) {
+TEST(AnnotationOperations, NewInstanceGetsTheNextIdUnusedByAnyClass) {
   auto doc = TwentyPointScan::document();
-  // Car space holds ids 1, 2 and 3 (the moving car), so the next car is 4.
+  // The scan uses ids 1, 2 and 3 (cars, the person, the moving car), so the next car is 4.
   auto car = doc.createInstance({1, 0}, 10);
   ASSERT_TRUE(car) << car.message();
   EXPECT_EQ(*car, 4u);
-  // Person space holds only id 1.
+  // A person too skips every id in use, the new car's 4 included (it got 2 when ids were free
+  // per class, the id of car 2).
   auto person = doc.createInstance({18}, 30);
   ASSERT_TRUE(person) << person.message();
-  EXPECT_EQ(*person, 2u);
+  EXPECT_EQ(*person, 5u);
   EXPECT_EQ(labelsOf(doc),
-            withChanges(TwentyPointScan::labels(), {{0, L(10, 4)}, {1, L(10, 4)}, {18, L(30, 2)}}));
+            withChanges(TwentyPointScan::labels(), {{0, L(10, 4)}, {1, L(10, 4)}, {18, L(30, 5)}}));
 }
 
 TEST(AnnotationOperations, InstancesAreOnlyMadeOfThingClasses) {
@@ -237,12 +240,30 @@ TEST(AnnotationOperations, UndoToTheSavedStateIsCleanUntilANewBranch) {
 }
 
 TEST(InstanceIds, FreeIdsFillGapsWhenTheTopIdIsTaken) {
+  // Ids 1, 2, 3 and 65535 are taken, by whichever class: a fresh id avoids all of them.
   PanopticLabels labels(std::vector<uint32_t>{L(10, 65535), L(10, 1), L(252, 3), L(30, 2)});
-  EXPECT_EQ(freeInstanceIds(labels, 10, 3), (std::vector<uint32_t>{2, 4, 5}));
-  EXPECT_EQ(freeInstanceId(labels, 252), 2u);
-  EXPECT_EQ(freeInstanceId(labels, 30), 3u);
-  EXPECT_EQ(freeInstanceIds(labels, 10, 65533).size(), 0u) << "only 65532 ids are free";
-  EXPECT_EQ(freeInstanceIds(labels, 10, 65532).size(), 65532u);
+  EXPECT_EQ(freeInstanceIds(labels, 10, 3), (std::vector<uint32_t>{4, 5, 6}));
+  EXPECT_EQ(freeInstanceId(labels, 252), 4u);
+  EXPECT_EQ(freeInstanceId(labels, 30), 4u);
+  EXPECT_EQ(freeInstanceIds(labels, 10, 65532).size(), 0u) << "only 65531 ids are free";
+  EXPECT_EQ(freeInstanceIds(labels, 10, 65531).size(), 65531u);
+}
+
+TEST(InstanceIds, NewInstancesNeverTakeAnIdAnotherClassUses) {
+  // The fixture's cars hold ids 1 and 2, its person id 1, its moving car id 3. Before the fix a
+  // new person got id 2 (free among persons), the car's id: one id, two classes.
+  auto doc = TwentyPointScan::document();
+  Result<uint32_t> person = doc.createInstance({0, 1}, 30);
+  ASSERT_TRUE(person);
+  EXPECT_EQ(*person, 4u);
+  Result<uint32_t> car = doc.createInstance({2, 3}, 10);
+  ASSERT_TRUE(car);
+  EXPECT_EQ(*car, 5u);
+  std::set<uint32_t> classes_of_new;
+  for (std::size_t i = 0; i < doc.size(); ++i) {
+    if (doc.labels().instance(i) >= 4) classes_of_new.insert(doc.labels().raw(i));
+  }
+  EXPECT_EQ(classes_of_new, (std::set<uint32_t>{L(30, 4), L(10, 5)}));
 }
 
 TEST(InstanceIds, ListingNamesTheMajorityClass) {
@@ -259,6 +280,14 @@ TEST(InstanceIds, ListingNamesTheMajorityClass) {
   const auto with_provenance = listInstances(labels, {m, p, m, m, m});
   EXPECT_EQ(with_provenance[0].manual_count, 2u);
   EXPECT_EQ(with_provenance[1].manual_count, 1u);
+  // The panel's words: one source, or "mixed" (unlabelled points do not count).
+  EXPECT_EQ(provenanceSummary(with_provenance[0]), "mixed");
+  EXPECT_EQ(provenanceSummary(with_provenance[1]), "manual");
+  EXPECT_EQ(provenanceSummary(list[0]), "");
+  const auto g = Provenance::kGroundTruth, s = Provenance::kPseudo, u = Provenance::kUnlabelled;
+  EXPECT_EQ(provenanceSummary(listInstances(labels, {g, g, g, p, u})[0]), "ground truth");
+  EXPECT_EQ(provenanceSummary(listInstances(labels, {p, u, p, p, u})[0]), "predicted");
+  EXPECT_EQ(provenanceSummary(listInstances(labels, {s, s, s, s, u})[1]), "pseudo");
 }
 
 }  // namespace

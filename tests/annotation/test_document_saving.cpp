@@ -27,7 +27,7 @@ TEST(DocumentSaving, SaveWritesTheLabelsAndKeepsTheOldFileAsBackup) {
   Dataset data;
   auto doc = AnnotationDocument::open(data.scan_path, data.label_path, test::kittiSchema());
   ASSERT_TRUE(doc) << doc.message();
-  EXPECT_EQ(doc->provenance()[0], Provenance::kManual);
+  EXPECT_EQ(doc->provenance()[0], Provenance::kGroundTruth);
   EXPECT_EQ(doc->provenance()[18], Provenance::kUnlabelled);
   int saved_notices = 0;
   doc->addObserver([&](const DocumentChange& c) {

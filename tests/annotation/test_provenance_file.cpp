@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "model/annotation/AnnotationDocument.h"
+#include "model/annotation/JournalChecksum.h"
 #include "model/annotation/ProvenanceFile.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
@@ -96,6 +97,38 @@ TEST(ProvenanceFile, DamagedSidecarsAreRefusedWithTheirReason) {
   unknown[24 + 3] = 9;
   EXPECT_NE(noteAfterWriting(unknown).find("unknown provenance 9 at point 3"), std::string::npos);
   EXPECT_NE(noteAfterWriting("").find("bad header"), std::string::npos);
+}
+
+TEST(ProvenanceFile, GroundTruthIsTheDefaultAndOldSidecarsStillRead) {
+  test::TwentyPointScanOnDisk data;
+  // No sidecar: the dataset's labels are ground truth, not "manual".
+  auto fresh = AnnotationDocument::open(data.scan_path, data.label_path, test::kittiSchema());
+  ASSERT_TRUE(fresh) << fresh.message();
+  EXPECT_EQ(fresh->provenance()[0], Provenance::kGroundTruth);
+  EXPECT_EQ(fresh->provenance()[18], Provenance::kUnlabelled);
+  EXPECT_STREQ(provenanceName(Provenance::kGroundTruth), "ground truth");
+
+  // A sidecar as written before "ground truth" existed (values 0-3 only), built byte by byte.
+  const PanopticLabels labels(TwentyPointScan::labels());
+  std::string old_bytes = "LPSPROV1";
+  auto put64 = [&](uint64_t v) { old_bytes.append(reinterpret_cast<const char*>(&v), 8); };
+  put64(20);
+  put64(labelsChecksum(labels));
+  for (int i = 0; i < 20; ++i) old_bytes.push_back(static_cast<char>(i < 18 ? i % 4 : 0));
+  const std::string path = provenancePathFor(data.label_path);
+  ASSERT_TRUE(writeFileAtomically(path, old_bytes.data(), old_bytes.size()));
+  auto old_read = readProvenanceFile(data.label_path, labels);
+  ASSERT_TRUE(old_read) << old_read.message();
+  ASSERT_EQ(old_read->size(), 20u);
+  for (int i = 0; i < 18; ++i) EXPECT_EQ(static_cast<int>((*old_read)[i]), i % 4) << i;
+
+  // The new value round-trips through the sidecar.
+  std::vector<Provenance> with_truth(20, Provenance::kGroundTruth);
+  with_truth[18] = with_truth[19] = Provenance::kUnlabelled;
+  ASSERT_TRUE(writeProvenanceFile(data.label_path, labels, with_truth));
+  auto read = readProvenanceFile(data.label_path, labels);
+  ASSERT_TRUE(read) << read.message();
+  EXPECT_EQ(*read, with_truth);
 }
 
 TEST(ProvenanceFile, ASidecarThatCannotBeWrittenFailsTheSaveAndLosesNothing) {
