@@ -59,8 +59,10 @@ int main(int argc, char** argv) {
   if (screenshot) return lps::runScreenshot(window, *line);
 
   window.show();
-  if (!line->path.isEmpty() && window.openPath(line->path) && line->scan_index > 0) {
-    window.showScan(line->scan_index);
+  if (!line->path.isEmpty()) {
+    window.openPath(line->path, line->scan_index);
+  } else {
+    window.reopenLastScan();  // where the last session stopped
   }
   if (line->mode) window.setColourMode(*line->mode);
   return QApplication::exec();

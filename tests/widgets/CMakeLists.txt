@@ -22,4 +22,10 @@ if(TARGET lps_widgets)
       test_safety_strokes.cpp test_safety_documents.cpp test_safety_hover.cpp
       test_safety_status.cpp
     LIBS lps_widgets Qt5::Test LABELS gui data)
+  # Annotator work of issue 19 (items 6, 7, 12, 14): all raw classes in the palette, whole-pixel
+  # range image with scrolling, provenance words and the minimum instance size, start-up.
+  lps_add_gtest(test_studio_annotator
+    SOURCES studio_test_main.cpp test_annotator_palette.cpp test_annotator_instances.cpp
+      test_annotator_range.cpp test_annotator_startup.cpp
+    LIBS lps_widgets Qt5::Test LABELS gui data)
 endif()

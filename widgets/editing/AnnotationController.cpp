@@ -24,7 +24,7 @@ bool AnnotationController::open(ViewedScanPtr scan, const std::string& label_pat
   if (!scan) return false;
   // Labels first, a prediction next (the annotator corrects the network), else nothing.
   PanopticLabels labels(std::vector<uint32_t>(scan->pointCount(), 0u));
-  Provenance loaded_as = Provenance::kManual;
+  Provenance loaded_as = Provenance::kGroundTruth;
   if (scan->hasLabels()) {
     labels = *scan->labels;
   } else if (scan->hasPrediction()) {

@@ -1,11 +1,13 @@
 #include "widgets/editing/InstancePanelDock.h"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -45,6 +47,22 @@ InstancePanelDock::InstancePanelDock(QWidget* parent) : QDockWidget(tr("Instance
   buttons->addWidget(split, 1, 0);
   buttons->addWidget(distance_, 1, 1);
   buttons->addWidget(plane, 1, 2);
+  // The minimum instance size, for Split (gap) and for accepting predictions.
+  min_points_ = new QSpinBox(body);
+  min_points_->setObjectName("MinInstancePoints");
+  min_points_->setRange(0, 10000);
+  min_points_->setValue(static_cast<int>(MinimumInstanceSize().min_points));
+  min_points_->setPrefix(tr("min "));
+  min_points_->setSuffix(tr(" points"));
+  min_points_->setToolTip(
+      tr("Instances made by Split (gap) or Accept with fewer points are not "
+         "kept (0: keep every piece)"));
+  small_rule_ = new QComboBox(body);
+  small_rule_->setObjectName("SmallPieceRule");
+  small_rule_->addItem(tr("smaller: join nearest"), static_cast<int>(SmallPieceRule::kJoinNearest));
+  small_rule_->addItem(tr("smaller: unlabelled"), static_cast<int>(SmallPieceRule::kUnlabel));
+  buttons->addWidget(min_points_, 2, 0, 1, 2);
+  buttons->addWidget(small_rule_, 2, 2);
   layout->addLayout(buttons);
   setWidget(body);
 
@@ -105,11 +123,10 @@ void InstancePanelDock::setInstances(const PanopticLabels& labels,
     item->setText(0, QString::number(s.ref.id));
     item->setText(1, QString::fromStdString(schema_.rawName(s.ref.semantic)));
     item->setText(2, QString::number(s.point_count));
-    const uint32_t other = s.point_count - s.manual_count;
-    item->setText(3, s.manual_count == s.point_count ? tr("manual")
-                     : s.manual_count == 0
-                         ? tr("loaded")
-                         : tr("manual %1 / %2").arg(s.manual_count).arg(s.manual_count + other));
+    const std::string source = provenanceSummary(s);
+    item->setText(3, source == "mixed"
+                         ? tr("mixed (manual %1 / %2)").arg(s.manual_count).arg(s.point_count)
+                         : QString::fromStdString(source));
     item->setText(4, confidence.size() == labels.size() && s.point_count > 0
                          ? QString::number(score_sum[k] / s.point_count, 'f', 2)
                          : QString());
@@ -151,6 +168,17 @@ void InstancePanelDock::selectInstances(const std::vector<InstanceRef>& instance
 }
 
 float InstancePanelDock::splitDistance() const { return static_cast<float>(distance_->value()); }
+
+MinimumInstanceSize InstancePanelDock::minimumInstanceSize() const {
+  return MinimumInstanceSize()
+      .minPoints(static_cast<uint32_t>(min_points_->value()))
+      .smallPieces(static_cast<SmallPieceRule>(small_rule_->currentData().toInt()));
+}
+
+void InstancePanelDock::setMinimumInstanceSize(const MinimumInstanceSize& size) {
+  min_points_->setValue(static_cast<int>(size.min_points));
+  small_rule_->setCurrentIndex(size.rule == SmallPieceRule::kUnlabel ? 1 : 0);
+}
 
 std::vector<InstanceRef> InstancePanelDock::chosen() const {
   std::vector<InstanceRef> out = selectedInstances();

@@ -2,15 +2,20 @@
 // Dock listing the instances of the scan being edited (id, class, points, provenance, mean
 // confidence when a model has run) with the instance operations: frame the camera on one,
 // merge the selected ones, split one by 3D connectivity or by a plane, delete one. It only
-// reports requests; the window runs them on the document.
+// reports requests; the window runs them on the document. It also holds the minimum instance
+// size that splitting by gaps and accepting predictions respect (default 20 points; smaller
+// pieces join the nearest instance of their class or become unlabelled).
 
 #include <QDockWidget>
 #include <vector>
 
 #include "model/annotation/InstanceIds.h"
+#include "model/annotation/SmallInstances.h"
 #include "model/schema/LabelSchema.h"
 
+class QComboBox;
 class QDoubleSpinBox;
+class QSpinBox;
 class QTreeWidget;
 
 namespace lps {
@@ -31,6 +36,8 @@ class InstancePanelDock : public QDockWidget {
   std::vector<InstanceRef> selectedInstances() const;
   void selectInstances(const std::vector<InstanceRef>& instances);
   float splitDistance() const;
+  MinimumInstanceSize minimumInstanceSize() const;
+  void setMinimumInstanceSize(const MinimumInstanceSize& size);
 
  signals:
   void instanceActivated(lps::InstanceRef instance);  // current row changed
@@ -45,6 +52,8 @@ class InstancePanelDock : public QDockWidget {
 
   QTreeWidget* list_;
   QDoubleSpinBox* distance_;
+  QSpinBox* min_points_;
+  QComboBox* small_rule_;
   LabelSchema schema_;
   std::vector<InstanceRef> rows_;
 };

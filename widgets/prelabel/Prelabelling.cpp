@@ -294,7 +294,9 @@ bool Prelabelling::acceptPoints(std::vector<uint32_t> points, const QString& nam
   std::sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   points = keepEditable(std::move(points), window_->editing()->editable());
-  const std::vector<uint32_t> labels = acceptedLabels(doc->labels(), p->labels, points);
+  std::vector<uint32_t> labels = acceptedLabels(doc->labels(), p->labels, points);
+  enforceMinimumInstanceSize(doc->scan().points, doc->labels(), points, labels,
+                             window_->instancePanel()->minimumInstanceSize());
   const uint64_t before = doc->revision();
   if (!window_->editing()->check(
           doc->adoptLabels(points, labels, Provenance::kPredicted, name.toStdString()))) {

@@ -36,6 +36,7 @@ void RangeImageView::setImage(const std::vector<Rgb>& pixels, int height, int wi
     hover_pixel_ = -1;
     selected_pixels_.clear();
     updateGeometry();
+    resetView();
   }
   update();
 }
@@ -89,17 +90,50 @@ void RangeImageView::setZoom(double zoom, QPointF anchor) {
   offset_ =
       QPointF(anchor.x() - image_pos.x() * columnScale(), anchor.y() - image_pos.y() * rowScale());
   update();
+  emit viewChanged();
 }
 
 void RangeImageView::resetView() {
   zoom_ = 1.0;
-  offset_ = QPointF(0.0, 0.0);
+  const double spare = width() - contentWidth();
+  offset_ = QPointF(scale_mode_ == RangeScale::kWholePixels ? std::floor(spare / 2) : 0.0, 0.0);
   update();
+  emit viewChanged();
+}
+
+void RangeImageView::setScaleMode(RangeScale mode) {
+  if (mode == scale_mode_) return;
+  scale_mode_ = mode;
+  resetView();
+}
+
+double RangeImageView::contentWidth() const {
+  return image_.isNull() ? 0.0 : image_.width() * columnScale();
+}
+
+void RangeImageView::setHorizontalOffset(double scrolled) {
+  if (-scrolled == offset_.x()) return;
+  offset_.setX(-scrolled);
+  update();
+  emit viewChanged();
+}
+
+void RangeImageView::ensurePixelVisible(int pixel) {
+  if (image_.isNull() || pixel < 0 || pixel >= image_.width() * image_.height()) return;
+  const QRectF r = pixelRect(pixel);
+  if (r.left() >= 0.0 && r.right() <= width()) return;
+  const double spare = width() - contentWidth();
+  // Centred, but never past the image's ends when it is wider than the widget.
+  double scrolled = r.center().x() - offset_.x() - width() / 2.0;
+  if (spare < 0) scrolled = std::clamp(scrolled, 0.0, -spare);
+  setHorizontalOffset(std::round(scrolled));
 }
 
 void RangeImageView::setHoverMarker(int pixel) {
   if (pixel == hover_pixel_) return;
   hover_pixel_ = pixel;
+  // Set from the 3D view (the mouse is not over this one): bring it on screen.
+  if (pixel >= 0 && cursor_.x() < 0) ensurePixelVisible(pixel);
   update();
 }
 
@@ -110,7 +144,9 @@ void RangeImageView::setSelectedPixels(std::vector<int> pixels) {
 
 double RangeImageView::columnScale() const {
   if (image_.isNull()) return 1.0;
-  return zoom_ * std::max(1, width()) / static_cast<double>(image_.width());
+  const double fit = std::max(1, width()) / static_cast<double>(image_.width());
+  if (scale_mode_ == RangeScale::kFitWidth) return zoom_ * fit;
+  return zoom_ * std::max(1.0, std::floor(fit));  // whole screen pixels per column
 }
 
 double RangeImageView::rowScale() const { return zoom_ * row_stretch_; }
@@ -195,6 +231,7 @@ void RangeImageView::mouseMoveEvent(QMouseEvent* event) {
       dragged_ = true;
       offset_ = press_offset_ + delta;
       update();
+      emit viewChanged();
     }
   }
   emit pixelHovered(pixelAt(event->localPos()));
@@ -255,6 +292,12 @@ void RangeImageView::wheelEvent(QWheelEvent* event) {
   const double steps = event->angleDelta().y() / 120.0;
   setZoom(zoom_ * std::pow(1.25, steps), event->position());
   event->accept();
+}
+
+void RangeImageView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // The base scale may change with the width (fit, or a whole multiple): keep the middle.
+  emit viewChanged();
 }
 
 void RangeImageView::leaveEvent(QEvent*) {

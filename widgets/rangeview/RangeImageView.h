@@ -2,6 +2,10 @@
 // Shows a colourised range image: each row stretched to a few screen pixels (adjustable), zoom
 // with the wheel, pan by dragging. It reports the pixel under the mouse and clicks, and draws
 // the hover and selection markers it is given; it holds no scan data of its own.
+// Horizontally it shows one image column per screen pixel (an integer number of screen pixels
+// per column when the widget is wider than the image) and scrolls, so that a brush stays round:
+// fitting 2048 columns into a 1000-pixel window made it a 2.5-pixel-wide ellipse. Fit-to-width
+// stays a choice. A hover marker set from elsewhere (the 3D cursor) scrolls into view.
 
 #include <QImage>
 #include <QPointF>
@@ -14,6 +18,7 @@ namespace lps {
 
 // What the left button does; the middle button always pans.
 enum class RangeTool { kNone, kBrush, kLasso, kFill };
+enum class RangeScale { kWholePixels, kFitWidth };
 
 class RangeImageView : public QWidget {
   Q_OBJECT
@@ -28,10 +33,24 @@ class RangeImageView : public QWidget {
 
   void setRowStretch(int screen_pixels_per_row);
   int rowStretch() const { return row_stretch_; }
-  // 1 = the image width fits the widget; zoom keeps the point under `anchor` in place.
+  // Zoom multiplies the base scale (whole pixels or fit to width); it keeps the point under
+  // `anchor` in place.
   void setZoom(double zoom, QPointF anchor);
   double zoom() const { return zoom_; }
+  // Zoom 1; whole pixels: centred on the middle column (straight ahead), fit: from the left.
   void resetView();
+  void setScaleMode(RangeScale mode);
+  RangeScale scaleMode() const { return scale_mode_; }
+  double columnScale() const;  // screen pixels per image column
+  double rowScale() const;     // screen pixels per image row
+  // Horizontal scrolling: the image's drawn width and how far its left edge is scrolled past
+  // the widget's left edge (screen pixels).
+  double contentWidth() const;
+  double horizontalOffset() const { return -offset_.x(); }
+  void setHorizontalOffset(double scrolled);
+  // Scrolls (keeping the zoom) so that the pixel's column is in the middle, when it is not on
+  // screen now.
+  void ensurePixelVisible(int pixel);
 
   void setHoverMarker(int pixel);  // -1 none
   void setSelectedPixels(std::vector<int> pixels);
@@ -69,6 +88,8 @@ class RangeImageView : public QWidget {
   void fillRequested(int row, int col, Qt::KeyboardModifiers modifiers);
   // Ctrl + wheel while a tool is active, in wheel steps.
   void brushRadiusWheel(int steps);
+  // Zoom, scroll, scale mode or size changed (the panel's scroll bar follows).
+  void viewChanged();
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -77,14 +98,14 @@ class RangeImageView : public QWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void leaveEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
-  double columnScale() const;  // screen pixels per image column
-  double rowScale() const;     // screen pixels per image row
   QRectF pixelRect(int pixel) const;
 
   QImage image_;
   int row_stretch_ = 4;
+  RangeScale scale_mode_ = RangeScale::kWholePixels;
   double zoom_ = 1.0;
   QPointF offset_{0.0, 0.0};  // screen position of the image's top-left corner
   int hover_pixel_ = -1;

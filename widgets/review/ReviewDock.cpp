@@ -1,6 +1,7 @@
 #include "widgets/review/ReviewDock.h"
 
 #include <QCheckBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QHeaderView>
 #include <QLabel>
@@ -107,13 +108,13 @@ ReviewDock* ReviewDock::install(MainWindow* window) {
   connect(map, &QAction::toggled, dock, &ReviewDock::setErrorMapShown);
   connect(dock->error_map_, &QCheckBox::toggled, map, &QAction::setChecked);
   menu->addAction(tr("Export review &CSV..."), dock, [dock] {
-    const QString file =
-        QFileDialog::getSaveFileName(dock, tr("Export review"), "review.csv", tr("CSV (*.csv)"));
+    const QString file = QFileDialog::getSaveFileName(
+        dock, tr("Export review"), dock->startFolder() + "/review.csv", tr("CSV (*.csv)"));
     if (!file.isEmpty()) dock->exportCsv(file);
   });
   menu->addAction(tr("Export &views as PNG..."), dock, [dock] {
-    const QString file =
-        QFileDialog::getSaveFileName(dock, tr("Export views"), "review.png", tr("PNG (*.png)"));
+    const QString file = QFileDialog::getSaveFileName(
+        dock, tr("Export views"), dock->startFolder() + "/review.png", tr("PNG (*.png)"));
     if (!file.isEmpty()) dock->exportViewsPng(file);
   });
   menu->addAction(dock->toggleViewAction());
@@ -121,14 +122,22 @@ ReviewDock* ReviewDock::install(MainWindow* window) {
   return dock;
 }
 
+QString ReviewDock::startFolder() const {
+  // The dataset on screen, not the working directory the program was started in.
+  const QString folder = window_->datasetFolder();
+  return folder.isEmpty() ? QDir::currentPath() : folder;
+}
+
 void ReviewDock::chooseAndOpen() {
-  const QString dataset = QFileDialog::getExistingDirectory(this, tr("Ground truth (DATASET)"));
+  const QString dataset =
+      QFileDialog::getExistingDirectory(this, tr("Ground truth (DATASET)"), startFolder());
   if (dataset.isEmpty()) return;
-  const QString predictions =
-      QFileDialog::getExistingDirectory(this, tr("Predictions (with sequences/NN/predictions)"));
+  // Predictions usually sit beside the ground truth (DATASET/sequences/NN/predictions).
+  const QString predictions = QFileDialog::getExistingDirectory(
+      this, tr("Predictions (with sequences/NN/predictions)"), dataset);
   if (predictions.isEmpty()) return;
   const QString baseline = QFileDialog::getExistingDirectory(
-      this, tr("Baseline predictions (optional: cancel for none)"));
+      this, tr("Baseline predictions (optional: cancel for none)"), predictions);
   openReview(ReviewOptions()
                  .datasetPath(dataset.toStdString())
                  .predictionsPath(predictions.toStdString())

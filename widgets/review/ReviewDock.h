@@ -54,6 +54,8 @@ class ReviewDock : public QDockWidget {
   QTableWidget* classTable() const { return class_table_; }
   ConfusionHeatMap* confusionMap() const { return confusion_; }
   BorderIoUChart* borderChart() const { return border_; }
+  // Where its file dialogs start: the open dataset's folder (else the working directory).
+  QString startFolder() const;
 
  signals:
   void reviewReady();

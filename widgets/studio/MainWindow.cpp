@@ -6,6 +6,8 @@
 #include <QSettings>
 #include <QSplitter>
 
+#include "model/annotation/EditJournal.h"
+#include "model/annotation/PendingJournals.h"
 #include "model/io/LabelFile.h"
 #include "model/viewing/ClassVisibility.h"
 #include "model/viewing/EditFilters.h"
@@ -94,7 +96,7 @@ MainWindow::~MainWindow() = default;
 
 RangeImageView* MainWindow::rangeView() const { return range_panel_->view(); }
 
-bool MainWindow::openPath(const QString& path) {
+bool MainWindow::openPath(const QString& path, int first_scan) {
   Result<ScanCatalogue> opened = ScanCatalogue::open(path.toStdString());
   if (!opened) {
     errors_->report(path, QString::fromStdString(opened.message()));
@@ -103,13 +105,41 @@ bool MainWindow::openPath(const QString& path) {
   catalogue_ = std::move(opened.value());
   current_.reset();
   current_index_ = -1;
+  journal_scans_ = lps::scansWithJournals(catalogue_->entries());
   loader_->setEntries(catalogue_->entries());
   navigator_->setCatalogue(*catalogue_);
   recent_.add(QFileInfo(path).absoluteFilePath());
   rebuildRecentMenu();
   setWindowTitle(tr("LPS Studio - %1[*]").arg(QFileInfo(path).fileName()));
-  showScan(0);
+  if (options_.use_settings) QSettings().setValue("lastPath", QFileInfo(path).absoluteFilePath());
+  showScan(first_scan >= 0 && first_scan < static_cast<int>(catalogue_->size()) ? first_scan : 0);
   return true;
+}
+
+bool MainWindow::reopenLastScan() {
+  QSettings settings;
+  const QString path = settings.value("lastPath").toString();
+  if (path.isEmpty() || !QFileInfo::exists(path)) return false;
+  return openPath(path, settings.value("lastScan", 0).toInt());
+}
+
+QString MainWindow::datasetFolder() const {
+  if (!catalogue_) return QString();
+  const QFileInfo info(QString::fromStdString(catalogue_->path()));
+  return info.isDir() ? info.absoluteFilePath() : info.absolutePath();
+}
+
+QStringList MainWindow::scansWithJournals() const {
+  QStringList names;
+  if (!catalogue_) return names;
+  for (std::size_t k : journal_scans_) {
+    if (static_cast<int>(k) == current_index_) continue;  // its own question covers it
+    // A journal recovered or discarded since is gone.
+    if (!QFileInfo::exists(QString::fromStdString(journalPathFor(catalogue_->entry(k).label_path))))
+      continue;
+    names << QString::fromStdString(catalogue_->displayName(k));
+  }
+  return names;
 }
 
 void MainWindow::showScan(int index) {
@@ -140,18 +170,30 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
   display_mask_.clear();
   current_ = std::move(scan);
   current_index_ = index;
+  if (options_.use_settings) QSettings().setValue("lastScan", index);
   QStringList warnings;
   for (const std::string& warning : current_->warnings) warnings << QString::fromStdString(warning);
+  const QStringList journals = scansWithJournals();
+  if (!journals.isEmpty()) {
+    warnings << tr("unsaved edits (autosave journal) on %1: open to recover")
+                    .arg(journals.mid(0, 5).join(", ") +
+                         (journals.size() > 5 ? tr(" and %1 more").arg(journals.size() - 5) : ""));
+  }
   status_->setWarning(warnings.join("; "));
   const PanopticLabels* labels = current_->displayedLabels();
-  class_panel_->setCounts(labels ? countPointsPerClass(*labels)
-                                 : std::map<uint32_t, std::size_t>());
+  // No counts while a recovery question may be open: they show the scan once its labels are
+  // settled (refreshEditingPanels), with the recovered edits.
+  class_panel_->setCounts(std::map<uint32_t, std::size_t>());
   cloud_view_->setScan(current_);
   cloud_view_->setInstanceBoxes(
       labels ? instanceBoxes(current_->scan, *labels, schema_) : std::vector<InstanceBox>(),
       schema_);
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   openDocument();
+  if (!editing_->document()) {
+    const PanopticLabels* shown = current_->displayedLabels();  // openDocument may replace it
+    if (shown) class_panel_->setCounts(countPointsPerClass(*shown));
+  }
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   updateModeActions();
   selection_->setScan(current_);
@@ -294,6 +336,10 @@ void MainWindow::updateCursorInfo() {
 
 void MainWindow::updateSelectionMarks() {
   range_panel_->view()->setSelectedPixels(selection_->selectedPixels());
+  // A point picked in the 3D view (or by the problems list) scrolls the range image to it.
+  if (!selection_->selectedPixels().empty()) {
+    range_panel_->view()->ensurePixelVisible(selection_->selectedPixels().front());
+  }
   cloud_view_->setSelectedPoints(selection_->selectedPoints());
   cloud_view_->requestRender();
   const auto& points = selection_->selectedPoints();
@@ -348,6 +394,8 @@ void MainWindow::restoreSettings() {
   cloud_view_->setPointSize(settings.value("pointSize", 2.0).toDouble());
   const QColor background = settings.value("background").value<QColor>();
   if (background.isValid()) cloud_view_->setBackgroundColour(background);
+  all_classes_->setChecked(settings.value("paletteAllClasses", false).toBool());
+  fit_range_width_->setChecked(settings.value("rangeFitWidth", false).toBool());
 }
 
 void MainWindow::saveSettings() {
@@ -359,6 +407,8 @@ void MainWindow::saveSettings() {
   settings.setValue("rowStretch", range_panel_->view()->rowStretch());
   settings.setValue("pointSize", cloud_view_->pointSize());
   settings.setValue("background", cloud_view_->backgroundColour());
+  settings.setValue("paletteAllClasses", all_classes_->isChecked());
+  settings.setValue("rangeFitWidth", fit_range_width_->isChecked());
 }
 
 }  // namespace lps

@@ -98,8 +98,17 @@ class MainWindow : public QMainWindow {
                       QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // A dataset folder or one scan file. False (and the error reported) when it cannot be opened.
-  bool openPath(const QString& path);
+  // A dataset folder or one scan file, showing scan `first_scan` (0 when out of range). False
+  // (and the error reported) when it cannot be opened.
+  bool openPath(const QString& path, int first_scan = 0);
+  // Start-up without a path: the dataset and scan of the last session (QSettings "lastPath",
+  // "lastScan"). False when there is none or it cannot be opened.
+  bool reopenLastScan();
+  // The open dataset's folder (a single scan's folder), empty when none: where file dialogs
+  // start.
+  QString datasetFolder() const;
+  // Scans other than the one on screen whose autosave journal waits (named in the status bar).
+  QStringList scansWithJournals() const;
   void showScan(int index);
   void showNext();
   void showPrevious();
@@ -221,6 +230,7 @@ class MainWindow : public QMainWindow {
   ColourMode mode_ = ColourMode::kSemantic;
   ColouringOptions colouring_;
   RecentDatasets recent_;
+  std::vector<std::size_t> journal_scans_;  // found when the dataset opened
 
   QSplitter* splitter_ = nullptr;
   RangeImagePanel* range_panel_ = nullptr;
@@ -249,6 +259,7 @@ class MainWindow : public QMainWindow {
   QAction* taller_rows_ = nullptr;
   QAction* shorter_rows_ = nullptr;
   QAction* reset_range_view_ = nullptr;
+  QAction* fit_range_width_ = nullptr;  // QSettings "rangeFitWidth"
   QAction* camera_birds_eye_ = nullptr;
   QAction* camera_driver_ = nullptr;
   QAction* camera_orbit_ = nullptr;
@@ -296,6 +307,7 @@ class MainWindow : public QMainWindow {
   QAction* bigger_brush_ = nullptr;
   QAction* smaller_brush_ = nullptr;
   QAction* keys_ = nullptr;
+  QAction* all_classes_ = nullptr;  // palette mode, kept in QSettings "paletteAllClasses"
 };
 
 }  // namespace lps

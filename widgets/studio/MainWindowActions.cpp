@@ -139,6 +139,12 @@ void MainWindow::createActions() {
           [this] { rangeView()->setRowStretch(rangeView()->rowStretch() - 1); });
   reset_range_view_ = make(tr("Reset range-image zoom"), QKeySequence(tr("Ctrl+0")));
   connect(reset_range_view_, &QAction::triggered, this, [this] { rangeView()->resetView(); });
+  fit_range_width_ = make(tr("Fit range image to &width"), QKeySequence(tr("W")));
+  fit_range_width_->setObjectName("FitRangeWidthAction");
+  fit_range_width_->setCheckable(true);  // off: one column per screen pixel, scrolling
+  connect(fit_range_width_, &QAction::toggled, this, [this](bool on) {
+    rangeView()->setScaleMode(on ? RangeScale::kFitWidth : RangeScale::kWholePixels);
+  });
 
   camera_birds_eye_ = make(tr("&Bird's-eye view"), QKeySequence(tr("F5")));
   camera_driver_ = make(tr("&Driver's view"), QKeySequence(tr("F6")));
@@ -214,7 +220,7 @@ void MainWindow::createMenus() {
   camera->addActions({camera_birds_eye_, camera_driver_, camera_orbit_, orbit_animation_});
   view->addActions({toggle_boxes_, bigger_points_, smaller_points_, background_});
   view->addSeparator();
-  view->addActions({taller_rows_, shorter_rows_, reset_range_view_});
+  view->addActions({taller_rows_, shorter_rows_, reset_range_view_, fit_range_width_});
   view->addSeparator();
   view->addActions({pane_both_, pane_range_, pane_cloud_, split_vertical_});
   view->addSeparator();

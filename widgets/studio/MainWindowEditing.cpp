@@ -126,7 +126,8 @@ void MainWindow::createEditing() {
           [this](InstanceRef instance, float distance) {
             auto* doc = editing_->document();
             if (!doc) return;
-            auto parts = doc->splitInstanceByConnectivity(instance, distance);
+            auto parts = doc->splitInstanceByConnectivity(instance, distance,
+                                                          instance_panel_->minimumInstanceSize());
             runInstanceOperation(parts ? Status::ok() : Status(parts.error()));
           });
   connect(instance_panel_, &InstancePanelDock::planeSplitRequested, this, [this](InstanceRef ref) {
@@ -232,12 +233,23 @@ void MainWindow::createEditingActions() {
   include_hidden_action_->setCheckable(true);
   connect(include_hidden_action_, &QAction::toggled, this, &MainWindow::setIncludeHidden);
 
-  for (const PaletteEntry& entry : palette_->entries()) {
+  // Keys for every class of the schema: in benchmark mode those of the other raw classes do
+  // nothing (the palette ignores classes it does not list).
+  for (const PaletteEntry& entry : paletteEntries(schema_, PaletteMode::kAllClasses)) {
+    if (entry.key.isEmpty()) continue;
     const uint32_t raw = entry.raw;
     QAction* action = make(tr("Class %1").arg(QString::fromStdString(schema_.rawName(raw))),
                            withUsSymbol(entry.key));
     connect(action, &QAction::triggered, this, [this, raw] { palette_->setCurrentClass(raw); });
   }
+  all_classes_ = make(tr("Palette: &all classes of the schema"), {QKeySequence(tr("Ctrl+T"))});
+  all_classes_->setObjectName("PaletteAllClassesAction");
+  all_classes_->setCheckable(true);
+  connect(all_classes_, &QAction::toggled, this, [this](bool on) {
+    palette_->setMode(on ? PaletteMode::kAllClasses : PaletteMode::kBenchmark);
+  });
+  connect(palette_, &ClassPaletteDock::modeChanged, this,
+          [this](PaletteMode mode) { all_classes_->setChecked(mode == PaletteMode::kAllClasses); });
   keys_ = make(tr("&Keys..."), {QKeySequence(Qt::Key_F1)});
   connect(keys_, &QAction::triggered, this, [this] {
     auto* box =
@@ -259,7 +271,8 @@ void MainWindow::addEditingMenus(QMenu* file, QMenu* edit, QMenu* help) {
   edit->insertSeparator(first);
   edit->addSeparator();
   for (const auto& [tool, action] : tool_actions_) edit->addAction(action);
-  edit->addActions({bigger_brush_, smaller_brush_, visible_only_action_, include_hidden_action_});
+  edit->addActions(
+      {bigger_brush_, smaller_brush_, visible_only_action_, include_hidden_action_, all_classes_});
   QMenu* panels = edit->addMenu(tr("&Panels"));
   panels->addActions({palette_->toggleViewAction(), instance_panel_->toggleViewAction(),
                       edit_filters_->toggleViewAction()});
@@ -275,6 +288,8 @@ QString MainWindow::keyMapText() const {
       "  Ctrl+drag: add to the active instance (last made or picked in Instances)\n"
       "Shift+1..9, Shift+0: palette classes 1-10; Ctrl+Shift+1..9: classes 11-19;\n"
       "  Ctrl+Shift+0: unlabelled\n"
+      "Ctrl+T: palette of all schema classes (moving-*, lane-marking, ...) or the 19 benchmark\n"
+      "  ones; all: Alt+Shift+1..9, 0 classes 20-29, Ctrl+Alt+Shift+1..9, 0 classes 30-39\n"
       "V: 3D tools touch visible points only (off: through)\n"
       "H: range-image tools include hidden points behind a pixel\n"
       "Ctrl+Z: undo; Ctrl+Shift+Z or Ctrl+Y: redo\n"
@@ -288,6 +303,8 @@ QString MainWindow::keyMapText() const {
       "C: cluster tool: the object under the cursor is previewed; click: new instance of the\n"
       "  palette class; Shift+click: add to the active instance\n"
       "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
+      "W: range image fit to width (off: one column per screen pixel, scrolling to the point\n"
+      "  picked in 3D); Ctrl+0: reset its zoom\n"
       "Ctrl+1 / 2 / 3: both views, range image, 3D view; Esc: clear selection; F1: keys");
 }
 

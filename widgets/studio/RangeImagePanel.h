@@ -1,7 +1,10 @@
 #pragma once
-// The range image with its colour legend below it.
+// The range image with a horizontal scroll bar (at one column per screen pixel the image is
+// wider than the window) and its colour legend below it.
 
 #include <QWidget>
+
+class QScrollBar;
 
 #include "widgets/rangeview/ColourLegend.h"
 #include "widgets/rangeview/RangeImageView.h"
@@ -14,8 +17,12 @@ class RangeImagePanel : public QWidget {
   explicit RangeImagePanel(QWidget* parent = nullptr);
   RangeImageView* view() const { return view_; }
   ColourLegend* legend() const { return legend_; }
+  QScrollBar* scrollBar() const { return scroll_; }
 
  private:
+  void syncScrollBar();
+
+  QScrollBar* scroll_;
   RangeImageView* view_;
   ColourLegend* legend_;
 };

@@ -1,0 +1,173 @@
+// Issue 19, item 14: at start-up the window names the other scans whose autosave journal waits,
+// reopens the scan the last session stopped on (with its palette and range-image choices),
+// shows no class counts while the recovery question is open, and the review dialogs start in
+// the open dataset. QSettings go to a temporary folder per test.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QFileDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QTimer>
+#include <filesystem>
+
+#include "model/annotation/EditJournal.h"
+#include "tests/widgets/AnnotatorTestSupport.h"
+#include "widgets/classes/ClassPanelDock.h"
+#include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/studio/StudioStatusBar.h"
+
+namespace lps {
+namespace {
+
+namespace fs = std::filesystem;
+
+class StudioStartup : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    LPS_REQUIRE_DISPLAY();
+    LPS_REQUIRE_SHARED_DATA();
+    settings_dir_ = std::make_unique<test::TempDir>();
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       QString::fromStdString(settings_dir_->path()));
+    QSettings().clear();
+    test::copyLabelledScans(data_, 3);
+  }
+  std::unique_ptr<MainWindow> makeWindow(StudioOptions options) {
+    auto window = std::make_unique<MainWindow>(test::studioSchema(), options);
+    window->resize(1400, 900);
+    window->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    QApplication::setActiveWindow(window.get());
+    return window;
+  }
+  std::string labelPath(int frame) const {
+    return data_.file("sequences/00/labels/" + test::frameName(frame) + ".label");
+  }
+  // Scan 1 edited (road points become sidewalk) and left with its journal, as after a crash.
+  void leaveJournalOnScan1() {
+    auto window = test::openStudio(data_.path(), StudioOptions());
+    QSignalSpy shown(window.get(), &MainWindow::scanShown);
+    window->showScan(1);
+    ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+    AnnotationDocument* doc = window->editing()->document();
+    ASSERT_NE(doc, nullptr);
+    std::vector<uint32_t> road;
+    for (uint32_t i = 0; i < doc->size(); ++i) {
+      if (doc->labels().semantic(i) == 40) road.push_back(i);
+    }
+    ASSERT_GT(road.size(), 1000u);
+    ASSERT_TRUE(doc->assignClass(road, 48));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return fs::exists(journalPathFor(labelPath(1))); }));
+    window->editing()->close(false);  // keeps the journal, as a killed session does
+  }
+
+  std::unique_ptr<test::TempDir> settings_dir_;
+  test::TempDir data_;
+};
+
+TEST_F(StudioStartup, OtherScansJournalsAreNamedAndTheClassPanelWaitsForTheAnswer) {
+  leaveJournalOnScan1();
+  auto window = makeWindow(StudioOptions().useSettings(false));  // dialogs on: a real question
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  ASSERT_TRUE(window->openPath(QString::fromStdString(data_.path())));
+  ASSERT_TRUE(test::waitForScan(*window, shown, 0));
+  EXPECT_EQ(window->scansWithJournals(), QStringList{"00/000001"});
+  const QString warning = window->studioStatusBar()->warningText();
+  EXPECT_TRUE(warning.contains("00/000001") && warning.contains("autosave journal"))
+      << warning.toStdString();
+
+  // Scan 1: the recovery question comes up; while it is open the class panel shows no counts
+  // (before: the new scan's counts from the file, without the edits about to be recovered).
+  QString road_count_during = "not asked";
+  bool asked = false;
+  QTimer answer;
+  answer.setInterval(10);
+  QObject::connect(&answer, &QTimer::timeout, [&] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || !box->text().contains("autosave journal")) return;
+    asked = true;
+    road_count_during = window->classPanel()->countText(40);
+    answer.stop();
+    box->button(QMessageBox::Yes)->click();
+  });
+  answer.start();
+  window->activateWindow();
+  QTest::keyClick(window.get(), Qt::Key_Right);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  ASSERT_TRUE(asked);
+  EXPECT_EQ(road_count_during, QString());
+  // Recovered: no road left on scan 1, and the panel now counts the recovered labels.
+  const AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  std::size_t sidewalk = 0, road = 0;
+  for (std::size_t i = 0; i < doc->size(); ++i) {
+    sidewalk += doc->labels().semantic(i) == 48;
+    road += doc->labels().semantic(i) == 40;
+  }
+  EXPECT_EQ(road, 0u);
+  EXPECT_EQ(window->classPanel()->countText(40), QString());
+  EXPECT_EQ(window->classPanel()->countText(48), QString::number(sidewalk));
+  EXPECT_TRUE(window->scansWithJournals().isEmpty()) << "the scan on screen has its own question";
+  window->editing()->close(true);
+}
+
+TEST_F(StudioStartup, TheLastScanAndTheViewChoicesComeBack) {
+  {
+    auto window = makeWindow(StudioOptions().errorDialogs(false));
+    QSignalSpy shown(window.get(), &MainWindow::scanShown);
+    ASSERT_TRUE(window->openPath(QString::fromStdString(data_.path())));
+    ASSERT_TRUE(test::waitForScan(*window, shown, 0));
+    window->activateWindow();
+    QTest::keyClick(window.get(), Qt::Key_Right);
+    QTest::keyClick(window.get(), Qt::Key_Right);
+    ASSERT_TRUE(test::waitForScan(*window, shown, 2));
+    QTest::keyClick(window.get(), Qt::Key_T, Qt::ControlModifier);  // all classes
+    QTest::keyClick(window.get(), Qt::Key_W);                       // fit to width
+    ASSERT_EQ(window->palette()->mode(), PaletteMode::kAllClasses);
+    window->close();
+  }
+  auto again = makeWindow(StudioOptions().errorDialogs(false));
+  EXPECT_EQ(again->palette()->mode(), PaletteMode::kAllClasses);
+  EXPECT_EQ(again->rangeView()->scaleMode(), RangeScale::kFitWidth);
+  QSignalSpy shown(again.get(), &MainWindow::scanShown);
+  ASSERT_TRUE(again->reopenLastScan());
+  ASSERT_TRUE(test::waitForScan(*again, shown, 2));
+  EXPECT_EQ(QDir(again->datasetFolder()), QDir(QString::fromStdString(data_.path())));
+  // Nothing to reopen in a fresh profile.
+  QSettings().clear();
+  auto fresh = makeWindow(StudioOptions().errorDialogs(false));
+  EXPECT_FALSE(fresh->reopenLastScan());
+}
+
+TEST_F(StudioStartup, ReviewDialogsStartInTheOpenDataset) {
+  QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);  // a QFileDialog we can read
+  auto window = test::openStudio(data_.path(), StudioOptions());
+  QAction* open_review = nullptr;
+  for (QAction* action : window->findChildren<QAction*>()) {
+    if (action->text().startsWith("Open &review")) open_review = action;
+  }
+  ASSERT_NE(open_review, nullptr);
+  QString started_in;
+  QTimer answer;
+  answer.setInterval(10);
+  QObject::connect(&answer, &QTimer::timeout, [&] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    started_in = dialog->directory().absolutePath();
+    answer.stop();
+    dialog->reject();  // cancels the review
+  });
+  answer.start();
+  open_review->trigger();
+  ASSERT_FALSE(started_in.isEmpty());
+  EXPECT_EQ(started_in, QDir(QString::fromStdString(data_.path())).absolutePath());
+  EXPECT_NE(started_in, QDir::currentPath());
+}
+
+}  // namespace
+}  // namespace lps
