@@ -90,6 +90,28 @@ TEST(PrelabelAcceptance, AllPointsTakeThePredictionUnchanged) {
   EXPECT_EQ(out, predicted);  // nothing is kept, so no id can clash
 }
 
+TEST(PrelabelAcceptance, AcceptedInstancesBelowTheMinimumJoinTheNearestOrGo) {
+  // A predicted 2-point car 9 on the unlabelled points 18, 19 (x = 60, 61): with a minimum of
+  // 3 it joins the nearest car-space instance, the kept moving car 3 at x = 50.2 (car 2 ends at
+  // x = 30.4), or becomes unlabelled.
+  const auto scan = test::TwentyPointScan::scan();
+  const PanopticLabels current(test::TwentyPointScan::labels());
+  const std::vector<uint32_t> points = {18, 19};
+  std::vector<uint32_t> labels = {L(10, 9), L(10, 9)};
+  enforceMinimumInstanceSize(scan->points, current, points, labels,
+                             MinimumInstanceSize().minPoints(3));
+  EXPECT_EQ(labels, (std::vector<uint32_t>{L(252, 3), L(252, 3)}));
+  labels = {L(10, 9), L(10, 9)};
+  enforceMinimumInstanceSize(
+      scan->points, current, points, labels,
+      MinimumInstanceSize().minPoints(3).smallPieces(SmallPieceRule::kUnlabel));
+  EXPECT_EQ(labels, (std::vector<uint32_t>{0u, 0u}));
+  labels = {L(10, 9), L(10, 9)};
+  enforceMinimumInstanceSize(scan->points, current, points, labels,
+                             MinimumInstanceSize().minPoints(2));
+  EXPECT_EQ(labels, (std::vector<uint32_t>{L(10, 9), L(10, 9)})) << "2 points reach a minimum of 2";
+}
+
 TEST(PrelabelAcceptance, ClashingInstanceIdsAreRenamedToFreeOnes) {
   const PanopticLabels current(test::TwentyPointScan::labels());
   // Accept on the two unlabelled points (18, 19): predicted car 1 there would join the kept
