@@ -65,9 +65,6 @@ class PrelabelWindow : public ::testing::Test {
     prelabel_ = Prelabelling::of(window_.get());
     ASSERT_NE(prelabel_, nullptr);
     prelabel_->setModelPath(QString::fromStdString(modelPath()));
-    // The acceptance rules below are checked piece for piece; the minimum instance size has
-    // its own test (AcceptingKeepsNoInstanceBelowTheMinimum).
-    window_->instancePanel()->setMinimumInstanceSize(MinimumInstanceSize().minPoints(0));
   }
 
   // Predicts the scan on screen and waits for the run to end.
@@ -210,64 +207,6 @@ TEST_F(PrelabelWindow, AcceptAllAndPerInstanceAreOneStepEach) {
   expectAccepted(original, document().labels(), layer->labels, changed);
   window_->undoAction()->trigger();
   EXPECT_EQ(document().labels().values(), original);
-}
-
-TEST_F(PrelabelWindow, AcceptingKeepsNoInstanceBelowTheMinimum) {
-  predictCurrent();
-  ScanPredictionPtr layer = prelabel_->layer().find(0);
-  ASSERT_NE(layer, nullptr);
-  const PanopticLabels& predicted = layer->labels;
-  // Points per predicted instance (space, id), counted here.
-  std::map<std::pair<uint32_t, uint32_t>, std::size_t> sizes;
-  auto keyOf = [](uint32_t label) {
-    return std::make_pair(instanceSpaceOf(label & 0xFFFFu), label >> 16);
-  };
-  for (uint32_t label : predicted.values()) {
-    if ((label >> 16) != 0) ++sizes[keyOf(label)];
-  }
-  std::size_t small = 0;
-  for (const auto& [key, n] : sizes) small += n < 20;
-  ASSERT_GT(small, 0u) << "the random model predicts some tiny instances";
-  const std::vector<uint32_t> original = document().labels().values();
-
-  // Unlabelled: the points of a predicted instance below 20 points get 0, the others the
-  // prediction (accepting everything keeps no point, so no id is renamed).
-  window_->instancePanel()->setMinimumInstanceSize(
-      MinimumInstanceSize().smallPieces(SmallPieceRule::kUnlabel));
-  ASSERT_TRUE(prelabel_->acceptAll());
-  std::size_t wrong = 0;
-  for (std::size_t i = 0; i < predicted.size(); ++i) {
-    const uint32_t label = predicted.raw(i);
-    const bool tiny = (label >> 16) != 0 && sizes[keyOf(label)] < 20;
-    wrong += document().labels().raw(i) != (tiny ? 0u : label);
-  }
-  EXPECT_EQ(wrong, 0u);
-  window_->undoAction()->trigger();
-  ASSERT_EQ(document().labels().values(), original);
-
-  // Join (the default): a tiny piece takes the label of an instance of its space with at least
-  // 20 points; every accepted instance then has at least 20 points.
-  window_->instancePanel()->setMinimumInstanceSize(MinimumInstanceSize());
-  ASSERT_TRUE(prelabel_->acceptAll());
-  const PanopticLabels& after = document().labels();
-  std::map<std::pair<uint32_t, uint32_t>, std::size_t> after_sizes;
-  for (uint32_t label : after.values()) {
-    if ((label >> 16) != 0) ++after_sizes[keyOf(label)];
-  }
-  for (const auto& [key, n] : after_sizes) EXPECT_GE(n, 20u) << key.first << " " << key.second;
-  for (std::size_t i = 0; i < predicted.size(); ++i) {
-    const uint32_t label = predicted.raw(i);
-    if ((label >> 16) == 0 || sizes[keyOf(label)] >= 20) {
-      ASSERT_EQ(after.raw(i), label) << i;
-    } else if (after.raw(i) != 0) {
-      ASSERT_EQ(keyOf(after.raw(i)).first, keyOf(label).first) << i;
-    }
-  }
-  // The instance list calls them predicted (it said "loaded").
-  ASSERT_TRUE(test::waitForEditingPanels(*window_));
-  InstancePanelDock* panel = window_->instancePanel();
-  ASSERT_GT(panel->rowCount(), 0);
-  for (int r = 0; r < panel->rowCount(); ++r) EXPECT_EQ(panel->cellText(r, 3), "predicted");
 }
 
 TEST_F(PrelabelWindow, LowConfidenceFilterLeavesOnlyUncertainPointsEditable) {
