@@ -16,3 +16,11 @@ if(TARGET lps_widgets)
     LIBS lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_assist_gui PROPERTIES AUTOMOC ON)
 endif()
+
+lps_add_gtest(test_carry_over
+  SOURCES test_label_carry_over.cpp
+  LIBS lps_model LABELS unit)
+
+lps_add_gtest(test_click_segment
+  SOURCES test_click_segmentation.cpp
+  LIBS lps_model LABELS unit)

@@ -1,0 +1,62 @@
+#pragma once
+// Labels of one scan carried to the next: with the source mapped into the target's frame (poses
+// or ScanIcp), each target point takes the label of its nearest source point closer than a
+// distance threshold and stays unlabelled otherwise. Moving objects are not carried: neither
+// the moving-* classes nor instances whose points find no target points after registration
+// (they moved). A target point whose nearest source point is such a point stays unlabelled
+// rather than taking the label of whatever lies behind it.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "model/core/PanopticLabels.h"
+#include "model/core/Result.h"
+#include "model/core/Scan.h"
+#include "model/io/SensorPoses.h"
+
+namespace lps {
+
+struct CarryOverOptions {
+  float max_distance = 1.0f;  // metres, near the sensor
+  // The threshold grows with the target point's range (metres per metre), as the beams spread.
+  float range_slope = 0.02f;
+  // An instance is carried when at least `instance_match_share` of its points have a target
+  // point within `instance_match_distance` after registration.
+  float instance_match_distance = 0.3f;
+  float instance_match_share = 0.5f;
+  bool skip_moving = true;  // false: every label is carried (the plain nearest neighbour)
+  CarryOverOptions& maxDistance(float v) {
+    max_distance = v;
+    return *this;
+  }
+  CarryOverOptions& rangeSlope(float v) {
+    range_slope = v;
+    return *this;
+  }
+  CarryOverOptions& skipMoving(bool v) {
+    skip_moving = v;
+    return *this;
+  }
+};
+
+struct CarriedLabels {
+  PanopticLabels labels;          // per target point; 0 where nothing was carried
+  std::size_t carried_points = 0;  // target points that got a label other than 0
+  std::size_t moving_points = 0;   // source points of moving-* classes
+  // Source instances left out because their points do not match the target (raw label of the
+  // instance's first point: semantic and id).
+  std::vector<uint32_t> moved_instances;
+};
+
+// `source_to_target` maps source LiDAR coordinates into the target's.
+CarriedLabels carryLabels(const Scan& source, const PanopticLabels& source_labels,
+                          const Scan& target, const Eigen::Matrix4d& source_to_target,
+                          const CarryOverOptions& options = {});
+
+// The source -> target transform of two scans of one sequence from its LiDAR poses
+// (SemanticKittiDataset::lidarPoses), checked as the aggregation window checks them.
+Result<Eigen::Matrix4d> sourceToTargetFromPoses(const Poses& lidar_poses, std::size_t source,
+                                                std::size_t target);
+
+}  // namespace lps
