@@ -15,7 +15,7 @@ struct PointGraphOptions {
   float radius = 0.5f;          // metres
   int neighbours = 8;           // nearest within the radius, before symmetrising
   float normal_weight = 2.f;    // cost x (1 + weight (1 - |n_a . n_b|))
-  float region_penalty = 2.f;   // metres of cost to cross between regions
+  float region_penalty = 10.f;  // metres of cost to cross between regions
   float normal_radius = 0.5f;   // PCA neighbourhood of the normals (<= radius)
 };
 

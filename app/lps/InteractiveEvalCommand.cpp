@@ -1,0 +1,135 @@
+// `lps interactive-eval`: click-to-segment (model/assist/ClickSegmentation.h) measured with the
+// click robot over every labelled thing instance of a dataset's labelled scans: IoU after 1, 3,
+// 5 clicks and NoC@80/85/90, over all thing instances and per class.
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/lps/AssistInput.h"
+#include "app/lps/CliSupport.h"
+#include "app/lps/Subcommands.h"
+#include "model/assist/GroundSegmentation.h"
+#include "model/assist/InteractiveScore.h"
+#include "model/assist/PointGraph.h"
+#include "model/assist/ScanIcp.h"
+
+namespace lps::cli {
+namespace {
+
+struct InteractiveEvalOptions {
+  std::string dataset;
+  std::string sequences;
+  std::string schema_path;
+  bool json = false;
+  InteractiveOptions clicks;
+  PointGraphOptions graph;
+};
+
+nlohmann::json summaryJson(const InteractiveSummary& s) {
+  return {{"instances", s.instances}, {"iou_at_1", s.iou_at_1}, {"iou_at_3", s.iou_at_3},
+          {"iou_at_5", s.iou_at_5},   {"noc_80", s.noc_80},     {"noc_85", s.noc_85},
+          {"noc_90", s.noc_90},       {"ms_per_click", s.ms_per_click},
+          {"max_ms_per_click", s.max_ms_per_click}};
+}
+
+// The graph of a scan: its points, the ground (GroundSegmentation) as the region prior.
+PointGraph scanGraph(const Scan& scan, const PointGraphOptions& o) {
+  const GroundSegmentation ground = segmentGround(scan);
+  const std::vector<uint32_t> region(ground.is_ground.begin(), ground.is_ground.end());
+  return PointGraph::build(scanPositions(scan), region, o);
+}
+
+int runInteractiveEval(const InteractiveEvalOptions& o) {
+  auto schema = loadSchema(o.schema_path);
+  if (!schema) return fail(schema.error());
+  auto scans = listAssistScans(o.dataset, o.sequences);
+  if (!scans) return fail(scans.error());
+  std::vector<InstanceClicks> all;
+  std::size_t scored = 0;
+  double graph_seconds = 0;
+  for (const ScanEntry& entry : *scans) {
+    if (!entry.has_labels) continue;
+    auto scan = SemanticKittiDataset::loadScan(entry);
+    if (!scan) return fail(scan.error());
+    auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
+    if (!labels) return fail(labels.error());
+    const auto start = std::chrono::steady_clock::now();
+    const PointGraph graph = scanGraph(*scan, o.graph);
+    graph_seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<InstanceClicks> found = evaluateClicks(graph, *labels, *schema, o.clicks);
+    all.insert(all.end(), found.begin(), found.end());
+    ++scored;
+  }
+  if (scored == 0) return fail(badInput(o.dataset + " has no labelled scans to measure on"));
+  const int max_clicks = o.clicks.max_clicks;
+  const InteractiveSummary total = summarise(all, -1, max_clicks, "all");
+  std::vector<InteractiveSummary> classes;
+  for (int c : schema->thingClasses()) {
+    InteractiveSummary s = summarise(all, c, max_clicks, schema->learningName(c));
+    if (s.instances) classes.push_back(s);
+  }
+  if (o.json) {
+    nlohmann::json j = summaryJson(total);
+    j["scans"] = scored;
+    j["max_clicks"] = max_clicks;
+    j["min_points"] = o.clicks.min_points;
+    j["graph_ms_per_scan"] = 1000 * graph_seconds / scored;
+    j["classes"] = nlohmann::json::object();
+    for (const InteractiveSummary& s : classes) j["classes"][s.name] = summaryJson(s);
+    std::cout << j.dump(2) << "\n";
+    return kSuccess;
+  }
+  std::cout << scored << " labelled scans, graph " << std::fixed << std::setprecision(1)
+            << 1000 * graph_seconds / scored << " ms per scan\n";
+  classes.push_back(total);
+  for (const InteractiveSummary& s : classes) {
+    std::cout << "  " << std::left << std::setw(14) << s.name << std::right << std::setw(5)
+              << s.instances << " instances  IoU@1/3/5 " << std::setprecision(3) << s.iou_at_1
+              << " " << s.iou_at_3 << " " << s.iou_at_5 << "  NoC@80/85/90 "
+              << std::setprecision(2) << s.noc_80 << " " << s.noc_85 << " " << s.noc_90 << "  "
+              << std::setprecision(1) << s.ms_per_click << " ms per click (max "
+              << s.max_ms_per_click << ")\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void addInteractiveEvalCommand(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<InteractiveEvalOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "interactive-eval",
+      "Measure click-to-segment with the click robot on every labelled thing instance: IoU "
+      "after 1, 3, 5 clicks and NoC@80/85/90");
+  cmd->add_option("--dataset", options->dataset, "DATASET with sequences/NN/ (or one sequence)")
+      ->required();
+  cmd->add_option("--sequences", options->sequences,
+                  "Comma-separated sequences of DATASET (default: all)");
+  cmd->add_option("--max-clicks", options->clicks.max_clicks, "Clicks per instance at most")
+      ->check(CLI::Range(5, 100));
+  cmd->add_option("--min-points", options->clicks.min_points,
+                  "Smallest labelled instance that is measured (default 50)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-cost", options->clicks.segmentation.max_cost,
+                  "Geodesic reach of a positive click, metres")
+      ->check(CLI::Range(0.1, 100.0));
+  cmd->add_option("--normal-weight", options->graph.normal_weight,
+                  "Edge cost factor 1 + w (1 - |n_a . n_b|)")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--region-penalty", options->graph.region_penalty,
+                  "Edge cost, metres, between ground and not ground")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  cmd->add_flag("--json", options->json,
+                "Print one JSON object: iou_at_1, iou_at_3, iou_at_5, noc_80, noc_85, noc_90, "
+                "instances, ms_per_click, max_ms_per_click over all thing instances and per class "
+                "under classes; scans, graph_ms_per_scan");
+  cmd->callback([options, &run] { run = [options] { return runInteractiveEval(*options); }; });
+}
+
+}  // namespace lps::cli
+
+LPS_SUBCOMMAND(lps::cli::addInteractiveEvalCommand);
