@@ -10,27 +10,24 @@ namespace lps {
 
 PointGraph PointGraph::build(const std::vector<Eigen::Vector3f>& points,
                              const std::vector<uint32_t>& region, const PointGraphOptions& o) {
-  const PointGrid grid(points, o.radius);
+  // Small cells: the k-nearest search widens only where the points are sparse.
+  const PointGrid grid(points, 0.2f);
   const std::vector<Eigen::Vector3f> normals = pointNormals(grid, o.normal_radius);
   const bool regions = region.size() == points.size();
 
   // Directed k-nearest edges, then each edge both ways, duplicates dropped.
   std::vector<std::pair<uint32_t, uint32_t>> edges;
   edges.reserve(points.size() * o.neighbours * 2);
-  std::vector<uint32_t> near;
-  std::vector<std::pair<float, uint32_t>> by_distance;
+  std::vector<std::pair<float, uint32_t>> near;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    grid.within(points[i], o.radius, near);
-    by_distance.clear();
-    for (uint32_t j : near) {
-      if (j != i) by_distance.emplace_back((points[j] - points[i]).squaredNorm(), j);
-    }
-    const std::size_t k = std::min<std::size_t>(o.neighbours, by_distance.size());
-    std::partial_sort(by_distance.begin(), by_distance.begin() + k, by_distance.end());
-    for (std::size_t n = 0; n < k; ++n) {
-      const uint32_t a = static_cast<uint32_t>(i), b = by_distance[n].second;
-      edges.emplace_back(a, b);
-      edges.emplace_back(b, a);
+    // k + 1: the point itself comes first (duplicates of it may too: they join it).
+    grid.nearestK(points[i], o.neighbours + 1, o.radius, near);
+    std::size_t taken = 0;
+    for (const auto& [d2, j] : near) {
+      if (j == i || taken == static_cast<std::size_t>(o.neighbours)) continue;
+      ++taken;
+      edges.emplace_back(static_cast<uint32_t>(i), j);
+      edges.emplace_back(j, static_cast<uint32_t>(i));
     }
   }
   std::sort(edges.begin(), edges.end());

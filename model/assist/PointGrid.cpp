@@ -90,6 +90,41 @@ int64_t PointGrid::nearest(const Eigen::Vector3f& q, float radius) const {
   return best;
 }
 
+void PointGrid::nearestK(const Eigen::Vector3f& q, std::size_t k, float radius,
+                         std::vector<std::pair<float, uint32_t>>& out) const {
+  out.clear();
+  if (!q.allFinite() || k == 0) return;
+  const Eigen::Vector3f c = (q * inverse_cell_).array().floor();
+  const int64_t cx = static_cast<int64_t>(c.x()), cy = static_cast<int64_t>(c.y()),
+                cz = static_cast<int64_t>(c.z());
+  const int64_t shells = static_cast<int64_t>(std::ceil(radius * inverse_cell_));
+  const float r2 = radius * radius;
+  for (int64_t s = 0; s <= shells; ++s) {
+    for (int64_t dx = -s; dx <= s; ++dx) {
+      for (int64_t dy = -s; dy <= s; ++dy) {
+        const bool face = std::abs(dx) == s || std::abs(dy) == s;
+        for (int64_t dz = -s; dz <= s; dz += (face || s == 0) ? 1 : 2 * s) {
+          const auto it = cells_.find(keyOf(cx + dx, cy + dy, cz + dz));
+          if (it == cells_.end()) continue;
+          const auto [first, count] = it->second;
+          for (uint32_t j = first; j < first + count; ++j) {
+            const float d2 = ((*points_)[order_[j]] - q).squaredNorm();
+            if (d2 < r2) out.emplace_back(d2, order_[j]);
+          }
+        }
+      }
+    }
+    // Points of later shells are at least s cells away.
+    if (out.size() >= k) {
+      std::nth_element(out.begin(), out.begin() + (k - 1), out.end());
+      const float reach = s * cell_;
+      if (out[k - 1].first <= reach * reach) break;
+    }
+  }
+  std::sort(out.begin(), out.end());
+  if (out.size() > k) out.resize(k);
+}
+
 void PointGrid::within(const Eigen::Vector3f& q, float radius, std::vector<uint32_t>& out) const {
   out.clear();
   if (!q.allFinite()) return;

@@ -20,6 +20,10 @@ class PointGrid {
 
   // Index of the nearest point closer than `radius` (any radius), or -1. Ties: lower index.
   int64_t nearest(const Eigen::Vector3f& q, float radius) const;
+  // The k nearest points closer than `radius` (any radius), nearest first, q itself included
+  // when it is one of the points; (squared distance, index) pairs.
+  void nearestK(const Eigen::Vector3f& q, std::size_t k, float radius,
+                std::vector<std::pair<float, uint32_t>>& out) const;
   // Indices of the points within `radius` (<= cell) of q, in no particular order.
   void within(const Eigen::Vector3f& q, float radius, std::vector<uint32_t>& out) const;
 

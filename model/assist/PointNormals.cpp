@@ -5,18 +5,18 @@
 namespace lps {
 
 std::vector<Eigen::Vector3f> pointNormals(const PointGrid& grid, float radius,
-                                          std::size_t min_neighbours) {
+                                          std::size_t neighbours) {
   const std::vector<Eigen::Vector3f>& points = grid.points();
   std::vector<Eigen::Vector3f> normals(points.size(), Eigen::Vector3f::Zero());
-  std::vector<uint32_t> near;
+  std::vector<std::pair<float, uint32_t>> near;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    grid.within(points[i], radius, near);
-    if (near.size() < min_neighbours) continue;
+    grid.nearestK(points[i], neighbours, radius, near);
+    if (near.size() < 5) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (uint32_t j : near) mean += points[j].cast<double>();
+    for (const auto& [d2, j] : near) mean += points[j].cast<double>();
     mean /= static_cast<double>(near.size());
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (uint32_t j : near) {
+    for (const auto& [d2, j] : near) {
       const Eigen::Vector3d d = points[j].cast<double>() - mean;
       cov += d * d.transpose();
     }

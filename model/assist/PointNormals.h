@@ -8,9 +8,9 @@
 
 namespace lps {
 
-// Unit normals of the grid's points; zero where fewer than `min_neighbours` lie within `radius`
-// (<= the grid's cell) or the neighbourhood is a line rather than a surface.
+// Unit normals of the grid's points from their `neighbours` nearest points within `radius`;
+// zero where fewer than 5 lie there or the neighbourhood is a line rather than a surface.
 std::vector<Eigen::Vector3f> pointNormals(const PointGrid& grid, float radius,
-                                          std::size_t min_neighbours = 5);
+                                          std::size_t neighbours = 16);
 
 }  // namespace lps
