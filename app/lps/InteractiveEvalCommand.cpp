@@ -28,9 +28,14 @@ struct InteractiveEvalOptions {
 };
 
 nlohmann::json summaryJson(const InteractiveSummary& s) {
-  return {{"instances", s.instances}, {"iou_at_1", s.iou_at_1}, {"iou_at_3", s.iou_at_3},
-          {"iou_at_5", s.iou_at_5},   {"noc_80", s.noc_80},     {"noc_85", s.noc_85},
-          {"noc_90", s.noc_90},       {"ms_per_click", s.ms_per_click},
+  return {{"instances", s.instances},
+          {"iou_at_1", s.iou_at_1},
+          {"iou_at_3", s.iou_at_3},
+          {"iou_at_5", s.iou_at_5},
+          {"noc_80", s.noc_80},
+          {"noc_85", s.noc_85},
+          {"noc_90", s.noc_90},
+          {"ms_per_click", s.ms_per_click},
           {"max_ms_per_click", s.max_ms_per_click}};
 }
 
@@ -88,10 +93,9 @@ int runInteractiveEval(const InteractiveEvalOptions& o) {
   for (const InteractiveSummary& s : classes) {
     std::cout << "  " << std::left << std::setw(14) << s.name << std::right << std::setw(5)
               << s.instances << " instances  IoU@1/3/5 " << std::setprecision(3) << s.iou_at_1
-              << " " << s.iou_at_3 << " " << s.iou_at_5 << "  NoC@80/85/90 "
-              << std::setprecision(2) << s.noc_80 << " " << s.noc_85 << " " << s.noc_90 << "  "
-              << std::setprecision(1) << s.ms_per_click << " ms per click (max "
-              << s.max_ms_per_click << ")\n";
+              << " " << s.iou_at_3 << " " << s.iou_at_5 << "  NoC@80/85/90 " << std::setprecision(2)
+              << s.noc_80 << " " << s.noc_85 << " " << s.noc_90 << "  " << std::setprecision(1)
+              << s.ms_per_click << " ms per click (max " << s.max_ms_per_click << ")\n";
   }
   return kSuccess;
 }

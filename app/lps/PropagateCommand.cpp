@@ -162,9 +162,8 @@ int runPropagate(const PropagateOptions& o) {
   }
   for (const nlohmann::json& t : targets) {
     std::cout << o.from << " -> " << t["scan"].get<std::string>() << " ("
-              << t["registration"].get<std::string>() << "): " << std::fixed
-              << std::setprecision(1) << 100 * t["carried_share"].get<double>()
-              << "% of the points carried";
+              << t["registration"].get<std::string>() << "): " << std::fixed << std::setprecision(1)
+              << 100 * t["carried_share"].get<double>() << "% of the points carried";
     if (t.contains("accuracy")) {
       std::cout << ", same label " << 100 * t["accuracy"].get<double>() << "%, mIoU "
                 << 100 * t["miou"].get<double>();

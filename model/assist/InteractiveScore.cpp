@@ -14,8 +14,7 @@ int InstanceClicks::clicksTo(double threshold, int max_clicks) const {
 }
 
 std::vector<InstanceClicks> evaluateClicks(const PointGraph& graph, const PanopticLabels& labels,
-                                           const LabelSchema& schema,
-                                           const InteractiveOptions& o) {
+                                           const LabelSchema& schema, const InteractiveOptions& o) {
   // Instance key: learning class and id, as ClusterScore counts them.
   std::map<std::pair<int, uint32_t>, std::vector<uint32_t>> instances;
   for (std::size_t i = 0; i < labels.size() && i < graph.size(); ++i) {

@@ -1,7 +1,7 @@
 #include "model/assist/LabelCarryOver.h"
 
-#include <algorithm>
 #include <Eigen/LU>
+#include <algorithm>
 #include <map>
 
 #include "model/aggregation/WindowRegistration.h"
@@ -65,9 +65,8 @@ CarriedLabels carryLabels(const Scan& source, const PanopticLabels& source_label
   out.labels = PanopticLabels(target.size());
   const std::vector<Eigen::Vector3f> moved_source = transformedPositions(source, source_to_target);
   const std::vector<Eigen::Vector3f> target_points = scanPositions(target);
-  const std::vector<uint8_t> blocked =
-      blockedPoints(moved_source, source_labels, PointGrid(target_points, o.instance_match_distance),
-                    o, out);
+  const std::vector<uint8_t> blocked = blockedPoints(
+      moved_source, source_labels, PointGrid(target_points, o.instance_match_distance), o, out);
 
   // Cells about the spacing of near points: the nearest search widens where it needs to.
   const PointGrid grid(moved_source, 0.25f);

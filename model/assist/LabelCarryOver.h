@@ -41,7 +41,7 @@ struct CarryOverOptions {
 };
 
 struct CarriedLabels {
-  PanopticLabels labels;          // per target point; 0 where nothing was carried
+  PanopticLabels labels;           // per target point; 0 where nothing was carried
   std::size_t carried_points = 0;  // target points that got a label other than 0
   std::size_t moving_points = 0;   // source points of moving-* classes
   // Source instances left out because their points do not match the target (raw label of the

@@ -27,8 +27,8 @@ struct IcpOptions {
 struct IcpResult {
   Eigen::Matrix4d source_to_target = Eigen::Matrix4d::Identity();
   int iterations = 0;
-  std::size_t pairs = 0;     // pairs of the last iteration
-  double rms_residual = 0;   // point-to-plane, metres, over those pairs
+  std::size_t pairs = 0;    // pairs of the last iteration
+  double rms_residual = 0;  // point-to-plane, metres, over those pairs
 };
 
 // `initial` maps the source into the target frame to start from (identity: the scans were

@@ -157,8 +157,8 @@ TEST(InteractiveScore, TwoTouchingBoxesAreSeparatedByClicks) {
     labels.set(i, 10, region[i]);  // two cars
   }
   // With a prior that tells the boxes apart (a network's instances, say) one click is enough.
-  const auto apart = evaluateClicks(PointGraph::build(positionsOf(scan), region), labels,
-                                    test::kittiSchema());
+  const auto apart =
+      evaluateClicks(PointGraph::build(positionsOf(scan), region), labels, test::kittiSchema());
   ASSERT_EQ(apart.size(), 2u);
   for (const InstanceClicks& r : apart) {
     EXPECT_DOUBLE_EQ(r.iou[0], 1.0);
@@ -168,8 +168,8 @@ TEST(InteractiveScore, TwoTouchingBoxesAreSeparatedByClicks) {
   // Without it, the first click takes both and the robot must separate them.
   InteractiveOptions o;
   o.segmentation.max_cost = 50.f;
-  const auto touching = evaluateClicks(PointGraph::build(positionsOf(scan), {}), labels,
-                                       test::kittiSchema(), o);
+  const auto touching =
+      evaluateClicks(PointGraph::build(positionsOf(scan), {}), labels, test::kittiSchema(), o);
   ASSERT_EQ(touching.size(), 2u);
   for (const InstanceClicks& r : touching) {
     ASSERT_EQ(r.iou.size(), 20u);

@@ -21,10 +21,9 @@ namespace {
 
 Eigen::Matrix4d rigid(double yaw_deg, double pitch_deg, const Eigen::Vector3d& t) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.topLeftCorner<3, 3>() =
-      (Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitY()))
-          .toRotationMatrix();
+  m.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix();
   m.topRightCorner<3, 1>() = t;
   return m;
 }
@@ -43,12 +42,12 @@ Scan transformed(const Scan& s, const Eigen::Matrix4d& m) {
 // A street: tilted ground with a curb, two house fronts, parked boxes (cars), a pole.
 test::TaggedScene street() {
   test::TaggedScene s = test::tiltedGroundWithCurb(1.73f, 0.02f, 0.15f, 5.f, 30.f, 0.5f);
-  test::addBox(s, -20.f, 8.f, -1.7f, 5.f, 8.5f, 4.f, 0.25f);    // houses on the left
+  test::addBox(s, -20.f, 8.f, -1.7f, 5.f, 8.5f, 4.f, 0.25f);  // houses on the left
   test::addBox(s, 8.f, 9.f, -1.7f, 25.f, 9.5f, 5.f, 0.25f);
   test::addBox(s, -15.f, -9.f, -1.7f, 20.f, -8.5f, 3.f, 0.25f);  // on the right
-  test::addBox(s, 3.f, -4.f, -1.7f, 7.5f, -2.2f, -0.2f, 0.2f);  // a car
-  test::addBox(s, -6.f, 3.f, -1.6f, -1.5f, 4.8f, -0.1f, 0.2f);  // another
-  test::addBox(s, 12.f, 2.f, -1.7f, 12.3f, 2.3f, 3.f, 0.1f);   // a pole
+  test::addBox(s, 3.f, -4.f, -1.7f, 7.5f, -2.2f, -0.2f, 0.2f);   // a car
+  test::addBox(s, -6.f, 3.f, -1.6f, -1.5f, 4.8f, -0.1f, 0.2f);   // another
+  test::addBox(s, 12.f, 2.f, -1.7f, 12.3f, 2.3f, 3.f, 0.1f);     // a pole
   return s;
 }
 
@@ -105,9 +104,9 @@ TEST(ScanIcp, RecoversAKnownRigidMotionFromIdentity) {
 
 // Brute force: nearest source point (after the transform) closer than the range-grown
 // threshold; none, or a blocked one, leaves 0.
-PanopticLabels bruteForceCarry(const Scan& source, const PanopticLabels& labels,
-                               const Scan& target, const Eigen::Matrix4d& m, float d0,
-                               float slope, const std::vector<uint8_t>& blocked) {
+PanopticLabels bruteForceCarry(const Scan& source, const PanopticLabels& labels, const Scan& target,
+                               const Eigen::Matrix4d& m, float d0, float slope,
+                               const std::vector<uint8_t>& blocked) {
   const std::vector<Eigen::Vector3f> s = transformedPositions(source, m);
   const std::vector<Eigen::Vector3f> t = scanPositions(target);
   PanopticLabels out(target.size());
@@ -139,8 +138,8 @@ TEST(LabelCarryOver, NearestLabelMatchesBruteForce) {
   for (float slope : {0.f, 0.05f}) {
     const CarryOverOptions o = CarryOverOptions{}.maxDistance(0.4f).rangeSlope(slope);
     const CarriedLabels carried = carryLabels(source, labels, target, m, o);
-    const PanopticLabels expected = bruteForceCarry(
-        source, labels, target, m, 0.4f, slope, std::vector<uint8_t>(source.size(), 0));
+    const PanopticLabels expected = bruteForceCarry(source, labels, target, m, 0.4f, slope,
+                                                    std::vector<uint8_t>(source.size(), 0));
     EXPECT_EQ(carried.labels, expected) << "slope " << slope;
     std::size_t nonzero = 0;
     for (uint32_t v : expected.values()) nonzero += v != 0;
