@@ -4,7 +4,7 @@ lps_add_gtest(test_assist
 
 # Runs the built `lps` binary.
 lps_add_gtest(test_assist_cli
-  SOURCES test_assist_cli.cpp
+  SOURCES test_assist_cli.cpp test_carry_over_cli.cpp
   LIBS lps_model nlohmann_json::nlohmann_json LABELS unit data)
 add_dependencies(test_assist_cli lps)
 
