@@ -36,6 +36,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# The project database (model/workflow/ProjectDatabase): review state and scan locks.
+find_package(SQLite3 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 if(LPS_SANITIZE)

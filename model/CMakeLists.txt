@@ -6,7 +6,7 @@ find_library(LPS_LIBZIP_LIBRARY zip REQUIRED)
 target_include_directories(lps_model PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lps_model
   PUBLIC Eigen3::Eigen ${OpenCV_LIBS} yaml-cpp Threads::Threads
-  PRIVATE ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY})
+  PRIVATE ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY} SQLite::SQLite3)
 target_include_directories(lps_model SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} PRIVATE ${HDF5_INCLUDE_DIRS})
 set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(lps_model PRIVATE

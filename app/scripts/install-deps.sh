@@ -11,6 +11,7 @@ PACKAGES=(
   libopenblas0-openmp  # LibTorch links the reference BLAS otherwise: 14x slower matmul
   xvfb xauth libgl1-mesa-dri mesa-utils
   libzip-dev unzip python3-numpy
+  libsqlite3-dev  # the project database: review state, scan locks (model/workflow)
   openmpi-bin libopenmpi-dev  # `mpirun -np N lps predict|eval` (optional: LPS_WITH_MPI)
 )
 

@@ -21,3 +21,16 @@ if(TARGET lps_widgets)
     LIBS lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_problems_dock PROPERTIES AUTOMOC ON)
 endif()
+
+# The project database (review state, scan locks); the process tests drive workflow_probe.
+add_executable(workflow_probe workflow_probe.cpp)
+target_link_libraries(workflow_probe PRIVATE lps_model)
+lps_add_gtest(test_project_database
+  SOURCES test_project_database.cpp test_database_processes.cpp
+  LIBS lps_model LABELS unit)
+add_dependencies(test_project_database workflow_probe)
+
+lps_add_gtest(test_status_cli
+  SOURCES test_status_cli.cpp
+  LIBS lps_model nlohmann_json::nlohmann_json LABELS unit)
+add_dependencies(test_status_cli lps)

@@ -1,0 +1,240 @@
+// `lps status`: review progress of a dataset from its project database (model/workflow):
+// per sequence and per person, every scan with its state, assignee, reviewer and comments
+// (--json), and changes: --set SCAN STATE [--comment], --assign SCAN NAME, --review-by SCAN NAME.
+// The label files are only listed, never opened for writing.
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "app/lps/CliSupport.h"
+#include "app/lps/Subcommands.h"
+#include "model/io/SemanticKittiDataset.h"
+#include "model/workflow/ProjectDatabase.h"
+#include "model/workflow/UserIdentity.h"
+
+namespace lps::cli {
+namespace {
+
+struct StatusOptions {
+  std::string dataset;
+  std::string db_path;
+  std::vector<std::string> set;        // SCAN STATE
+  std::vector<std::string> assign;     // SCAN NAME
+  std::vector<std::string> review_by;  // SCAN NAME
+  std::string comment;
+  std::string user;
+  std::string role = "annotator";
+  bool json = false;
+};
+
+std::string scanId(const ScanEntry& e) { return e.sequence + "/" + e.frame; }
+
+nlohmann::json optionalJson(const std::optional<std::string>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json commentJson(const ScanComment& c) {
+  nlohmann::json camera = nullptr;
+  if (c.camera) {
+    camera = {{"position", c.camera->position},
+              {"focal_point", c.camera->focal_point},
+              {"view_up", c.camera->view_up}};
+  }
+  return {{"author", c.author},
+          {"text", c.text},
+          {"created_ms", c.created_ms},
+          {"points", c.points},
+          {"camera", camera}};
+}
+
+// Counts per state (every state present, zeros included) plus extra fields.
+nlohmann::json stateCounts(const std::vector<const ScanReview*>& scans) {
+  nlohmann::json j = nlohmann::json::object();
+  for (ReviewState s : allReviewStates()) j[reviewStateName(s)] = 0;
+  for (const ScanReview* r : scans)
+    j[reviewStateName(r->state)] = j[reviewStateName(r->state)].get<int>() + 1;
+  return j;
+}
+
+void printCounts(std::ostream& out, const nlohmann::json& counts) {
+  for (ReviewState s : allReviewStates()) {
+    const int n = counts[reviewStateName(s)];
+    if (n) out << "  " << reviewStateName(s) << " " << n;
+  }
+}
+
+Status applyChanges(const StatusOptions& o, const std::set<std::string>& known_scans) {
+  auto role = projectRoleFromName(o.role);
+  if (!role) return badInput("--role must be annotator or reviewer, not '" + o.role + "'");
+  for (const auto* pair : {&o.set, &o.assign, &o.review_by}) {
+    if (!pair->empty() && !known_scans.count(pair->front())) {
+      return badInput(pair->front() + ": no such scan in " + o.dataset +
+                      " (scans are named SEQUENCE/FRAME, e.g. 00/000042)");
+    }
+  }
+  std::optional<ReviewState> state;
+  if (!o.set.empty()) {
+    state = reviewStateFromName(o.set[1]);
+    if (!state) {
+      return badInput("'" + o.set[1] +
+                      "' is not a state (todo, in_progress, labelled, in_review, approved, "
+                      "rejected)");
+    }
+  }
+  if (!o.comment.empty() && o.set.empty()) return badInput("--comment goes with --set");
+  auto db = ProjectDatabase::open(o.db_path);
+  if (!db) return db.error();
+  const std::string user = o.user.empty() ? systemUserName() : o.user;
+  if (!o.assign.empty()) {
+    if (auto s = db->setAssignee(o.assign[0], o.assign[1], user); !s) return s;
+  }
+  if (!o.review_by.empty()) {
+    if (auto s = db->setReviewer(o.review_by[0], o.review_by[1], user); !s) return s;
+  }
+  if (state) {
+    const auto before = db->review(o.set[0]);
+    if (!before) return before.error();
+    if (auto s = db->setState(o.set[0], *state, user, *role, o.comment); !s) return s;
+    std::cerr << o.set[0] << ": " << reviewStateName(before->state) << " -> "
+              << reviewStateName(*state) << " (" << user << ")\n";
+  }
+  return Status::ok();
+}
+
+int runStatus(StatusOptions o) {
+  auto dataset = SemanticKittiDataset::open(o.dataset);
+  if (!dataset) return fail(dataset.error());
+  if (o.db_path.empty()) o.db_path = ProjectDatabase::defaultPath(dataset->root());
+  const std::vector<ScanEntry> entries = dataset->allScans();
+  std::set<std::string> known;
+  for (const auto& e : entries) known.insert(scanId(e));
+
+  const bool changes = !o.set.empty() || !o.assign.empty() || !o.review_by.empty();
+  if (changes) {
+    if (auto s = applyChanges(o, known); !s) return fail(s.error());
+  } else if (!o.comment.empty()) {
+    return fail(badInput("--comment goes with --set"));
+  }
+
+  // Every scan of the dataset, "to do" unless the database says otherwise.
+  std::map<std::string, ScanReview> reviews;
+  for (const auto& id : known) reviews[id].scan = id;
+  std::map<std::string, std::vector<ScanComment>> comments;
+  std::error_code ec;
+  const bool have_db = std::filesystem::exists(o.db_path, ec);
+  if (have_db) {
+    auto db = ProjectDatabase::open(o.db_path, ProjectDatabaseOptions().createIfMissing(false));
+    if (!db) return fail(db.error());
+    auto rows = db->reviews();
+    if (!rows) return fail(rows.error());
+    for (const auto& r : *rows) {
+      if (!known.count(r.scan)) {
+        warn(o.db_path + ": scan " + r.scan + " is in the database but not in the dataset");
+        continue;
+      }
+      reviews[r.scan] = r;
+      auto c = db->comments(r.scan);
+      if (!c) return fail(c.error());
+      comments[r.scan] = std::move(*c);
+    }
+  } else {
+    warn(o.db_path + ": no project database yet, every scan is to do (--set creates it)");
+  }
+
+  std::map<std::string, std::vector<const ScanReview*>> by_sequence, by_person;
+  std::map<std::string, double> seconds_by_person;
+  for (const auto& [id, r] : reviews) {
+    by_sequence[id.substr(0, id.find('/'))].push_back(&r);
+    const std::string person = r.assignee.value_or("");
+    by_person[person].push_back(&r);
+    seconds_by_person[person] += r.seconds_spent;
+  }
+
+  if (o.json) {
+    nlohmann::json scans = nlohmann::json::array();
+    for (const auto& [id, r] : reviews) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const auto& comment : comments[id]) c.push_back(commentJson(comment));
+      scans.push_back({{"scan", id},
+                       {"status", reviewStateName(r.state)},
+                       {"assignee", optionalJson(r.assignee)},
+                       {"reviewer", optionalJson(r.reviewer)},
+                       {"seconds_spent", r.seconds_spent},
+                       {"comments", c}});
+    }
+    nlohmann::json sequences = nlohmann::json::object(), people = nlohmann::json::object();
+    for (const auto& [name, list] : by_sequence) {
+      sequences[name] = stateCounts(list);
+      sequences[name]["scans"] = list.size();
+    }
+    for (const auto& [name, list] : by_person) {
+      if (name.empty()) continue;
+      people[name] = stateCounts(list);
+      people[name]["assigned"] = list.size();
+      people[name]["seconds_spent"] = seconds_by_person[name];
+    }
+    std::cout << nlohmann::json{{"database", o.db_path},
+                                {"database_exists", have_db || changes},
+                                {"scans", scans},
+                                {"sequences", sequences},
+                                {"people", people}}
+                     .dump(2)
+              << "\n";
+    return kSuccess;
+  }
+  std::cout << "database " << o.db_path << "\n";
+  for (const auto& [name, list] : by_sequence) {
+    const auto counts = stateCounts(list);
+    const int approved = counts["approved"];
+    std::cout << "sequence " << name << "  " << list.size() << " scans";
+    printCounts(std::cout, counts);
+    std::cout << "  (" << std::fixed << std::setprecision(0)
+              << 100.0 * approved / static_cast<double>(list.size()) << "% approved)\n";
+  }
+  for (const auto& [name, list] : by_person) {
+    std::cout << "person " << (name.empty() ? "(unassigned)" : name) << "  " << list.size()
+              << " scans";
+    printCounts(std::cout, stateCounts(list));
+    std::cout << "  " << std::fixed << std::setprecision(1) << seconds_by_person[name] / 60.0
+              << " min editing\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void addStatusCommand(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<StatusOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "status",
+      "Review progress from the project database (DATASET/lps-project.sqlite): per sequence "
+      "and per person, and changes of state, assignee and reviewer. Annotators set todo, "
+      "in_progress, labelled, in_review; reviewers any state, and only they approved/rejected");
+  cmd->add_option("dataset", options->dataset,
+                  "DATASET with sequences/NN/velodyne/ (or one sequence folder)")
+      ->required();
+  cmd->add_option("--db", options->db_path,
+                  "Project database (default: DATASET/lps-project.sqlite)");
+  cmd->add_option("--set", options->set, "SCAN STATE: move SCAN (e.g. 00/000042) to STATE")
+      ->expected(2);
+  cmd->add_option("--comment", options->comment, "A comment stored with the --set change");
+  cmd->add_option("--assign", options->assign, "SCAN NAME: make NAME the annotator of SCAN")
+      ->expected(2);
+  cmd->add_option("--review-by", options->review_by,
+                  "SCAN NAME: make NAME the reviewer of SCAN (then only NAME approves/rejects it)")
+      ->expected(2);
+  cmd->add_option("--user", options->user, "Who makes the change (default: $LPS_USER or $USER)");
+  cmd->add_option("--role", options->role, "annotator or reviewer")->capture_default_str();
+  cmd->add_flag("--json", options->json,
+                "Print one JSON object: `scans` (scan, status, assignee, reviewer, "
+                "seconds_spent, comments), `sequences` and `people` (counts per state)");
+  cmd->callback([options, &run] { run = [options] { return runStatus(*options); }; });
+}
+
+}  // namespace lps::cli
+
+LPS_SUBCOMMAND(lps::cli::addStatusCommand);
