@@ -9,6 +9,7 @@
 
 #include "model/workflow/ProjectDatabase.h"
 #include "model/workflow/ProjectSchema.h"
+#include "model/workflow/ReviewQueue.h"
 #include "tests/support/TestData.h"
 
 namespace lps {
@@ -258,6 +259,26 @@ TEST(ProjectDatabase, VersionOneFileIsMigratedKeepingItsRows) {
   auto r = db.review("02/000003");
   EXPECT_EQ(r->state, ReviewState::kLabelled);
   EXPECT_EQ(r->assignee, std::optional<std::string>("bob"));
+}
+
+}  // namespace
+}  // namespace lps
+
+namespace lps {
+namespace {
+
+TEST(ReviewQueue, NextScanWrapsAroundAndVisitsTheCurrentOneLast) {
+  using S = ReviewState;
+  const std::vector<S> states = {S::kApproved, S::kRejected, S::kInReview, S::kLabelled,
+                                 S::kToDo,     S::kInReview, S::kApproved};
+  EXPECT_EQ(nextScanNeeding(states, 1, ReviewWork::kToDo), 4u);
+  EXPECT_EQ(nextScanNeeding(states, 4, ReviewWork::kToDo), 1u);  // wraps past the end
+  EXPECT_EQ(nextScanNeeding(states, 2, ReviewWork::kToReview), 5u);
+  EXPECT_EQ(nextScanNeeding(states, 5, ReviewWork::kToReview), 2u);
+  EXPECT_EQ(nextScanNeeding(states, states.size(), ReviewWork::kToReview), 2u);  // none open
+  EXPECT_EQ(nextScanNeeding({S::kInReview}, 0, ReviewWork::kToReview), 0u);      // only itself
+  EXPECT_FALSE(nextScanNeeding({S::kApproved, S::kLabelled}, 0, ReviewWork::kToDo));
+  EXPECT_FALSE(nextScanNeeding({}, 0, ReviewWork::kToDo));
 }
 
 }  // namespace
