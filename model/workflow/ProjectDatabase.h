@@ -12,21 +12,12 @@
 #include <vector>
 
 #include "model/core/Result.h"
+#include "model/viewing/CameraPresets.h"  // CameraPose: a comment's view
 #include "model/workflow/ReviewState.h"
 #include "model/workflow/SqliteConnection.h"
 #include "model/workflow/WorkflowClock.h"
 
 namespace lps {
-
-// A 3D view to come back to: where the camera stood, what it looked at, which way was up.
-struct CameraPose {
-  std::array<double, 3> position{};
-  std::array<double, 3> focal_point{};
-  std::array<double, 3> view_up{0.0, 0.0, 1.0};
-  bool operator==(const CameraPose& o) const {
-    return position == o.position && focal_point == o.focal_point && view_up == o.view_up;
-  }
-};
 
 struct ScanReview {
   std::string scan;  // "NN/NNNNNN"

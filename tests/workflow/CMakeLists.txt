@@ -34,3 +34,12 @@ lps_add_gtest(test_status_cli
   SOURCES test_status_cli.cpp
   LIBS lps_model nlohmann_json::nlohmann_json LABELS unit)
 add_dependencies(test_status_cli lps)
+
+# The project database in the studio window (run under xvfb-run).
+if(TARGET lps_widgets)
+  lps_add_gtest(test_project_review
+    SOURCES ../widgets/studio_test_main.cpp test_project_review.cpp
+    LIBS lps_widgets Qt5::Test LABELS gui)
+  set_target_properties(test_project_review PROPERTIES AUTOMOC ON)
+  add_dependencies(test_project_review workflow_probe)
+endif()

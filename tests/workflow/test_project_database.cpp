@@ -105,8 +105,9 @@ TEST(ProjectDatabase, StatesAssigneesCommentsTimeAndHistoryRoundTrip) {
   EXPECT_EQ((*comments)[0].text, "the car at the left is a truck");
   EXPECT_EQ((*comments)[0].points, (std::vector<uint32_t>{3, 17, 4000000000u}));
   ASSERT_TRUE((*comments)[0].camera);
-  EXPECT_EQ(*(*comments)[0].camera,
-            (CameraPose{{1.5, -2.25, 30.0}, {0.1, 0.2, 0.3}, {0.0, 1.0, 0.0}}));
+  EXPECT_EQ((*comments)[0].camera->position, (std::array<double, 3>{1.5, -2.25, 30.0}));
+  EXPECT_EQ((*comments)[0].camera->focal_point, (std::array<double, 3>{0.1, 0.2, 0.3}));
+  EXPECT_EQ((*comments)[0].camera->view_up, (std::array<double, 3>{0.0, 1.0, 0.0}));
   EXPECT_EQ((*comments)[0].created_ms, 1'700'000'002'000);
   EXPECT_EQ((*comments)[1].text, "see the selection");
   EXPECT_TRUE((*comments)[1].points.empty());

@@ -14,7 +14,9 @@ namespace lps {
 
 namespace {
 constexpr int kIndexRole = Qt::UserRole + 1;
-}
+constexpr int kReviewColumn = 2;
+constexpr int kAssigneeColumn = 3;
+}  // namespace
 
 ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"), parent) {
   setObjectName("ScanNavigatorDock");
@@ -22,8 +24,8 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
   tree_ = new QTreeWidget(body);
-  tree_->setColumnCount(2);
-  tree_->setHeaderLabels({tr("Scan"), tr("Status")});
+  tree_->setColumnCount(4);
+  tree_->setHeaderLabels({tr("Scan"), tr("Status"), tr("Review"), tr("Assignee")});
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
   layout->addWidget(tree_);
@@ -60,8 +62,9 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
 void ScanNavigatorDock::setCatalogue(const ScanCatalogue& catalogue) {
   tree_->clear();
   items_.clear();
+  sequence_items_.clear();
   current_ = -1;
-  std::map<std::string, QTreeWidgetItem*> sequences;
+  std::map<std::string, QTreeWidgetItem*>& sequences = sequence_items_;
   for (std::size_t i = 0; i < catalogue.size(); ++i) {
     const ScanEntry& e = catalogue.entry(i);
     const QString sequence_name =
@@ -98,6 +101,32 @@ void ScanNavigatorDock::setStatus(std::size_t index, ScanStatus status) {
 
 QString ScanNavigatorDock::statusText(std::size_t index) const {
   return index < items_.size() ? items_[index]->text(1) : QString();
+}
+
+void ScanNavigatorDock::setReview(std::size_t index, const QString& state,
+                                  const QString& assignee) {
+  if (index >= items_.size()) return;
+  items_[index]->setText(kReviewColumn, state);
+  items_[index]->setText(kAssigneeColumn, assignee);
+}
+
+void ScanNavigatorDock::setSequenceProgress(const std::string& sequence, int approved, int total) {
+  const auto it = sequence_items_.find(sequence);
+  if (it == sequence_items_.end()) return;
+  it->second->setText(kReviewColumn, tr("approved %1 of %2").arg(approved).arg(total));
+}
+
+QString ScanNavigatorDock::reviewText(std::size_t index) const {
+  return index < items_.size() ? items_[index]->text(kReviewColumn) : QString();
+}
+
+QString ScanNavigatorDock::assigneeText(std::size_t index) const {
+  return index < items_.size() ? items_[index]->text(kAssigneeColumn) : QString();
+}
+
+QString ScanNavigatorDock::sequenceProgressText(const std::string& sequence) const {
+  const auto it = sequence_items_.find(sequence);
+  return it == sequence_items_.end() ? QString() : it->second->text(kReviewColumn);
 }
 
 }  // namespace lps

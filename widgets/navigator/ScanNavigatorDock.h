@@ -5,6 +5,8 @@
 
 #include <QDockWidget>
 #include <cstddef>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "model/viewing/ScanCatalogue.h"
@@ -27,6 +29,13 @@ class ScanNavigatorDock : public QDockWidget {
   int current() const { return current_; }
   int scanCount() const { return static_cast<int>(items_.size()); }
   QString statusText(std::size_t index) const;
+  // The project database's columns: review state and assignee of a scan, and per sequence
+  // "approved A of N" on its row.
+  void setReview(std::size_t index, const QString& state, const QString& assignee);
+  void setSequenceProgress(const std::string& sequence, int approved, int total);
+  QString reviewText(std::size_t index) const;
+  QString assigneeText(std::size_t index) const;
+  QString sequenceProgressText(const std::string& sequence) const;
 
  signals:
   void scanRequested(int index);
@@ -36,6 +45,7 @@ class ScanNavigatorDock : public QDockWidget {
   QSpinBox* jump_;
   QLabel* position_;
   std::vector<QTreeWidgetItem*> items_;
+  std::map<std::string, QTreeWidgetItem*> sequence_items_;
   int current_ = -1;
 };
 

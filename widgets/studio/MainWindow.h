@@ -154,6 +154,10 @@ class MainWindow : public QMainWindow {
   void setIncludeHidden(bool on);
   bool includeHidden() const { return include_hidden_; }
   bool saveLabels();
+  // While `reason` is not empty, saves of the open scan are refused with it (another process
+  // holds the scan's lock: widgets/workflow/ProjectReview).
+  void setSaveBlocked(const QString& reason) { save_blocked_ = reason; }
+  const QString& saveBlocked() const { return save_blocked_; }
   // Saves into another dataset folder (DATASET/sequences/NN/labels/NNNNNN.label).
   bool saveLabelsToDataset(const QString& dataset_folder);
   // Writes the scans edited in this session (of the current scan's sequence) in SemanticKITTI
@@ -271,6 +275,7 @@ class MainWindow : public QMainWindow {
   float brush_radius_ = 3.f;
   bool visible_only_ = true;
   bool include_hidden_ = false;
+  QString save_blocked_;
   std::vector<Rgb> point_colours_;  // what the views were drawn with, patched per edit
   std::shared_ptr<const PanopticLabels> display_labels_;  // setDisplayOverride
   std::vector<uint8_t> display_mask_;

@@ -508,6 +508,10 @@ QString MainWindow::askAboutDiskChange(const QString& label_path) {
 bool MainWindow::saveLabels() {
   AnnotationDocument* current_doc = editing_->document();
   if (!current_doc) return false;
+  if (!save_blocked_.isEmpty()) {
+    status_->setWarning(save_blocked_);
+    return false;
+  }
   auto on_change = AnnotationDocument::OnDiskChange::kRefuse;
   if (Result<bool> changed = current_doc->labelFileChangedOnDisk(); changed && *changed) {
     const QString path = QString::fromStdString(current_doc->labelPath());
