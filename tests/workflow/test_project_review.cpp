@@ -89,5 +89,31 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
   EXPECT_EQ(holderOf(db_path, "00/000002")->owner.user, "rita");
 }
 
+TEST(ProjectReview, ViewingWritesNothingAndTheFirstVerdictCreatesTheDatabase) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  ASSERT_NE(review, nullptr);
+  EXPECT_FALSE(review->hasDatabase());
+  EXPECT_FALSE(std::filesystem::exists(db_path));
+  EXPECT_TRUE(window->navigator()->reviewText(0).isEmpty());
+
+  ASSERT_TRUE(review->rejectCurrent("wrong ground")) << review->lastError().toStdString();
+  EXPECT_TRUE(std::filesystem::exists(db_path));
+  EXPECT_EQ(window->navigator()->reviewText(0), "rejected");
+  EXPECT_EQ(window->navigator()->reviewText(1), "to do");
+  auto db = ProjectDatabase::open(db_path);
+  ASSERT_TRUE(db.isOk());
+  EXPECT_EQ(db->review("00/000000")->state, ReviewState::kRejected);
+  ASSERT_EQ(db->comments("00/000000")->size(), 1u);
+  EXPECT_EQ(db->comments("00/000000")->front().text, "wrong ground");
+  EXPECT_EQ(db->comments("00/000000")->front().author, "rita");
+  EXPECT_EQ(holderOf(db_path, "00/000000")->owner.pid, static_cast<int64_t>(::getpid()));
+}
+
 }  // namespace
 }  // namespace lps

@@ -1,6 +1,7 @@
 #include "widgets/workflow/ProjectReview.h"
 
 #include <QAction>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
@@ -88,14 +89,18 @@ void ProjectReview::reportError(const QString& message) {
   window_->studioStatusBar()->setWarning(tr("project database: %1").arg(message));
 }
 
-bool ProjectReview::ensureDatabase() {
+bool ProjectReview::ensureDatabase(bool create) {
   const ScanCatalogue* catalogue = window_->catalogue();
   if (!catalogue || !catalogue->isDataset()) return false;
-  if (db_for_ == catalogue->path()) return db_.has_value();
+  if (db_for_ == catalogue->path() && (db_ || !create)) return db_.has_value();
   leaveScan();
   db_.reset();
   db_for_ = catalogue->path();
-  auto db = ProjectDatabase::open(ProjectDatabase::defaultPath(catalogue->path()));
+  // Only a dataset that has a database gets one on opening: viewing never writes beside the
+  // data; the first review action creates it.
+  const std::string path = ProjectDatabase::defaultPath(catalogue->path());
+  if (!create && !QFileInfo::exists(QString::fromStdString(path))) return false;
+  auto db = ProjectDatabase::open(path);
   if (!db) {
     reportError(QString::fromStdString(db.message()) + tr(" (review state and locks are off)"));
     return false;
@@ -160,7 +165,7 @@ void ProjectReview::heartbeat() {
 }
 
 void ProjectReview::onScanShown(int index) {
-  if (!ensureDatabase()) {
+  if (!ensureDatabase(false)) {
     window_->setSaveBlocked({});
     return;
   }
@@ -220,7 +225,9 @@ void ProjectReview::showRejection(int index) {
 }
 
 bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
-  if (!ensureDatabase() || shown_ < 0) return false;
+  const int shown = window_->currentIndex();
+  if (!ensureDatabase(true) || shown < 0) return false;
+  if (shown_ != shown) onScanShown(shown);  // a database made just now: lock the scan first
   const std::string scan = scanName(shown_);
   Status s;
   if (state == ReviewState::kRejected) {
@@ -259,7 +266,7 @@ bool ProjectReview::rejectCurrent(const QString& comment) {
 
 bool ProjectReview::showNext(ReviewWork work) {
   const ScanCatalogue* catalogue = window_->catalogue();
-  if (!ensureDatabase() || !catalogue) return false;
+  if (!ensureDatabase(true) || !catalogue) return false;
   std::vector<ReviewState> states(catalogue->size(), ReviewState::kToDo);
   for (std::size_t i = 0; i < catalogue->size(); ++i) {
     auto r = db_->review(catalogue->displayName(i));

@@ -5,7 +5,8 @@
 // and refuses saves while another process holds the lock, adds the time a scan was shown to
 // its editing time, shows a rejected scan's comments and selects their points, and adds
 // Review -> Approve / Reject (with a comment and the current selection) and next scan to do /
-// to review. A database error is shown once; the labels are never touched by it.
+// to review. Opening a dataset uses DATASET/lps-project.sqlite only when it exists; the first
+// review action creates it. A database error is shown once; the labels are never touched by it.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -56,7 +57,7 @@ class ProjectReview : public QObject {
 
  private:
   void onScanShown(int index);
-  bool ensureDatabase();
+  bool ensureDatabase(bool create);
   void leaveScan();
   void lockScan(int index);
   void heartbeat();
