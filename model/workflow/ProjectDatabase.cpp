@@ -170,7 +170,8 @@ Result<int64_t> ProjectDatabase::insertComment(const ScanComment& c) {
 
 Status ProjectDatabase::setState(const std::string& scan, ReviewState state,
                                  const std::string& user, ProjectRole role,
-                                 const std::string& comment) {
+                                 const std::string& comment,
+                                 const std::vector<uint32_t>& comment_points) {
   const std::string what = "cannot set the state of " + scan;
   auto transaction = SqliteTransaction::begin(connection_, what);
   if (!transaction) return transaction.error();
@@ -196,11 +197,12 @@ Status ProjectDatabase::setState(const std::string& scan, ReviewState state,
   const std::string detail =
       std::string(reviewStateName(current->state)) + " -> " + reviewStateName(state);
   if (auto s = recordEvent(scan, user, "state", detail); !s) return s;
-  if (!comment.empty()) {
+  if (!comment.empty() || !comment_points.empty()) {
     ScanComment c;
     c.scan = scan;
     c.author = user;
     c.text = comment;
+    c.points = comment_points;
     if (auto id = insertComment(c); !id) return id.error();
   }
   return (*transaction)->commit();

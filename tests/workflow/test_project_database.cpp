@@ -83,6 +83,8 @@ TEST(ProjectDatabase, StatesAssigneesCommentsTimeAndHistoryRoundTrip) {
     ASSERT_TRUE(db.setState("00/000001", ReviewState::kRejected, "rita", ProjectRole::kReviewer,
                             "see the selection"));
     ASSERT_TRUE(db.setState("00/000002", ReviewState::kLabelled, "bob", ProjectRole::kAnnotator));
+    ASSERT_TRUE(db.setState("00/000002", ReviewState::kRejected, "rita", ProjectRole::kReviewer, "",
+                            {5, 6}));
   }
   // A second connection (as another process would) reads what the first committed.
   ProjectDatabase db = openOrDie(path);
@@ -96,7 +98,10 @@ TEST(ProjectDatabase, StatesAssigneesCommentsTimeAndHistoryRoundTrip) {
   EXPECT_EQ(r.reviewer, std::optional<std::string>("rita"));
   EXPECT_DOUBLE_EQ(r.seconds_spent, 42.5);
   EXPECT_EQ(r.updated_ms, 1'700'000'002'000);
-  EXPECT_EQ((*all)[1].state, ReviewState::kLabelled);
+  EXPECT_EQ((*all)[1].state, ReviewState::kRejected);
+  ASSERT_EQ(db.comments("00/000002")->size(), 1u);
+  EXPECT_EQ(db.comments("00/000002")->front().points, (std::vector<uint32_t>{5, 6}));
+  EXPECT_EQ(db.comments("00/000002")->front().text, "");
   EXPECT_FALSE((*all)[1].assignee);
 
   auto comments = db.comments("00/000001");
@@ -124,7 +129,7 @@ TEST(ProjectDatabase, StatesAssigneesCommentsTimeAndHistoryRoundTrip) {
                 "comment:rita:the car at the left is a truck", "state:rita:in_review -> rejected",
                 "comment:rita:see the selection"}));
   EXPECT_EQ(events->front().at_ms, 1'700'000'000'000);
-  EXPECT_EQ(db.events()->size(), events->size() + 1);
+  EXPECT_EQ(db.events()->size(), events->size() + 3);  // 00/000002: two states, a comment
 }
 
 TEST(ProjectDatabase, OnlyReviewersApproveAndOnlyTheAssignedReviewer) {

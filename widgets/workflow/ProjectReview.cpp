@@ -229,23 +229,15 @@ bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
   if (!ensureDatabase(true) || shown < 0) return false;
   if (shown_ != shown) onScanShown(shown);  // a database made just now: lock the scan first
   const std::string scan = scanName(shown_);
-  Status s;
+  // A rejection keeps the current selection with its comment, in the same transaction.
+  std::vector<uint32_t> points;
   if (state == ReviewState::kRejected) {
-    const auto& selected = window_->selection()->selectedPoints();
-    s = db_->setState(scan, state, me_.user, ProjectRole::kReviewer);
-    if (s) {
-      ScanComment c;
-      c.scan = scan;
-      c.author = me_.user;
-      c.text = comment.toStdString();
-      for (int32_t p : selected) {
-        if (p >= 0) c.points.push_back(static_cast<uint32_t>(p));
-      }
-      if (!c.text.empty() || !c.points.empty()) s = db_->addComment(c).status();
+    for (int32_t p : window_->selection()->selectedPoints()) {
+      if (p >= 0) points.push_back(static_cast<uint32_t>(p));
     }
-  } else {
-    s = db_->setState(scan, state, me_.user, ProjectRole::kReviewer, comment.toStdString());
   }
+  const Status s =
+      db_->setState(scan, state, me_.user, ProjectRole::kReviewer, comment.toStdString(), points);
   if (!s) {
     reportError(QString::fromStdString(s.message()));
     return false;
