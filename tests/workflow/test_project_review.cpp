@@ -63,6 +63,16 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
   ASSERT_TRUE(review->approveCurrent("fine"));
   EXPECT_EQ(navigator->reviewText(0), "approved");
   EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 1 of 3");
+  // The navigator's filters: review state, then assignee.
+  navigator->setReviewFilter("approved", "");
+  EXPECT_FALSE(navigator->isScanHidden(0));
+  EXPECT_TRUE(navigator->isScanHidden(1));
+  EXPECT_TRUE(navigator->isScanHidden(2));
+  navigator->setReviewFilter("", "ALI");
+  EXPECT_FALSE(navigator->isScanHidden(0));
+  EXPECT_TRUE(navigator->isScanHidden(1));
+  navigator->setReviewFilter("", "");
+  EXPECT_FALSE(navigator->isScanHidden(1));
 
   // The scan the other process holds opens read-only, with a banner naming the holder.
   QSignalSpy shown(window.get(), &MainWindow::scanShown);

@@ -1,14 +1,18 @@
 #include "widgets/navigator/ScanNavigatorDock.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <map>
+
+#include "model/workflow/ReviewState.h"
 
 namespace lps {
 
@@ -29,6 +33,22 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
   layout->addWidget(tree_);
+
+  auto* filters = new QHBoxLayout();
+  state_filter_ = new QComboBox(body);
+  state_filter_->addItem(tr("All review states"), QString());
+  for (ReviewState state : allReviewStates()) {
+    state_filter_->addItem(reviewStateLabel(state), QString(reviewStateLabel(state)));
+  }
+  assignee_filter_ = new QLineEdit(body);
+  assignee_filter_->setPlaceholderText(tr("assignee"));
+  assignee_filter_->setClearButtonEnabled(true);
+  filters->addWidget(state_filter_);
+  filters->addWidget(assignee_filter_);
+  layout->addLayout(filters);
+  connect(state_filter_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this] { applyReviewFilter(); });
+  connect(assignee_filter_, &QLineEdit::textChanged, this, [this] { applyReviewFilter(); });
 
   auto* row = new QHBoxLayout();
   auto* previous = new QPushButton(tr("Previous"), body);
@@ -114,6 +134,29 @@ void ScanNavigatorDock::setSequenceProgress(const std::string& sequence, int app
   const auto it = sequence_items_.find(sequence);
   if (it == sequence_items_.end()) return;
   it->second->setText(kReviewColumn, tr("approved %1 of %2").arg(approved).arg(total));
+}
+
+void ScanNavigatorDock::setReviewFilter(const QString& state, const QString& assignee) {
+  const QSignalBlocker block_state(state_filter_), block_assignee(assignee_filter_);
+  const int row = state_filter_->findData(state);
+  state_filter_->setCurrentIndex(row < 0 ? 0 : row);
+  assignee_filter_->setText(assignee);
+  applyReviewFilter();
+}
+
+void ScanNavigatorDock::applyReviewFilter() {
+  const QString state = state_filter_->currentData().toString();
+  const QString assignee = assignee_filter_->text();
+  for (QTreeWidgetItem* item : items_) {
+    const bool shown =
+        (state.isEmpty() || item->text(kReviewColumn) == state) &&
+        (assignee.isEmpty() || item->text(kAssigneeColumn).contains(assignee, Qt::CaseInsensitive));
+    item->setHidden(!shown);
+  }
+}
+
+bool ScanNavigatorDock::isScanHidden(std::size_t index) const {
+  return index < items_.size() && items_[index]->isHidden();
 }
 
 QString ScanNavigatorDock::reviewText(std::size_t index) const {

@@ -11,6 +11,8 @@
 
 #include "model/viewing/ScanCatalogue.h"
 
+class QComboBox;
+class QLineEdit;
 class QSpinBox;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -36,13 +38,20 @@ class ScanNavigatorDock : public QDockWidget {
   QString reviewText(std::size_t index) const;
   QString assigneeText(std::size_t index) const;
   QString sequenceProgressText(const std::string& sequence) const;
+  // Shows only scans in review state `state` (a reviewStateLabel, empty: any) whose assignee
+  // contains `assignee` (empty: anyone). The filter row under the tree sets the same.
+  void setReviewFilter(const QString& state, const QString& assignee);
+  bool isScanHidden(std::size_t index) const;
 
  signals:
   void scanRequested(int index);
 
  private:
   QTreeWidget* tree_;
+  void applyReviewFilter();
   QSpinBox* jump_;
+  QComboBox* state_filter_;
+  QLineEdit* assignee_filter_;
   QLabel* position_;
   std::vector<QTreeWidgetItem*> items_;
   std::map<std::string, QTreeWidgetItem*> sequence_items_;
