@@ -123,6 +123,9 @@ TEST(ProjectReview, ViewingWritesNothingAndTheFirstVerdictCreatesTheDatabase) {
   EXPECT_EQ(db->comments("00/000000")->front().text, "wrong ground");
   EXPECT_EQ(db->comments("00/000000")->front().author, "rita");
   EXPECT_EQ(holderOf(db_path, "00/000000")->owner.pid, static_cast<int64_t>(::getpid()));
+  // Closing the window releases the lock.
+  window.reset();
+  EXPECT_FALSE(holderOf(db_path, "00/000000"));
 }
 
 }  // namespace

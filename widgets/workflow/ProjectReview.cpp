@@ -111,8 +111,9 @@ bool ProjectReview::ensureDatabase(bool create) {
 
 void ProjectReview::leaveScan() {
   heartbeat_->stop();
+  // Uses the remembered name: this also runs while the window is being destroyed.
   if (db_ && shown_ >= 0 && holds_lock_) {
-    const std::string scan = scanName(shown_);
+    const std::string& scan = shown_scan_;
     const double seconds = shown_since_.isValid() ? shown_since_.elapsed() / 1000.0 : 0.0;
     if (seconds > 0.0) db_->addTimeSpent(scan, me_.user, seconds);
     releaseScanLock(*db_, scan, me_);
@@ -123,7 +124,8 @@ void ProjectReview::leaveScan() {
 
 void ProjectReview::lockScan(int index) {
   read_only_reason_.clear();
-  const std::string scan = scanName(index);
+  shown_scan_ = scanName(index);
+  const std::string& scan = shown_scan_;
   auto attempt = acquireScanLock(*db_, scan, me_, stale_after_ms_);
   if (!attempt) {
     reportError(QString::fromStdString(attempt.message()));
@@ -152,7 +154,7 @@ void ProjectReview::lockScan(int index) {
 
 void ProjectReview::heartbeat() {
   if (!db_ || shown_ < 0 || !holds_lock_) return;
-  if (auto s = heartbeatScanLock(*db_, scanName(shown_), me_); !s) {
+  if (auto s = heartbeatScanLock(*db_, shown_scan_, me_); !s) {
     holds_lock_ = false;
     heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());

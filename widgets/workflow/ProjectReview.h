@@ -73,6 +73,7 @@ class ProjectReview : public QObject {
   UserIdentity me_;
   int64_t stale_after_ms_ = kDefaultStaleLockMs;
   int shown_ = -1;
+  std::string shown_scan_;  // "NN/NNNNNN" of shown_
   bool holds_lock_ = false;
   QElapsedTimer shown_since_;
   QTimer* heartbeat_;
