@@ -226,7 +226,7 @@ void MainWindow::createMenus() {
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   model->addAction(load_prediction_);
   installModelWorkflowDocks(this);  // Review menu: failure review and pseudo-label curation
-  ProjectReview::install(this);  // review state, scan locks: the project database
+  ProjectReview::install(this);     // review state, scan locks: the project database
 #ifdef LPS_WITH_INFERENCE
   Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
 #endif
