@@ -1,8 +1,10 @@
 #include "widgets/navigator/ScanNavigatorDock.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -10,11 +12,15 @@
 #include <QVBoxLayout>
 #include <map>
 
+#include "model/workflow/ReviewState.h"
+
 namespace lps {
 
 namespace {
 constexpr int kIndexRole = Qt::UserRole + 1;
-}
+constexpr int kReviewColumn = 2;
+constexpr int kAssigneeColumn = 3;
+}  // namespace
 
 ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"), parent) {
   setObjectName("ScanNavigatorDock");
@@ -22,11 +28,27 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
   tree_ = new QTreeWidget(body);
-  tree_->setColumnCount(2);
-  tree_->setHeaderLabels({tr("Scan"), tr("Status")});
+  tree_->setColumnCount(4);
+  tree_->setHeaderLabels({tr("Scan"), tr("Status"), tr("Review"), tr("Assignee")});
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
   layout->addWidget(tree_);
+
+  auto* filters = new QHBoxLayout();
+  state_filter_ = new QComboBox(body);
+  state_filter_->addItem(tr("All review states"), QString());
+  for (ReviewState state : allReviewStates()) {
+    state_filter_->addItem(reviewStateLabel(state), QString(reviewStateLabel(state)));
+  }
+  assignee_filter_ = new QLineEdit(body);
+  assignee_filter_->setPlaceholderText(tr("assignee"));
+  assignee_filter_->setClearButtonEnabled(true);
+  filters->addWidget(state_filter_);
+  filters->addWidget(assignee_filter_);
+  layout->addLayout(filters);
+  connect(state_filter_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          [this] { applyReviewFilter(); });
+  connect(assignee_filter_, &QLineEdit::textChanged, this, [this] { applyReviewFilter(); });
 
   auto* row = new QHBoxLayout();
   auto* previous = new QPushButton(tr("Previous"), body);
@@ -60,8 +82,9 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
 void ScanNavigatorDock::setCatalogue(const ScanCatalogue& catalogue) {
   tree_->clear();
   items_.clear();
+  sequence_items_.clear();
   current_ = -1;
-  std::map<std::string, QTreeWidgetItem*> sequences;
+  std::map<std::string, QTreeWidgetItem*>& sequences = sequence_items_;
   for (std::size_t i = 0; i < catalogue.size(); ++i) {
     const ScanEntry& e = catalogue.entry(i);
     const QString sequence_name =
@@ -98,6 +121,55 @@ void ScanNavigatorDock::setStatus(std::size_t index, ScanStatus status) {
 
 QString ScanNavigatorDock::statusText(std::size_t index) const {
   return index < items_.size() ? items_[index]->text(1) : QString();
+}
+
+void ScanNavigatorDock::setReview(std::size_t index, const QString& state,
+                                  const QString& assignee) {
+  if (index >= items_.size()) return;
+  items_[index]->setText(kReviewColumn, state);
+  items_[index]->setText(kAssigneeColumn, assignee);
+}
+
+void ScanNavigatorDock::setSequenceProgress(const std::string& sequence, int approved, int total) {
+  const auto it = sequence_items_.find(sequence);
+  if (it == sequence_items_.end()) return;
+  it->second->setText(kReviewColumn, tr("approved %1 of %2").arg(approved).arg(total));
+}
+
+void ScanNavigatorDock::setReviewFilter(const QString& state, const QString& assignee) {
+  const QSignalBlocker block_state(state_filter_), block_assignee(assignee_filter_);
+  const int row = state_filter_->findData(state);
+  state_filter_->setCurrentIndex(row < 0 ? 0 : row);
+  assignee_filter_->setText(assignee);
+  applyReviewFilter();
+}
+
+void ScanNavigatorDock::applyReviewFilter() {
+  const QString state = state_filter_->currentData().toString();
+  const QString assignee = assignee_filter_->text();
+  for (QTreeWidgetItem* item : items_) {
+    const bool shown =
+        (state.isEmpty() || item->text(kReviewColumn) == state) &&
+        (assignee.isEmpty() || item->text(kAssigneeColumn).contains(assignee, Qt::CaseInsensitive));
+    item->setHidden(!shown);
+  }
+}
+
+bool ScanNavigatorDock::isScanHidden(std::size_t index) const {
+  return index < items_.size() && items_[index]->isHidden();
+}
+
+QString ScanNavigatorDock::reviewText(std::size_t index) const {
+  return index < items_.size() ? items_[index]->text(kReviewColumn) : QString();
+}
+
+QString ScanNavigatorDock::assigneeText(std::size_t index) const {
+  return index < items_.size() ? items_[index]->text(kAssigneeColumn) : QString();
+}
+
+QString ScanNavigatorDock::sequenceProgressText(const std::string& sequence) const {
+  const auto it = sequence_items_.find(sequence);
+  return it == sequence_items_.end() ? QString() : it->second->text(kReviewColumn);
 }
 
 }  // namespace lps
