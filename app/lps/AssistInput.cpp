@@ -1,5 +1,6 @@
 #include "app/lps/AssistInput.h"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 
 namespace lps::cli {
@@ -33,6 +34,17 @@ Result<std::vector<ScanEntry>> listAssistScans(const std::string& input,
 std::string assistOutputPath(const std::string& out, const std::string& kind,
                              const ScanEntry& entry) {
   return (fs::path(out) / "sequences" / entry.sequence / kind / (entry.frame + ".label")).string();
+}
+
+void addAssistInputOptions(CLI::App* cmd, std::string& input, std::string& sequences,
+                           std::string& out, const std::string& out_help) {
+  cmd->add_option("input", input,
+                  "SCAN (.bin/.pcd) or DATASET with sequences/NN/velodyne/ (or one sequence "
+                  "folder)")
+      ->required();
+  cmd->add_option("--sequences", sequences,
+                  "Comma-separated sequences of DATASET, e.g. 00,01 (default: all)");
+  cmd->add_option("--out", out, out_help);
 }
 
 }  // namespace lps::cli

@@ -142,14 +142,8 @@ void addClusterCommand(CLI::App& app, Runner& run) {
       "cluster",
       "Object candidates: non-ground points joined on a voxel grid, scored by the share of "
       "labelled thing instances one cluster matches with IoU > 0.5");
-  cmd->add_option(
-         "input", options->input,
-         "SCAN (.bin/.pcd) or DATASET with sequences/NN/velodyne/ (or one sequence folder)")
-      ->required();
-  cmd->add_option("--sequences", options->sequences,
-                  "Comma-separated sequences of DATASET, e.g. 00,01 (default: all)");
-  cmd->add_option(
-      "--out", options->out,
+  addAssistInputOptions(
+      cmd, options->input, options->sequences, options->out,
       "Write OUT/sequences/NN/clusters/NNNNNN.label (cluster as instance id, 0 = none)");
   cmd->add_option("--voxel-size", options->voxel_size, "Voxel edge in metres")
       ->check(CLI::Range(0.01, 10.0));

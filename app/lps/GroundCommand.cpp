@@ -113,14 +113,8 @@ void addGroundCommand(CLI::App& app, Runner& run) {
       "ground",
       "Ground points by region-wise plane fitting (Patchwork++-like), scored against labelled "
       "ground (road, parking, sidewalk, other-ground, terrain, lane-marking; vegetation unscored)");
-  cmd->add_option(
-         "input", options->input,
-         "SCAN (.bin/.pcd) or DATASET with sequences/NN/velodyne/ (or one sequence folder)")
-      ->required();
-  cmd->add_option("--sequences", options->sequences,
-                  "Comma-separated sequences of DATASET, e.g. 00,01 (default: all)");
-  cmd->add_option(
-      "--out", options->out,
+  addAssistInputOptions(
+      cmd, options->input, options->sequences, options->out,
       "Write OUT/sequences/NN/ground/NNNNNN.label (49 other-ground = ground, 0 = rest)");
   cmd->add_option("--sensor-height", options->sensor_height,
                   "Sensor height above the ground in metres (default: estimated per scan)")
