@@ -28,7 +28,7 @@ Result<AggregateAnnotation> AggregateAnnotation::open(const SequenceAggregate& a
     auto doc = AnnotationDocument::create(aggregate.sharedScan(s), std::move(labels), schema,
                                           entry.label_path);
     if (!doc) return doc.error();
-    group.documents_.push_back(std::move(*doc));
+    group.documents_.push_back(std::make_shared<AnnotationDocument>(std::move(*doc)));
   }
   return group;
 }
@@ -39,16 +39,29 @@ bool AggregateAnnotation::isThing(uint32_t semantic) const {
 
 uint32_t AggregateAnnotation::labelOf(uint32_t aggregate_index) const {
   const ScanPointRef ref = aggregate_->locate(aggregate_index);
-  return documents_[ref.scan].labels().raw(ref.point);
+  return documents_[ref.scan]->labels().raw(ref.point);
 }
 
 std::vector<uint32_t> AggregateAnnotation::aggregateLabels() const {
   std::vector<uint32_t> labels;
   labels.reserve(aggregate_->size());
   for (const auto& doc : documents_) {
-    labels.insert(labels.end(), doc.labels().values().begin(), doc.labels().values().end());
+    labels.insert(labels.end(), doc->labels().values().begin(), doc->labels().values().end());
   }
   return labels;
+}
+
+Status AggregateAnnotation::shareDocuments(AnnotationRegistry& registry) {
+  if (!steps_.empty()) return badInput("share the scans' documents before editing them");
+  std::vector<std::shared_ptr<AnnotationDocument>> shared;
+  shared.reserve(documents_.size());
+  for (const auto& doc : documents_) {
+    auto held = registry.adopt(doc);
+    if (!held) return held.error();
+    shared.push_back(std::move(*held));
+  }
+  documents_ = std::move(shared);
+  return Status::ok();
 }
 
 // --- group steps ---------------------------------------------------------------------------
@@ -59,12 +72,12 @@ Status AggregateAnnotation::applyToScans(const std::string& name,
   GroupStep step{name, {}};
   auto roll_back = [&]() {
     for (auto it = step.scans.rbegin(); it != step.scans.rend(); ++it) {
-      documents_[it->scan].undo();
+      documents_[it->scan]->undo();
     }
   };
   for (std::size_t s = 0; s < by_scan.size() && s < documents_.size(); ++s) {
     if (by_scan[s].empty()) continue;
-    AnnotationDocument& doc = documents_[s];
+    AnnotationDocument& doc = *documents_[s];
     const std::size_t before = doc.history().position();
     doc.beginStroke();
     const Status status = edit(doc, s, by_scan[s]);
@@ -91,12 +104,12 @@ Status AggregateAnnotation::undo() {
   if (!canUndo()) return badInput("nothing to undo");
   const GroupStep& step = steps_[position_ - 1];
   for (const ScanStep& s : step.scans) {
-    if (documents_[s.scan].history().position() != s.position_after) {
+    if (documents_[s.scan]->history().position() != s.position_after) {
       return badInput("scan " + aggregate_->entry(s.scan).frame +
                       " was edited outside the aggregate; '" + step.name + "' cannot be undone");
     }
   }
-  for (auto it = step.scans.rbegin(); it != step.scans.rend(); ++it) documents_[it->scan].undo();
+  for (auto it = step.scans.rbegin(); it != step.scans.rend(); ++it) documents_[it->scan]->undo();
   --position_;
   ++revision_;
   return Status::ok();
@@ -106,13 +119,13 @@ Status AggregateAnnotation::redo() {
   if (!canRedo()) return badInput("nothing to redo");
   const GroupStep& step = steps_[position_];
   for (const ScanStep& s : step.scans) {
-    const AnnotationDocument& doc = documents_[s.scan];
+    const AnnotationDocument& doc = *documents_[s.scan];
     if (doc.history().position() + 1 != s.position_after || !doc.canRedo()) {
       return badInput("scan " + aggregate_->entry(s.scan).frame +
                       " was edited outside the aggregate; '" + step.name + "' cannot be redone");
     }
   }
-  for (const ScanStep& s : step.scans) documents_[s.scan].redo();
+  for (const ScanStep& s : step.scans) documents_[s.scan]->redo();
   ++position_;
   ++revision_;
   return Status::ok();
@@ -159,7 +172,7 @@ Status AggregateAnnotation::setMoving(const std::vector<uint32_t>& points, bool 
 std::vector<std::vector<uint32_t>> AggregateAnnotation::instancePoints(uint32_t sequence_id) const {
   std::vector<std::vector<uint32_t>> by_scan(documents_.size());
   for (std::size_t s = 0; s < documents_.size(); ++s) {
-    const PanopticLabels& labels = documents_[s].labels();
+    const PanopticLabels& labels = documents_[s]->labels();
     for (std::size_t i = 0; i < labels.size(); ++i) {
       if (labels.instance(i) == sequence_id && isThing(labels.semantic(i))) {
         by_scan[s].push_back(static_cast<uint32_t>(i));
@@ -223,7 +236,7 @@ Status AggregateAnnotation::propagateInstanceClass(uint32_t sequence_id, uint32_
 
 Result<std::size_t> AggregateAnnotation::linkInstances(const InstanceLinkingOptions& options) {
   std::vector<const PanopticLabels*> labels;
-  for (const auto& doc : documents_) labels.push_back(&doc.labels());
+  for (const auto& doc : documents_) labels.push_back(&doc->labels());
   const InstanceLinks links = lps::linkInstances(*aggregate_, labels, schema_, options);
   // Per scan, the renames worked out on the labels before any of them is applied, so that
   // swapping two ids does not mix their points.
@@ -231,7 +244,7 @@ Result<std::size_t> AggregateAnnotation::linkInstances(const InstanceLinkingOpti
   std::vector<std::vector<uint32_t>> touched(documents_.size());
   std::size_t changed = 0;
   for (std::size_t s = 0; s < documents_.size(); ++s) {
-    const PanopticLabels& scan_labels = documents_[s].labels();
+    const PanopticLabels& scan_labels = documents_[s]->labels();
     std::map<ScanInstanceKey, std::vector<uint32_t>> members;
     for (std::size_t i = 0; i < scan_labels.size(); ++i) {
       const uint32_t semantic = scan_labels.semantic(i);
@@ -264,7 +277,7 @@ std::optional<uint32_t> AggregateAnnotation::freeSequenceId() const {
   std::vector<bool> used(kMaxInstanceId + 1, false);
   uint32_t largest = 0;
   for (const auto& doc : documents_) {
-    for (uint32_t value : doc.labels().values()) {
+    for (uint32_t value : doc->labels().values()) {
       const uint32_t id = PanopticLabels::instanceOf(value);
       used[id] = true;
       largest = std::max(largest, id);
@@ -281,13 +294,13 @@ std::optional<uint32_t> AggregateAnnotation::freeSequenceId() const {
 
 bool AggregateAnnotation::isDirty() const {
   return std::any_of(documents_.begin(), documents_.end(),
-                     [](const AnnotationDocument& d) { return d.isDirty(); });
+                     [](const auto& d) { return d->isDirty(); });
 }
 
 std::vector<std::size_t> AggregateAnnotation::dirtyScans() const {
   std::vector<std::size_t> scans;
   for (std::size_t s = 0; s < documents_.size(); ++s) {
-    if (documents_[s].isDirty()) scans.push_back(s);
+    if (documents_[s]->isDirty()) scans.push_back(s);
   }
   return scans;
 }
@@ -296,7 +309,7 @@ Result<std::size_t> AggregateAnnotation::save() {
   std::size_t saved = 0;
   std::string problems;
   for (std::size_t s : dirtyScans()) {
-    if (auto status = documents_[s].save(); !status) {
+    if (auto status = documents_[s]->save(); !status) {
       problems += (problems.empty() ? "" : "; ") + status.message();
     } else {
       ++saved;

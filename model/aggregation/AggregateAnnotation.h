@@ -7,11 +7,13 @@
 // Instance ids in the aggregate are sequence ids: new ones are unused by every thing class in
 // every scan of the window, so one id names one object through the window.
 //
-// The documents must only be edited through this class while it is in use; undo refuses (and
-// changes nothing) when a scan's history no longer matches the group step.
+// The documents may be shared with other windows (shareDocuments): their edits are the scans'
+// edits here at once. Undo refuses (and changes nothing) when a scan's history no longer matches
+// the group step, e.g. after the main window undid or edited that scan.
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +21,7 @@
 #include "model/aggregation/InstanceLinking.h"
 #include "model/aggregation/SequenceAggregate.h"
 #include "model/annotation/AnnotationDocument.h"
+#include "model/annotation/AnnotationRegistry.h"
 #include "model/core/Result.h"
 #include "model/schema/LabelSchema.h"
 
@@ -35,7 +38,10 @@ class AggregateAnnotation {
 
   const SequenceAggregate& aggregate() const { return *aggregate_; }
   std::size_t scanCount() const { return documents_.size(); }
-  const AnnotationDocument& document(std::size_t scan) const { return documents_[scan]; }
+  const AnnotationDocument& document(std::size_t scan) const { return *documents_[scan]; }
+  // Uses the registry's document of each scan some other window holds (the labels read here are
+  // dropped for it) and shares the others. Only before the first edit; on the UI thread.
+  Status shareDocuments(AnnotationRegistry& registry);
   const LabelSchema& schema() const { return schema_; }
   uint32_t labelOf(uint32_t aggregate_index) const;
   // Labels of every aggregate point, aggregate order (for colouring the view).
@@ -101,7 +107,7 @@ class AggregateAnnotation {
 
   const SequenceAggregate* aggregate_ = nullptr;
   LabelSchema schema_;
-  std::vector<AnnotationDocument> documents_;
+  std::vector<std::shared_ptr<AnnotationDocument>> documents_;
   std::vector<GroupStep> steps_;
   std::size_t position_ = 0;
   uint64_t revision_ = 0;

@@ -186,7 +186,14 @@ void AnnotationDocument::removeObserver(int id) {
 void AnnotationDocument::notify(DocumentChange::Kind kind, std::vector<uint32_t> points) {
   if (observers_.empty()) return;
   DocumentChange change{kind, std::move(points), revision_, isDirty()};
-  for (const auto& [id, observer] : observers_) observer(change);
+  // A copy: with shared documents an observer may add or remove observers while it runs; one
+  // removed meanwhile is not called.
+  const auto observers = observers_;
+  for (const auto& [id, observer] : observers) {
+    const bool still = std::any_of(observers_.begin(), observers_.end(),
+                                   [id = id](const auto& o) { return o.first == id; });
+    if (still) observer(change);
+  }
 }
 
 }  // namespace lps

@@ -10,4 +10,5 @@ lps_add_gtest(test_annotation
     test_scan_export.cpp
     test_provenance_file.cpp
     test_document_disk_changes.cpp
+    test_annotation_registry.cpp
   LIBS lps_model LABELS unit data)
