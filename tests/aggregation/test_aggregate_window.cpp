@@ -9,10 +9,14 @@
 #include <QMenuBar>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolBar>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include "model/io/LabelFile.h"
 #include "tests/aggregation/SimulatedSequenceFiles.h"
@@ -21,6 +25,7 @@
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/aggregation/AggregateWindow.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/ClassPaletteDock.h"
 
 namespace lps {
 namespace {
@@ -56,6 +61,7 @@ class AggregateWindowTest : public ::testing::Test {
     window_->resize(900, 700);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    QApplication::setActiveWindow(window_.get());  // window shortcuts need an active window
     QSignalSpy loaded(window_.get(), &AggregateWindow::loaded);
     window_->openWindow(QString::fromStdString(sim.root()), "00", 0, kScans - 1);
     ASSERT_TRUE(loaded.wait(60000));
@@ -66,6 +72,8 @@ class AggregateWindowTest : public ::testing::Test {
     QApplication::processEvents();
     window_->view()->renderNow();
     window_->setTool(CloudTool::kBox);
+    // These tests check strokes through all depths; VisibleOnly below checks the default.
+    window_->setVisibleOnly(false);
   }
 
   // Draws a box with the 3D view's box tool, holding `modifiers`.
@@ -256,6 +264,120 @@ TEST_F(AggregateWindowTest, PickedInstanceGetsTheClassInEveryScan) {
       }
     }
   }
+}
+
+// Issue 19 item 13: the preview while a box is held is the number of original points (and of
+// scans) the release then edits; with "visible only" (the default) a box takes the points in front
+// and marks edited exactly the scans those points belong to.
+TEST_F(AggregateWindowTest, BoxPreviewCountsThePointsAndScansTheReleaseEdits) {
+  const QRect box(380, 300, 140, 100);
+  const auto expected = pointsUnder(box);
+  std::size_t points = 0, scans = 0;
+  for (const auto& p : expected) {
+    points += p.size();
+    scans += p.empty() ? 0 : 1;
+  }
+  ASSERT_GT(points, 0u);
+  PointCloudView* view = window_->view();
+  QTest::mousePress(view, Qt::LeftButton, Qt::NoModifier, box.topLeft());
+  QMouseEvent move(QEvent::MouseMove, box.bottomRight(), Qt::NoButton, Qt::LeftButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  EXPECT_TRUE(window_->statusText().contains(QString("%1 points in %2 scans").arg(points).arg(scans)))
+      << window_->statusText().toStdString();
+  EXPECT_FALSE(window_->annotation()->canUndo()) << "nothing changes before the release";
+  QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, box.bottomRight());
+  EXPECT_EQ(window_->annotation()->dirtyScans().size(), scans);
+}
+
+TEST_F(AggregateWindowTest, VisibleOnlyTakesThePointsInFrontAndMarksOnlyTheirScans) {
+  window_->setVisibleOnly(false);
+  const QRect box(300, 250, 300, 200);
+  const auto through = pointsUnder(box);
+  // The V key, as in the main window.
+  QTest::keyClick(window_.get(), Qt::Key_V);
+  ASSERT_TRUE(window_->visibleOnly());
+  const auto front = pointsUnder(box);
+  // Independent check of "in front": a visible drawn point is no farther than the depth the
+  // view rendered at its pixel (plus the depth test's tolerance), so it is among the all-depth ones.
+  std::size_t n_through = 0, n_front = 0;
+  std::vector<std::size_t> front_scans;
+  for (std::size_t s = 0; s < kScans; ++s) {
+    const std::set<uint32_t> all(through[s].begin(), through[s].end());
+    for (uint32_t p : front[s]) ASSERT_TRUE(all.count(p)) << "scan " << s << " point " << p;
+    n_through += through[s].size();
+    n_front += front[s].size();
+    if (!front[s].empty()) front_scans.push_back(s);
+  }
+  ASSERT_GT(n_front, 0u);
+  EXPECT_LT(n_front, n_through) << "the aggregate overlaps: some points are behind others";
+  window_->setCurrentClass(72);
+  dragBox(box, Qt::NoModifier);
+  EXPECT_EQ(window_->annotation()->dirtyScans(), front_scans);
+}
+
+TEST_F(AggregateWindowTest, PaletteKeysPickTheClassesOfTheMainPalette) {
+  for (const PaletteEntry& entry : paletteEntries(test::studioSchema())) {
+    if (entry.key.isEmpty() || entry.raw == 0) continue;
+    window_->setCurrentClass(0);
+    QTest::keySequence(window_.get(), entry.key);
+    EXPECT_EQ(window_->currentClass(), entry.raw) << entry.key.toString().toStdString();
+  }
+}
+
+TEST_F(AggregateWindowTest, PropagateClassIsOnScreenAt1200Pixels) {
+  window_->resize(1200, 800);
+  QApplication::sendPostedEvents();
+  QApplication::processEvents();
+  bool shown = false;
+  for (QToolBar* bar : window_->findChildren<QToolBar*>()) {
+    for (QAction* action : bar->actions()) {
+      if (action->text() != QObject::tr("Propagate class")) continue;
+      QWidget* button = bar->widgetForAction(action);
+      shown = button && button->isVisible() &&
+              bar->rect().contains(button->geometry()) && bar->isVisible();
+    }
+  }
+  EXPECT_TRUE(shown) << "not in the toolbar's overflow menu";
+}
+
+TEST_F(AggregateWindowTest, EscapeClosesTheWindowAndCtrlWToo) {
+  QTest::keyClick(window_.get(), Qt::Key_Escape);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !window_->isVisible(); }, 5000));
+  window_->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+  QApplication::setActiveWindow(window_.get());
+  QTest::keyClick(window_.get(), Qt::Key_W, Qt::ControlModifier);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !window_->isVisible(); }, 5000));
+}
+
+TEST(AggregateWindowStart, StrokesStartWithAClassNotUnlabelled) {
+  LPS_REQUIRE_DISPLAY();
+  AggregateWindow plain(test::studioSchema());
+  EXPECT_NE(plain.currentClass(), 0u) << "a first stroke must not erase labels";
+  AggregateWindow from_palette(test::studioSchema(), AggregateWindowOptions().startClass(70));
+  EXPECT_EQ(from_palette.currentClass(), 70u);
+}
+
+TEST(AggregateWindowStart, ACameraTurnWhileLoadingIsKept) {
+  LPS_REQUIRE_DISPLAY();
+  SimulatedDataset sim(3, 5);
+  AggregateWindow window(test::studioSchema());
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QSignalSpy loaded(&window, &AggregateWindow::loaded);
+  window.openWindow(QString::fromStdString(sim.root()), "00", 0, 2);
+  // The user turns the camera while the scans load (what a Navigate drag does to it).
+  vtkCamera* camera = window.view()->renderer()->GetActiveCamera();
+  camera->Azimuth(40.0);
+  camera->Elevation(-20.0);
+  double turned[3];
+  camera->GetPosition(turned);
+  ASSERT_TRUE(loaded.wait(60000));
+  ASSERT_TRUE(loaded.front().at(0).toBool());
+  double now[3];
+  camera->GetPosition(now);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(now[k], turned[k], 1e-6) << "axis " << k;
 }
 
 TEST(AggregateWindowLoading, MissingPosesIsReported) {

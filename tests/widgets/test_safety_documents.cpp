@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <QTest>
+#include <filesystem>
 
 #include "model/io/LabelFile.h"
 #include "tests/support/ScanFiles.h"
@@ -52,6 +53,90 @@ TEST(StudioDocuments, AggregationEditsSurviveAnEditAndSaveOfTheSameScanInTheMain
   std::vector<uint32_t> expected = aggregated.values();
   for (uint32_t i : {10u, 11u, 12u}) expected[i] = PanopticLabels::compose(30, 0);
   EXPECT_EQ(readLabels(label_path).values(), expected);
+}
+
+// Issue 19 item 1 with one document per scan: the aggregation window's box edit is at once the
+// main window's labels of scan 0 (no save, no reload), the navigator marks the touched scans
+// edited, and a main-window edit and save writes both edits; a later save from the aggregation
+// window writes the same document and asks nothing.
+TEST(StudioDocuments, OneDocumentPerScanIsSharedByTheMainAndTheAggregationWindow) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 3);
+  const std::string label_path = dir.file("sequences/00/labels/000000.label");
+  const std::vector<uint32_t> before = readLabels(label_path).values();
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  window->palette()->setCurrentClass(70);  // vegetation
+
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(aggregate));
+  aggregate->view()->renderNow();
+  EXPECT_EQ(aggregate->currentClass(), 70u) << "strokes start with the main palette's class";
+  AnnotationController* editing = window->editing();
+  ASSERT_EQ(&aggregate->annotation()->document(0), editing->document()) << "one document";
+
+  const QRect middle = aggregate->view()->rect().adjusted(200, 150, -200, -150);
+  test::dragAggregateBox(*aggregate, middle);
+  const std::vector<uint32_t> aggregated = aggregate->annotation()->document(0).labels().values();
+  ASSERT_NE(aggregated, before) << "the box edited scan 0";
+  EXPECT_EQ(editing->document()->labels().values(), aggregated) << "shown without a reload";
+  EXPECT_TRUE(editing->isDirty());
+  for (std::size_t s = 0; s < 3; ++s) {
+    const bool touched = aggregate->annotation()->document(s).isDirty();
+    EXPECT_EQ(window->catalogue()->status(s) == ScanStatus::kEdited, touched) << "scan " << s;
+  }
+
+  // A main-window edit on top, saved from the main window: the file holds both edits.
+  window->palette()->setCurrentClass(30);
+  editing->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
+  std::vector<uint32_t> expected = aggregated;
+  for (uint32_t i : {10u, 11u, 12u}) expected[i] = PanopticLabels::compose(30, 0);
+  EXPECT_EQ(aggregate->annotation()->document(0).labels().values(), expected);
+  ASSERT_TRUE(window->saveLabels());
+  EXPECT_EQ(readLabels(label_path).values(), expected);
+  // The aggregation window saves the other scans; scan 0 is clean and equal to its file.
+  ASSERT_TRUE(aggregate->save());
+  EXPECT_EQ(readLabels(label_path).values(), expected);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("sequences/00/labels/000000.mine.label")));
+  aggregate->close();
+  EXPECT_EQ(editing->document()->labels().values(), expected);
+}
+
+// Undo across windows: the main window's undo on scan 0 takes back its own edit, then the
+// aggregation's step on that scan; the aggregation window then refuses its group undo (the scan's
+// history no longer matches) and changes nothing.
+TEST(StudioDocuments, UndoInTheMainWindowReachesTheAggregationStepOfItsScan) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 3);
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  window->palette()->setCurrentClass(70);
+  const std::vector<uint32_t> before = window->editing()->document()->labels().values();
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(aggregate));
+  aggregate->view()->renderNow();
+  test::dragAggregateBox(*aggregate, aggregate->view()->rect().adjusted(200, 150, -200, -150));
+  ASSERT_TRUE(aggregate->annotation()->document(0).isDirty());
+  const std::vector<uint32_t> aggregated = window->editing()->document()->labels().values();
+
+  window->palette()->setCurrentClass(30);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
+  window->undoAction()->trigger();
+  EXPECT_EQ(window->editing()->document()->labels().values(), aggregated);
+  window->undoAction()->trigger();
+  EXPECT_EQ(window->editing()->document()->labels().values(), before);
+  const Status refused = aggregate->undo();
+  EXPECT_FALSE(refused);
+  EXPECT_NE(refused.message().find("edited outside the aggregate"), std::string::npos);
+  EXPECT_EQ(window->editing()->document()->labels().values(), before);
+  window->redoAction()->trigger();
+  EXPECT_EQ(window->editing()->document()->labels().values(), aggregated);
+  EXPECT_TRUE(aggregate->undo()) << "the histories match again";
+  EXPECT_EQ(window->editing()->document()->labels().values(), before);
 }
 
 // A dataset with scan 0 whose label file someone else rewrote (every point vegetation) after the

@@ -10,10 +10,13 @@
 #include <QToolBar>
 #include <QtConcurrent>
 #include <algorithm>
+#include <set>
 
 #include "model/viewing/ScreenSelection.h"
 #include "model/viewing/ViewedScan.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/editing/PaletteKeys.h"
 
 namespace lps {
 
@@ -44,17 +47,7 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
   createActions();
   connect(&watcher_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this,
           &AggregateWindow::onLoaded);
-  connect(view_, &PointCloudView::lassoFinished, this,
-          [this](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
-            report(applyToDisplayPoints(displayPointsInPolygon(std::move(xs), std::move(ys)),
-                                        strokeModeFor(modifiers)),
-                   tr("Edited"));
-          });
-  connect(view_, &PointCloudView::boxFinished, this,
-          [this](QRectF box, Qt::KeyboardModifiers modifiers) {
-            report(applyToDisplayPoints(displayPointsInBox(box), strokeModeFor(modifiers)),
-                   tr("Edited"));
-          });
+  connectShapes();
   connectBrush();
   connect(view_, &PointCloudView::pointPicked, this, [this](int point) {
     if (point < 0) return;
@@ -64,8 +57,117 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
                               .arg(annotation_->scansWithInstance(id).size())
                         : tr("No instance under the click"));
   });
+  shared_recolour_ = new QTimer(this);
+  shared_recolour_->setSingleShot(true);
+  shared_recolour_->setInterval(100);  // a brush stroke elsewhere: one recolour, not one a sample
+  connect(shared_recolour_, &QTimer::timeout, this, [this] {
+    recolour();
+    updateActions();
+  });
+  if (options_.registry) {
+    registry_listener_ = options_.registry->addListener(
+        [this](const std::string& label_path, const DocumentChange&) { onSharedChange(label_path); });
+  }
   resize(1200, 800);
   updateActions();
+}
+
+void AggregateWindow::connectShapes() {
+  // The projection of the shape's first move serves the whole shape: the camera holds still
+  // while a tool is on.
+  auto shape_points = [this](const auto& select) {
+    if (!shape_active_) {
+      shape_projection_ = view_->projectDrawnPoints();
+      shape_eligible_ = eligible(shape_projection_);
+      shape_active_ = true;
+    }
+    return select(shape_projection_, shape_eligible_);
+  };
+  auto box_select = [this](const QRectF& box) {
+    const double r = view_->devicePixelRatioOfView();
+    return [box, r](const ScreenProjection& projection, const std::vector<uint8_t>& ok) {
+      return pointsInScreenBox(projection, ok, static_cast<float>(box.left() * r),
+                               static_cast<float>(box.top() * r),
+                               static_cast<float>(box.right() * r),
+                               static_cast<float>(box.bottom() * r));
+    };
+  };
+  auto lasso_select = [this](std::vector<float> xs, std::vector<float> ys) {
+    const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
+    for (float& x : xs) x *= ratio;
+    for (float& y : ys) y *= ratio;
+    return [xs, ys](const ScreenProjection& projection, const std::vector<uint8_t>& ok) {
+      return pointsInScreenPolygon(projection, ok, xs, ys);
+    };
+  };
+  connect(view_, &PointCloudView::boxMoved, this, [=](QRectF box) {
+    if (annotation_) showPreview(shape_points(box_select(box)));
+  });
+  connect(view_, &PointCloudView::lassoMoved, this,
+          [=](std::vector<float> xs, std::vector<float> ys) {
+            if (annotation_) showPreview(shape_points(lasso_select(std::move(xs), std::move(ys))));
+          });
+  connect(view_, &PointCloudView::boxFinished, this,
+          [=](QRectF box, Qt::KeyboardModifiers modifiers) {
+            if (!annotation_) return;
+            const auto points = shape_points(box_select(box));
+            shape_active_ = false;
+            report(applyToDisplayPoints(points, strokeModeFor(modifiers)), tr("Edited"));
+          });
+  connect(view_, &PointCloudView::lassoFinished, this,
+          [=](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
+            if (!annotation_) return;
+            const auto points = shape_points(lasso_select(std::move(xs), std::move(ys)));
+            shape_active_ = false;
+            report(applyToDisplayPoints(points, strokeModeFor(modifiers)), tr("Edited"));
+          });
+}
+
+std::vector<uint8_t> AggregateWindow::eligible(const ScreenProjection& projection) const {
+  if (!visible_only_) return {};
+  // Seen from the bird's-eye distance (about 90 m) the rendered depth of the cloud sits 2.2% or
+  // more nearer than the points' own depth (measured in test_aggregate_window), beyond the main
+  // window's 2% default: 3% keeps the front surface and still drops what lies a few metres below.
+  return depthVisiblePoints(projection, view_->renderedDepth(),
+                            DepthTestOptions().relativeTolerance(0.03f));
+}
+
+AggregateWindow::StrokePreview AggregateWindow::preview(
+    const std::vector<uint32_t>& display_points) const {
+  StrokePreview out;
+  if (!annotation_ || display_points.empty()) return out;
+  const std::vector<uint32_t> points = subset_.expand(display_points);
+  out.points = points.size();
+  std::set<std::size_t> scans;
+  for (uint32_t p : points) scans.insert(aggregate_->locate(p).scan);
+  out.scans = scans.size();
+  return out;
+}
+
+void AggregateWindow::showPreview(const std::vector<uint32_t>& display_points) {
+  const StrokePreview p = preview(display_points);
+  status_->setText(tr("Stroke: %1 points in %2 scans (%3)")
+                       .arg(p.points)
+                       .arg(p.scans)
+                       .arg(visible_only_ ? tr("visible points only") : tr("all depths")));
+}
+
+QString AggregateWindow::statusText() const { return status_->text(); }
+
+void AggregateWindow::setVisibleOnly(bool on) {
+  visible_only_ = on;
+  if (visible_only_action_->isChecked() != on) visible_only_action_->setChecked(on);
+}
+
+void AggregateWindow::onSharedChange(const std::string& label_path) {
+  if (!annotation_) return;
+  const std::string key = AnnotationRegistry::keyOf(label_path);
+  for (std::size_t s = 0; s < annotation_->scanCount(); ++s) {
+    if (AnnotationRegistry::keyOf(annotation_->document(s).labelPath()) == key) {
+      shared_recolour_->start();
+      return;
+    }
+  }
 }
 
 void AggregateWindow::connectBrush() {
@@ -73,16 +175,21 @@ void AggregateWindow::connectBrush() {
   auto collect = [this](QPointF pos) {
     const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
     const auto points = pointsInScreenStroke(
-        stroke_projection_, {}, static_cast<float>(last_brush_pos_.x()) * ratio,
+        stroke_projection_, stroke_eligible_, static_cast<float>(last_brush_pos_.x()) * ratio,
         static_cast<float>(last_brush_pos_.y()) * ratio, static_cast<float>(pos.x()) * ratio,
         static_cast<float>(pos.y()) * ratio, brush_radius_ * ratio);
     stroke_points_.insert(stroke_points_.end(), points.begin(), points.end());
     last_brush_pos_ = pos;
+    std::sort(stroke_points_.begin(), stroke_points_.end());
+    stroke_points_.erase(std::unique(stroke_points_.begin(), stroke_points_.end()),
+                         stroke_points_.end());
+    showPreview(stroke_points_);
   };
   connect(view_, &PointCloudView::brushPressed, this,
           [this, collect](QPointF pos, Qt::KeyboardModifiers modifiers) {
             if (!annotation_) return;
             stroke_projection_ = view_->projectDrawnPoints();
+            stroke_eligible_ = eligible(stroke_projection_);
             stroke_points_.clear();
             stroke_mode_ = strokeModeFor(modifiers);
             last_brush_pos_ = pos;
@@ -103,7 +210,10 @@ void AggregateWindow::connectBrush() {
   view_->setBrushOutlineRadius(brush_radius_);
 }
 
-AggregateWindow::~AggregateWindow() { watcher_.waitForFinished(); }
+AggregateWindow::~AggregateWindow() {
+  watcher_.waitForFinished();
+  if (options_.registry) options_.registry->removeListener(registry_listener_);
+}
 
 void AggregateWindow::createActions() {
   QToolBar* bar = addToolBar(tr("Aggregate"));
@@ -124,15 +234,7 @@ void AggregateWindow::createActions() {
   connect(box_, &QAction::triggered, this, [this] { setTool(CloudTool::kBox); });
   bar->addSeparator();
 
-  class_box_ = new QComboBox(this);
-  for (const auto& [raw, name] : schema_.rawNames()) {
-    const Rgb c = schema_.rawColor(raw);
-    QPixmap swatch(12, 12);
-    swatch.fill(QColor(c.r, c.g, c.b));
-    class_box_->addItem(QIcon(swatch), QString::fromStdString(name), raw);
-  }
-  class_box_->setToolTip(tr("Class a stroke assigns (Shift: a new instance of it)"));
-  bar->addWidget(class_box_);
+  createClassActions(bar);
   colouring_box_ = new QComboBox(this);
   colouring_box_->addItem(tr("Colour by scan"), static_cast<int>(AggregateColouring::kScan));
   colouring_box_->addItem(tr("Colour by class"), static_cast<int>(AggregateColouring::kClass));
@@ -169,20 +271,77 @@ void AggregateWindow::createActions() {
     if (!annotation_) return;
     report(afterEdit(annotation_->setMoving(last_selection_, true)), tr("Marked moving"));
   });
-  propagate_ = bar->addAction(tr("Propagate class"));
+  // The instance actions on a second row: on one row they fell into the overflow menu at 1200 px.
+  addToolBarBreak();
+  instance_bar_ = addToolBar(tr("Instances"));
+  instance_bar_->setObjectName("aggregate-instances");
+  propagate_ = instance_bar_->addAction(tr("Propagate class"));
   propagate_->setToolTip(tr("The chosen class to the picked instance in every scan"));
   connect(propagate_, &QAction::triggered, this,
           [this] { report(propagateClassToPickedInstance(), tr("Class propagated")); });
-  instance_moving_ = bar->addAction(tr("Instance moving"));
+  instance_moving_ = instance_bar_->addAction(tr("Instance moving"));
   instance_moving_->setToolTip(tr("The picked instance becomes moving in every scan"));
   connect(instance_moving_, &QAction::triggered, this,
           [this] { report(markPickedInstanceMoving(true), tr("Instance marked moving")); });
+
+  visible_only_action_ = bar->addAction(tr("Visible only"));
+  visible_only_action_->setObjectName("aggregate-visible-only");
+  visible_only_action_->setShortcut(QKeySequence(tr("V")));
+  visible_only_action_->setToolTip(tr("Strokes take only the points not hidden behind others (V)"));
+  visible_only_action_->setCheckable(true);
+  visible_only_action_->setChecked(visible_only_);
+  connect(visible_only_action_, &QAction::toggled, this, &AggregateWindow::setVisibleOnly);
+
+  close_ = new QAction(tr("Close"), this);
+  close_->setShortcuts({QKeySequence::Close, QKeySequence(Qt::Key_Escape)});
+  close_->setShortcutContext(Qt::WindowShortcut);
+  connect(close_, &QAction::triggered, this, &QWidget::close);
+  addAction(close_);
+}
+
+void AggregateWindow::createClassActions(QToolBar* bar) {
+  // The main palette's rows and keys, so that a class is the same key in both windows.
+  class_box_ = new QComboBox(this);
+  class_box_->setObjectName("aggregate-class");
+  const std::vector<PaletteEntry> entries = paletteEntries(schema_);
+  for (const PaletteEntry& entry : entries) {
+    const Rgb c = schema_.rawColor(entry.raw);
+    QPixmap swatch(12, 12);
+    swatch.fill(QColor(c.r, c.g, c.b));
+    QString text = QString::fromStdString(schema_.rawName(entry.raw));
+    if (!entry.key.isEmpty()) text += QString("  (%1)").arg(entry.key.toString());
+    class_box_->addItem(QIcon(swatch), text, entry.raw);
+    if (entry.key.isEmpty()) continue;
+    auto* key = new QAction(this);
+    key->setShortcuts(withUsSymbol(entry.key));
+    key->setShortcutContext(Qt::WindowShortcut);
+    const uint32_t raw = entry.raw;
+    connect(key, &QAction::triggered, this, [this, raw] { setCurrentClass(raw); });
+    addAction(key);
+  }
+  class_box_->setToolTip(tr("Class a stroke assigns (Shift: a new instance of it); keys as in "
+                            "the main palette"));
+  // Never "unlabelled" by default: a first stroke would erase labels.
+  uint32_t start = options_.start_class;
+  if (class_box_->findData(start) < 0 || start == 0) {
+    start = 0;
+    for (const PaletteEntry& entry : entries) {
+      if (entry.raw != 0) {
+        start = entry.raw;
+        break;
+      }
+    }
+  }
+  setCurrentClass(start);
+  bar->addWidget(class_box_);
 }
 
 void AggregateWindow::openWindow(const QString& dataset_root, const QString& sequence,
                                  std::size_t first, std::size_t last) {
   if (watcher_.isRunning()) return;
   status_->setText(tr("Loading scans %1-%2 of sequence %3...").arg(first).arg(last).arg(sequence));
+  // The camera is set now: a turn the user makes while the scans load is kept when they arrive.
+  view_->applyCameraPreset(CameraPreset::kBirdsEye);
   const std::string root = dataset_root.toStdString(), seq = sequence.toStdString();
   const LabelSchema schema = schema_;
   const VoxelDisplayOptions display = options_.display;
@@ -221,8 +380,17 @@ void AggregateWindow::onLoaded() {
   subset_ = std::move(result->subset);
   last_selection_.clear();
   picked_instance_ = 0;
+  if (options_.registry) {
+    // Scans another window shows are its documents (with its edits); this window's
+    // labels read for them are dropped.
+    if (Status shared = annotation_->shareDocuments(*options_.registry); !shared) {
+      annotation_.reset();
+      status_->setText(QString::fromStdString(shared.message()));
+      emit loaded(false, QString::fromStdString(shared.message()));
+      return;
+    }
+  }
   view_->setScan(result->display);
-  view_->applyCameraPreset(CameraPreset::kBirdsEye);
   recolour();
   const RegisteredWindow& window = aggregate_->window();
   const QString message = tr("Sequence %1, scans %2-%3: %4 points, %5 drawn")
@@ -239,6 +407,7 @@ void AggregateWindow::onLoaded() {
 
 void AggregateWindow::setTool(CloudTool tool) {
   view_->setTool(tool);
+  shape_active_ = false;  // the camera may have moved since the last shape
   // QVTKOpenGLNativeWidget hands mouse events to VTK before the widget's own handlers run.
   if (QVTKInteractor* interactor = view_->interactor()) {
     if (tool == CloudTool::kNone) {
@@ -281,7 +450,7 @@ std::vector<uint32_t> AggregateWindow::displayPointsInBox(const QRectF& box) con
   if (!annotation_) return {};
   const ScreenProjection projection = view_->projectDrawnPoints();
   const double r = view_->devicePixelRatioOfView();
-  return pointsInScreenBox(projection, {}, static_cast<float>(box.left() * r),
+  return pointsInScreenBox(projection, eligible(projection), static_cast<float>(box.left() * r),
                            static_cast<float>(box.top() * r), static_cast<float>(box.right() * r),
                            static_cast<float>(box.bottom() * r));
 }
@@ -292,7 +461,8 @@ std::vector<uint32_t> AggregateWindow::displayPointsInPolygon(std::vector<float>
   const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
   for (float& x : xs) x *= ratio;
   for (float& y : ys) y *= ratio;
-  return pointsInScreenPolygon(view_->projectDrawnPoints(), {}, xs, ys);
+  const ScreenProjection projection = view_->projectDrawnPoints();
+  return pointsInScreenPolygon(projection, eligible(projection), xs, ys);
 }
 
 Status AggregateWindow::applyToDisplayPoints(const std::vector<uint32_t>& display_points,
@@ -403,6 +573,11 @@ void AggregateWindow::closeEvent(QCloseEvent* event) {
                                               : "cancel";
   }
   if (answer == "cancel") return event->ignore();
+  if (answer == "discard") {
+    // The documents may be shared with the main window: take this window's edits back out.
+    while (annotation_->canUndo() && annotation_->undo()) {
+    }
+  }
   if (answer == "save") {
     auto saved = save();
     if (!saved) {

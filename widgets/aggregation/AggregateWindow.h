@@ -4,15 +4,22 @@
 // and box strokes (the 3D view's tools) select drawn points through all depths; the selection
 // expands to every original point of the selected voxels, and the edit (assign the chosen
 // class, or with Shift a new instance with a sequence-wide id) is one undo step over all
-// affected scans. A click in Navigate mode picks an instance for "propagate class" and
-// "instance moving".
-// Saving writes each edited scan's .label atomically. Loading runs off the UI thread.
+// affected scans. "Visible points only" (V, on by default as in the main window) keeps a stroke
+// to the points not hidden behind others; while a stroke is held the status bar says how many
+// points of how many scans it will change. The class list is the main palette's, with its keys,
+// and starts on the class the main palette has. A click in Navigate mode picks an instance for
+// "propagate class" and "instance moving".
+// With a registry the scans' documents are shared with the main window (an edit here is at once
+// an edit there; see model/annotation/AnnotationRegistry.h for undo across windows).
+// Saving writes each edited scan's .label atomically. Loading runs off the UI thread. Esc and
+// Ctrl+W close the window.
 
 #include <QComboBox>
 #include <QFutureWatcher>
 #include <QLabel>
 #include <QMainWindow>
 #include <QStringList>
+#include <QTimer>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,13 +34,27 @@
 #include "widgets/editing/AnnotationController.h"
 
 class QAction;
+class QToolBar;
 
 namespace lps {
 
 struct AggregateWindowOptions {
   VoxelDisplayOptions display;
-  // Answer to "save changes?" on close ("save", "discard", "cancel"; empty = ask).
+  // Answer to "save changes?" on close ("save", "discard", "cancel"; empty = ask). Discard
+  // undoes this window's edits (the documents may be shared).
   QString unsaved_answer;
+  // Documents shared with other windows; null: this window's own.
+  std::shared_ptr<AnnotationRegistry> registry;
+  // The class strokes start with (the main palette's); 0 = the first class of the palette.
+  uint32_t start_class = 0;
+  AggregateWindowOptions& registryToShare(std::shared_ptr<AnnotationRegistry> v) {
+    registry = std::move(v);
+    return *this;
+  }
+  AggregateWindowOptions& startClass(uint32_t v) {
+    start_class = v;
+    return *this;
+  }
   AggregateWindowOptions& displayOptions(const VoxelDisplayOptions& v) {
     display = v;
     return *this;
@@ -75,13 +96,22 @@ class AggregateWindow : public QMainWindow {
   void setTool(CloudTool tool);
   void setCurrentClass(uint32_t raw);
   uint32_t currentClass() const;
+  void setVisibleOnly(bool on);
+  bool visibleOnly() const { return visible_only_; }
+  // The stroke being drawn: how many original points of how many scans it would change.
+  struct StrokePreview {
+    std::size_t points = 0;
+    std::size_t scans = 0;
+  };
+  StrokePreview preview(const std::vector<uint32_t>& display_points) const;
+  QString statusText() const;
   void setColouring(AggregateColouring colouring);
   AggregateColouring colouring() const { return colouring_; }
 
   // Edits the original points of the voxels of these drawn points (indices into the display
   // subset). kExtendInstance is not offered across scans and assigns the class instead.
   Status applyToDisplayPoints(const std::vector<uint32_t>& display_points, StrokeMode mode);
-  // Drawn points inside a widget-coordinate box, through all depths.
+  // Drawn points inside a widget-coordinate box (visible ones only when visibleOnly()).
   std::vector<uint32_t> displayPointsInBox(const QRectF& box) const;
   // The instance of a drawn point (a click in Navigate mode): its sequence id, 0 for none.
   uint32_t pickInstance(uint32_t display_point);
@@ -114,6 +144,13 @@ class AggregateWindow : public QMainWindow {
   void updateActions();
   std::vector<uint32_t> displayPointsInPolygon(std::vector<float> xs, std::vector<float> ys) const;
   void connectBrush();
+  void connectShapes();
+  void createClassActions(QToolBar* bar);
+  // Points the tools may take now: depth-visible ones when visibleOnly(), else all (empty).
+  std::vector<uint8_t> eligible(const ScreenProjection& projection) const;
+  void showPreview(const std::vector<uint32_t>& display_points);
+  // Another window changed a shared document of this window: recolour soon.
+  void onSharedChange(const std::string& label_path);
   // Recolours and refreshes the actions after a model change; `status` passes through.
   Status afterEdit(Status status);
 
@@ -134,6 +171,17 @@ class AggregateWindow : public QMainWindow {
   QAction* navigate_ = nullptr;
   QAction* lasso_ = nullptr;
   QAction* box_ = nullptr;
+  QAction* visible_only_action_ = nullptr;
+  QAction* close_ = nullptr;
+  QToolBar* instance_bar_ = nullptr;
+  bool visible_only_ = true;
+  // Box and lasso: the projection and eligible points of the shape being drawn.
+  ScreenProjection shape_projection_;
+  std::vector<uint8_t> shape_eligible_;
+  bool shape_active_ = false;
+  std::vector<uint8_t> stroke_eligible_;
+  int registry_listener_ = 0;
+  QTimer* shared_recolour_ = nullptr;
 
   QFutureWatcher<std::shared_ptr<Loaded>> watcher_;
   std::unique_ptr<SequenceAggregate> aggregate_;

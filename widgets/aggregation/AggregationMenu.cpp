@@ -6,6 +6,7 @@
 #include <QMessageBox>
 
 #include "widgets/aggregation/AggregateWindow.h"
+#include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/studio/MainWindow.h"
 
 namespace lps {
@@ -37,7 +38,12 @@ void openAggregate(MainWindow* window) {
       &ok);
   if (!ok) return;
   const ScanRange range = windowStartingAt(index, static_cast<std::size_t>(size), count);
-  auto* aggregate = new AggregateWindow(window->schema(), AggregateWindowOptions(), window);
+  // The main window's documents are shared, and strokes start with its palette's class.
+  auto* aggregate = new AggregateWindow(window->schema(),
+                                        AggregateWindowOptions()
+                                            .registryToShare(window->registry())
+                                            .startClass(window->palette()->currentClass()),
+                                        window);
   aggregate->setObjectName("AggregateWindow");
   aggregate->setWindowFlag(Qt::Window);
   aggregate->setAttribute(Qt::WA_DeleteOnClose);

@@ -454,6 +454,11 @@ void PointCloudView::toolMove(const QMouseEvent& event) {
   } else {
     lasso_xs_.push_back(static_cast<float>(pos.x()));
     lasso_ys_.push_back(static_cast<float>(pos.y()));
+    if (tool_ == CloudTool::kBox) {
+      emit boxMoved(QRectF(QPointF(lasso_xs_.front(), lasso_ys_.front()), pos).normalized());
+    } else if (tool_ == CloudTool::kLasso && lasso_xs_.size() >= 3) {
+      emit lassoMoved(lasso_xs_, lasso_ys_);
+    }
   }
   showToolOutline(pos);
 }

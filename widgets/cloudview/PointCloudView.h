@@ -103,6 +103,9 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   void brushReleased();
   void lassoFinished(std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers);
   void boxFinished(QRectF box, Qt::KeyboardModifiers modifiers);
+  // The shape so far while the button is held (widget coordinates), for a preview.
+  void boxMoved(QRectF box);
+  void lassoMoved(std::vector<float> xs, std::vector<float> ys);
   void brushRadiusWheel(int steps);  // Ctrl + wheel while a tool is active
 
  protected:

@@ -19,39 +19,55 @@ AnnotationController::AnnotationController(LabelSchema schema, EditingOptions op
 
 AnnotationController::~AnnotationController() = default;
 
+Result<std::shared_ptr<AnnotationDocument>> AnnotationController::documentFor(
+    const ViewedScanPtr& scan, const std::string& label_path, bool& made) {
+  made = false;
+  auto make = [&]() -> Result<AnnotationDocument> {
+    made = true;
+    // Labels first, a prediction next (the annotator corrects the network), else nothing.
+    PanopticLabels labels(std::vector<uint32_t>(scan->pointCount(), 0u));
+    Provenance loaded_as = Provenance::kManual;
+    if (scan->hasLabels()) {
+      labels = *scan->labels;
+    } else if (scan->hasPrediction()) {
+      labels = *scan->prediction;
+      loaded_as = Provenance::kPredicted;
+    }
+    // The document shares the scan's points with the view data instead of copying them.
+    std::shared_ptr<const Scan> points(scan, &scan->scan);
+    Result<AnnotationDocument> doc =
+        AnnotationDocument::create(points, std::move(labels), schema_, label_path, {}, loaded_as);
+    // A cached scan may hold labels read before another window saved the file.
+    if (doc && scan->hasLabels()) doc->noteLabelsWereRead(*scan->labels);
+    return doc;
+  };
+  if (registry_) return registry_->acquire(label_path, scan->pointCount(), make);
+  Result<AnnotationDocument> doc = make();
+  if (!doc) return doc.error();
+  return std::make_shared<AnnotationDocument>(std::move(*doc));
+}
+
 bool AnnotationController::open(ViewedScanPtr scan, const std::string& label_path) {
   close(false);
   if (!scan) return false;
-  // Labels first, a prediction next (the annotator corrects the network), else nothing.
-  PanopticLabels labels(std::vector<uint32_t>(scan->pointCount(), 0u));
-  Provenance loaded_as = Provenance::kManual;
-  if (scan->hasLabels()) {
-    labels = *scan->labels;
-  } else if (scan->hasPrediction()) {
-    labels = *scan->prediction;
-    loaded_as = Provenance::kPredicted;
-  }
-  // The document shares the scan's points with the view data instead of copying them.
-  std::shared_ptr<const Scan> points(scan, &scan->scan);
-  Result<AnnotationDocument> made =
-      AnnotationDocument::create(points, std::move(labels), schema_, label_path, {}, loaded_as);
-  if (!made) {
-    emit editRejected(QString::fromStdString(made.message()));
+  bool made = false;
+  Result<std::shared_ptr<AnnotationDocument>> doc = documentFor(scan, label_path, made);
+  if (!doc) {
+    emit editRejected(QString::fromStdString(doc.message()));
     return false;
   }
-  // A cached scan may hold labels read before another window saved the file.
-  if (scan->hasLabels()) made->noteLabelsWereRead(*scan->labels);
   scan_ = std::move(scan);
-  document_.emplace(std::move(made.value()));
+  document_ = std::move(*doc);
   document_->enableAutosave(JournalOptions().syncIntervalSeconds(options_.autosave_sync_seconds));
-  document_->addObserver([this](const DocumentChange& change) {
+  observer_id_ = document_->addObserver([this](const DocumentChange& change) {
     if (!change.points.empty()) emit labelsChanged(change.points);
     emit historyChanged();
   });
   active_instance_.reset();
   autosave_warned_ = false;
   emit documentOpened();
-  if (document_->hasRecoverableJournal()) {
+  // A document another window holds was offered its journal when it was made.
+  if (made && document_->hasRecoverableJournal()) {
     const QString path = QString::fromStdString(label_path);
     const RecoveryChoice choice = ask_recovery_ ? ask_recovery_(path) : RecoveryChoice::kKeep;
     if (choice == RecoveryChoice::kRecover) {
@@ -80,7 +96,8 @@ void AnnotationController::close(bool discard_journal) {
     else
       check(document_->flushAutosave());
   }
-  const bool had = document_.has_value();
+  const bool had = document_ != nullptr;
+  if (document_) document_->removeObserver(observer_id_);
   document_.reset();
   scan_.reset();
   editable_.clear();

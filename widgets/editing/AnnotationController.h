@@ -1,6 +1,7 @@
 #pragma once
-// The editing side of the window: owns the AnnotationDocument of the scan on screen (made from
-// the loaded labels when the scan is shown), turns tool strokes into document edits (only on
+// The editing side of the window: holds the AnnotationDocument of the scan on screen (made from
+// the loaded labels when the scan is shown, or the one another window holds for the same label
+// file when a registry is set: see model/annotation/AnnotationRegistry.h), turns tool strokes into document edits (only on
 // the points the filters leave editable), runs the autosave timer and reports what changed so
 // that the views recolour just those points. It knows no view; the window wires it up.
 
@@ -9,11 +10,13 @@
 #include <QTimer>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "model/annotation/AnnotationDocument.h"
+#include "model/annotation/AnnotationRegistry.h"
 #include "model/viewing/ViewedScan.h"
 
 namespace lps {
@@ -48,15 +51,17 @@ class AnnotationController : public QObject {
   ~AnnotationController() override;
 
   void setRecoveryQuestion(RecoveryQuestion question) { ask_recovery_ = std::move(question); }
+  // Documents come from (and are shared through) `registry`, which must outlive this object.
+  void setRegistry(AnnotationRegistry* registry) { registry_ = registry; }
 
   // A new document for `scan` (its labels, else its prediction, else all unlabelled), saving to
   // `label_path`. Offers the journal's edits when there is one. False: the error was reported.
   bool open(ViewedScanPtr scan, const std::string& label_path);
   // Forgets the document; `discard_journal` removes its autosave journal too.
   void close(bool discard_journal);
-  bool hasDocument() const { return document_.has_value(); }
-  AnnotationDocument* document() { return document_ ? &*document_ : nullptr; }
-  const AnnotationDocument* document() const { return document_ ? &*document_ : nullptr; }
+  bool hasDocument() const { return document_ != nullptr; }
+  AnnotationDocument* document() { return document_.get(); }
+  const AnnotationDocument* document() const { return document_.get(); }
   const ViewedScanPtr& scan() const { return scan_; }
   bool isDirty() const { return document_ && document_->isDirty(); }
 
@@ -99,6 +104,10 @@ class AnnotationController : public QObject {
   void autosaveProblem(QString message);
 
  private:
+  // The registry's document of the label file, else a new one from the scan's labels.
+  Result<std::shared_ptr<AnnotationDocument>> documentFor(const ViewedScanPtr& scan,
+                                                          const std::string& label_path,
+                                                          bool& made);
   std::vector<uint32_t> editableOnly(std::vector<uint32_t> points) const;
   void applySample(std::vector<uint32_t> points);
   void tickAutosave();
@@ -107,7 +116,9 @@ class AnnotationController : public QObject {
   EditingOptions options_;
   RecoveryQuestion ask_recovery_;
   ViewedScanPtr scan_;
-  std::optional<AnnotationDocument> document_;
+  AnnotationRegistry* registry_ = nullptr;
+  std::shared_ptr<AnnotationDocument> document_;
+  int observer_id_ = 0;
   std::vector<uint8_t> editable_;
   uint32_t current_class_ = 0;
   std::optional<InstanceRef> active_instance_;

@@ -167,6 +167,8 @@ class MainWindow : public QMainWindow {
   // when it is the scan on screen (its unsaved edits and journal are dropped).
   void reloadLabelsFromDisk(int index);
   QString keyMapText() const;
+  // The documents of the scans this window and the aggregation windows it opens show.
+  const std::shared_ptr<AnnotationRegistry>& registry() const { return registry_; }
   QAction* undoAction() const { return undo_; }
   QAction* redoAction() const { return redo_; }
 
@@ -203,6 +205,9 @@ class MainWindow : public QMainWindow {
   // The answer to a label file that changed on disk (StudioOptions::disk_change_answer).
   QString askAboutDiskChange(const QString& label_path);
   void onLabelsChanged(const std::vector<uint32_t>& points);
+  // Another window edited a shared document: the navigator marks its scan edited.
+  void onSharedDocumentChanged(const std::string& label_path, const DocumentChange& change);
+  int indexOfLabelFile(const std::string& label_path) const;
   void updateToolInfo();  // the status bar's active tool and brush radius
   void refreshEditingPanels();
   void updateHistoryActions();
@@ -263,6 +268,7 @@ class MainWindow : public QMainWindow {
   QAction* shortcuts_ = nullptr;
 
   // editing
+  std::shared_ptr<AnnotationRegistry> registry_ = std::make_shared<AnnotationRegistry>();
   AnnotationController* editing_ = nullptr;
   ClassPaletteDock* palette_ = nullptr;
   InstancePanelDock* instance_panel_ = nullptr;

@@ -27,6 +27,7 @@
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditFilterDock.h"
 #include "widgets/editing/InstancePanelDock.h"
+#include "widgets/editing/PaletteKeys.h"
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/rangeview/RangeImageView.h"
@@ -43,25 +44,15 @@ namespace {
 constexpr float kCloudBrushScale = 4.f;  // 3D brush radius in screen pixels per range pixel
 constexpr int kPanelRefreshMs = 150;     // instance list and counts follow a stroke, not a sample
 
-// Shift+digit arrives as the digit's symbol on a US keyboard; accept both spellings.
-QList<QKeySequence> withUsSymbol(const QKeySequence& key) {
-  static const int symbols[10] = {Qt::Key_ParenRight,  Qt::Key_Exclam,    Qt::Key_At,
-                                  Qt::Key_NumberSign,  Qt::Key_Dollar,    Qt::Key_Percent,
-                                  Qt::Key_AsciiCircum, Qt::Key_Ampersand, Qt::Key_Asterisk,
-                                  Qt::Key_ParenLeft};
-  QList<QKeySequence> keys{key};
-  const int combined = key[0];
-  const int code = combined & ~Qt::KeyboardModifierMask;
-  if (code >= Qt::Key_0 && code <= Qt::Key_9) {
-    keys << QKeySequence((combined & Qt::KeyboardModifierMask) + symbols[code - Qt::Key_0]);
-  }
-  return keys;
-}
 
 }  // namespace
 
 void MainWindow::createEditing() {
   editing_ = new AnnotationController(schema_, options_.editing, this);
+  editing_->setRegistry(registry_.get());
+  registry_->addListener([this](const std::string& label_path, const DocumentChange& change) {
+    onSharedDocumentChanged(label_path, change);
+  });
   using Choice = AnnotationController::RecoveryChoice;
   editing_->setRecoveryQuestion([this](const QString& label_path) {
     const QString& answer = options_.recovery_answer;
@@ -611,23 +602,47 @@ bool MainWindow::exportEditedScans(const QString& folder) {
   return true;
 }
 
+int MainWindow::indexOfLabelFile(const std::string& label_path) const {
+  if (!catalogue_) return -1;
+  const std::string key = AnnotationRegistry::keyOf(label_path);
+  const auto& entries = catalogue_->entries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (AnnotationRegistry::keyOf(entries[i].label_path) == key) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void MainWindow::onSharedDocumentChanged(const std::string& label_path,
+                                         const DocumentChange& change) {
+  if (change.kind == DocumentChange::Kind::kSaved || !change.dirty) return;
+  const int index = indexOfLabelFile(label_path);
+  if (index < 0 || !catalogue_) return;
+  catalogue_->setStatus(static_cast<std::size_t>(index), ScanStatus::kEdited);
+  navigator_->setStatus(static_cast<std::size_t>(index), ScanStatus::kEdited);
+}
+
 void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
   if (!catalogue_) return;
-  std::error_code ec;
   for (const QString& saved : label_paths) {
-    const fs::path path = fs::weakly_canonical(saved.toStdString(), ec);
-    const auto& entries = catalogue_->entries();
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-      if (fs::weakly_canonical(entries[i].label_path, ec) != path) continue;
-      const int index = static_cast<int>(i);
-      edited_scans_[index] = entries[i].label_path;
-      catalogue_->setStatus(i, ScanStatus::kSaved);
-      navigator_->setStatus(i, ScanStatus::kSaved);
-      // The scan on screen follows the file unless it has edits of its own: then its next save
-      // finds the file changed and asks.
-      if (index != current_index_ || !editing_->isDirty()) reloadLabelsFromDisk(index);
-      break;
+    const int index = indexOfLabelFile(saved.toStdString());
+    if (index < 0) continue;
+    const auto i = static_cast<std::size_t>(index);
+    edited_scans_[index] = catalogue_->entries()[i].label_path;
+    catalogue_->setStatus(i, ScanStatus::kSaved);
+    navigator_->setStatus(i, ScanStatus::kSaved);
+    const AnnotationDocument* doc = editing_->document();
+    if (index == current_index_ && doc &&
+        AnnotationRegistry::keyOf(doc->labelPath()) == AnnotationRegistry::keyOf(saved.toStdString())) {
+      // The scan on screen is the document that was saved: only the cache needs its labels.
+      auto fresh = std::make_shared<ViewedScan>(*current_);
+      fresh->labels = doc->labels();
+      current_ = fresh;
+      loader_->replace(index, current_);
+      continue;
     }
+    // A cached copy (or a document of another file) follows the file unless it has edits of
+    // its own: then its next save finds the file changed and asks.
+    if (index != current_index_ || !editing_->isDirty()) reloadLabelsFromDisk(index);
   }
 }
 
