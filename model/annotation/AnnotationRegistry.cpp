@@ -91,8 +91,9 @@ int AnnotationRegistry::addListener(RegistryListener listener) {
 
 void AnnotationRegistry::removeListener(int id) {
   auto& list = listeners_->list;
-  list.erase(std::remove_if(list.begin(), list.end(), [id](const auto& l) { return l.first == id; }),
-             list.end());
+  list.erase(
+      std::remove_if(list.begin(), list.end(), [id](const auto& l) { return l.first == id; }),
+      list.end());
 }
 
 }  // namespace lps

@@ -4,6 +4,8 @@
 // several scans, undo, and the files back to their original bytes.
 
 #include <gtest/gtest.h>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include <QMenu>
 #include <QMenuBar>
@@ -14,9 +16,6 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
-
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include "model/io/LabelFile.h"
 #include "tests/aggregation/SimulatedSequenceFiles.h"
@@ -283,7 +282,8 @@ TEST_F(AggregateWindowTest, BoxPreviewCountsThePointsAndScansTheReleaseEdits) {
   QMouseEvent move(QEvent::MouseMove, box.bottomRight(), Qt::NoButton, Qt::LeftButton,
                    Qt::NoModifier);
   QApplication::sendEvent(view, &move);
-  EXPECT_TRUE(window_->statusText().contains(QString("%1 points in %2 scans").arg(points).arg(scans)))
+  EXPECT_TRUE(
+      window_->statusText().contains(QString("%1 points in %2 scans").arg(points).arg(scans)))
       << window_->statusText().toStdString();
   EXPECT_FALSE(window_->annotation()->canUndo()) << "nothing changes before the release";
   QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, box.bottomRight());
@@ -299,7 +299,8 @@ TEST_F(AggregateWindowTest, VisibleOnlyTakesThePointsInFrontAndMarksOnlyTheirSca
   ASSERT_TRUE(window_->visibleOnly());
   const auto front = pointsUnder(box);
   // Independent check of "in front": a visible drawn point is no farther than the depth the
-  // view rendered at its pixel (plus the depth test's tolerance), so it is among the all-depth ones.
+  // view rendered at its pixel (plus the depth test's tolerance), so it is among the all-depth
+  // ones.
   std::size_t n_through = 0, n_front = 0;
   std::vector<std::size_t> front_scans;
   for (std::size_t s = 0; s < kScans; ++s) {
@@ -334,8 +335,8 @@ TEST_F(AggregateWindowTest, PropagateClassIsOnScreenAt1200Pixels) {
     for (QAction* action : bar->actions()) {
       if (action->text() != QObject::tr("Propagate class")) continue;
       QWidget* button = bar->widgetForAction(action);
-      shown = button && button->isVisible() &&
-              bar->rect().contains(button->geometry()) && bar->isVisible();
+      shown = button && button->isVisible() && bar->rect().contains(button->geometry()) &&
+              bar->isVisible();
     }
   }
   EXPECT_TRUE(shown) << "not in the toolbar's overflow menu";

@@ -74,9 +74,8 @@ TEST(AnnotationRegistry, AScanOfAnotherSizeIsRefused) {
   const std::string path = dir.file("000000.label");
   auto held = registry.adopt(sharedDocument(path));
   ASSERT_TRUE(held);
-  auto refused = registry.acquire(path, 21, [&]() -> Result<AnnotationDocument> {
-    return TwentyPointScan::document(path);
-  });
+  auto refused = registry.acquire(
+      path, 21, [&]() -> Result<AnnotationDocument> { return TwentyPointScan::document(path); });
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.message().find("not the same scan"), std::string::npos) << refused.message();
 }

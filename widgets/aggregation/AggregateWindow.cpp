@@ -66,7 +66,9 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
   });
   if (options_.registry) {
     registry_listener_ = options_.registry->addListener(
-        [this](const std::string& label_path, const DocumentChange&) { onSharedChange(label_path); });
+        [this](const std::string& label_path, const DocumentChange&) {
+          onSharedChange(label_path);
+        });
   }
   resize(1200, 800);
   updateActions();
@@ -86,10 +88,9 @@ void AggregateWindow::connectShapes() {
   auto box_select = [this](const QRectF& box) {
     const double r = view_->devicePixelRatioOfView();
     return [box, r](const ScreenProjection& projection, const std::vector<uint8_t>& ok) {
-      return pointsInScreenBox(projection, ok, static_cast<float>(box.left() * r),
-                               static_cast<float>(box.top() * r),
-                               static_cast<float>(box.right() * r),
-                               static_cast<float>(box.bottom() * r));
+      return pointsInScreenBox(
+          projection, ok, static_cast<float>(box.left() * r), static_cast<float>(box.top() * r),
+          static_cast<float>(box.right() * r), static_cast<float>(box.bottom() * r));
     };
   };
   auto lasso_select = [this](std::vector<float> xs, std::vector<float> ys) {
@@ -319,8 +320,9 @@ void AggregateWindow::createClassActions(QToolBar* bar) {
     connect(key, &QAction::triggered, this, [this, raw] { setCurrentClass(raw); });
     addAction(key);
   }
-  class_box_->setToolTip(tr("Class a stroke assigns (Shift: a new instance of it); keys as in "
-                            "the main palette"));
+  class_box_->setToolTip(
+      tr("Class a stroke assigns (Shift: a new instance of it); keys as in "
+         "the main palette"));
   // Never "unlabelled" by default: a first stroke would erase labels.
   uint32_t start = options_.start_class;
   if (class_box_->findData(start) < 0 || start == 0) {

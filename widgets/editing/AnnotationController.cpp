@@ -17,7 +17,10 @@ AnnotationController::AnnotationController(LabelSchema schema, EditingOptions op
   connect(&autosave_timer_, &QTimer::timeout, this, &AnnotationController::tickAutosave);
 }
 
-AnnotationController::~AnnotationController() = default;
+AnnotationController::~AnnotationController() {
+  // Another window may hold the document on: it must not call back into this object.
+  if (document_) document_->removeObserver(observer_id_);
+}
 
 Result<std::shared_ptr<AnnotationDocument>> AnnotationController::documentFor(
     const ViewedScanPtr& scan, const std::string& label_path, bool& made) {

@@ -1,9 +1,10 @@
 #pragma once
 // The editing side of the window: holds the AnnotationDocument of the scan on screen (made from
 // the loaded labels when the scan is shown, or the one another window holds for the same label
-// file when a registry is set: see model/annotation/AnnotationRegistry.h), turns tool strokes into document edits (only on
-// the points the filters leave editable), runs the autosave timer and reports what changed so
-// that the views recolour just those points. It knows no view; the window wires it up.
+// file when a registry is set: see model/annotation/AnnotationRegistry.h), turns tool strokes into
+// document edits (only on the points the filters leave editable), runs the autosave timer and
+// reports what changed so that the views recolour just those points. It knows no view; the window
+// wires it up.
 
 #include <QObject>
 #include <QString>

@@ -44,7 +44,6 @@ namespace {
 constexpr float kCloudBrushScale = 4.f;  // 3D brush radius in screen pixels per range pixel
 constexpr int kPanelRefreshMs = 150;     // instance list and counts follow a stroke, not a sample
 
-
 }  // namespace
 
 void MainWindow::createEditing() {
@@ -632,7 +631,8 @@ void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
     navigator_->setStatus(i, ScanStatus::kSaved);
     const AnnotationDocument* doc = editing_->document();
     if (index == current_index_ && doc &&
-        AnnotationRegistry::keyOf(doc->labelPath()) == AnnotationRegistry::keyOf(saved.toStdString())) {
+        AnnotationRegistry::keyOf(doc->labelPath()) ==
+            AnnotationRegistry::keyOf(saved.toStdString())) {
       // The scan on screen is the document that was saved: only the cache needs its labels.
       auto fresh = std::make_shared<ViewedScan>(*current_);
       fresh->labels = doc->labels();
