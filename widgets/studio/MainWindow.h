@@ -221,6 +221,10 @@ class MainWindow : public QMainWindow {
   LabelSchema schema_;
   StudioOptions options_;
   std::optional<ScanCatalogue> catalogue_;
+  // Label file key (AnnotationRegistry::keyOf) -> catalogue index, built on first use for the
+  // catalogue of that path and size: canonical paths cost a file-system call each.
+  mutable std::map<std::string, int> label_file_index_;
+  mutable std::string label_file_index_of_;
   ViewedScanPtr current_;
   int current_index_ = -1;
   ColourMode mode_ = ColourMode::kSemantic;

@@ -603,19 +603,26 @@ bool MainWindow::exportEditedScans(const QString& folder) {
 
 int MainWindow::indexOfLabelFile(const std::string& label_path) const {
   if (!catalogue_) return -1;
-  const std::string key = AnnotationRegistry::keyOf(label_path);
-  const auto& entries = catalogue_->entries();
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    if (AnnotationRegistry::keyOf(entries[i].label_path) == key) return static_cast<int>(i);
+  const std::string catalogue_id = catalogue_->path() + "#" + std::to_string(catalogue_->size());
+  if (label_file_index_of_ != catalogue_id) {
+    label_file_index_.clear();
+    const auto& entries = catalogue_->entries();
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      label_file_index_.emplace(AnnotationRegistry::keyOf(entries[i].label_path),
+                                static_cast<int>(i));
+    }
+    label_file_index_of_ = catalogue_id;
   }
-  return -1;
+  auto it = label_file_index_.find(AnnotationRegistry::keyOf(label_path));
+  return it == label_file_index_.end() ? -1 : it->second;
 }
 
 void MainWindow::onSharedDocumentChanged(const std::string& label_path,
                                          const DocumentChange& change) {
-  if (change.kind == DocumentChange::Kind::kSaved || !change.dirty) return;
+  if (change.kind == DocumentChange::Kind::kSaved || !change.dirty || !catalogue_) return;
   const int index = indexOfLabelFile(label_path);
-  if (index < 0 || !catalogue_) return;
+  if (index < 0 || catalogue_->status(static_cast<std::size_t>(index)) == ScanStatus::kEdited)
+    return;
   catalogue_->setStatus(static_cast<std::size_t>(index), ScanStatus::kEdited);
   navigator_->setStatus(static_cast<std::size_t>(index), ScanStatus::kEdited);
 }
