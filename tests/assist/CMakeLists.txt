@@ -4,7 +4,7 @@ lps_add_gtest(test_assist
 
 # Runs the built `lps` binary.
 lps_add_gtest(test_assist_cli
-  SOURCES test_assist_cli.cpp
+  SOURCES test_assist_cli.cpp test_carry_over_cli.cpp
   LIBS lps_model nlohmann_json::nlohmann_json LABELS unit data)
 add_dependencies(test_assist_cli lps)
 
@@ -16,3 +16,11 @@ if(TARGET lps_widgets)
     LIBS lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_assist_gui PROPERTIES AUTOMOC ON)
 endif()
+
+lps_add_gtest(test_carry_over
+  SOURCES test_label_carry_over.cpp
+  LIBS lps_model LABELS unit)
+
+lps_add_gtest(test_click_segment
+  SOURCES test_click_segmentation.cpp
+  LIBS lps_model LABELS unit)

@@ -29,7 +29,7 @@ Result<std::shared_ptr<AnnotationDocument>> AnnotationController::documentFor(
     made = true;
     // Labels first, a prediction next (the annotator corrects the network), else nothing.
     PanopticLabels labels(std::vector<uint32_t>(scan->pointCount(), 0u));
-    Provenance loaded_as = Provenance::kManual;
+    Provenance loaded_as = Provenance::kGroundTruth;
     if (scan->hasLabels()) {
       labels = *scan->labels;
     } else if (scan->hasPrediction()) {

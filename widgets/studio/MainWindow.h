@@ -98,8 +98,17 @@ class MainWindow : public QMainWindow {
                       QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // A dataset folder or one scan file. False (and the error reported) when it cannot be opened.
-  bool openPath(const QString& path);
+  // A dataset folder or one scan file, showing scan `first_scan` (0 when out of range). False
+  // (and the error reported) when it cannot be opened.
+  bool openPath(const QString& path, int first_scan = 0);
+  // Start-up without a path: the dataset and scan of the last session (QSettings "lastPath",
+  // "lastScan"). False when there is none or it cannot be opened.
+  bool reopenLastScan();
+  // The open dataset's folder (a single scan's folder), empty when none: where file dialogs
+  // start.
+  QString datasetFolder() const;
+  // Scans other than the one on screen whose autosave journal waits (named in the status bar).
+  QStringList scansWithJournals() const;
   void showScan(int index);
   void showNext();
   void showPrevious();
@@ -154,6 +163,10 @@ class MainWindow : public QMainWindow {
   void setIncludeHidden(bool on);
   bool includeHidden() const { return include_hidden_; }
   bool saveLabels();
+  // While `reason` is not empty, saves of the open scan are refused with it (another process
+  // holds the scan's lock: widgets/workflow/ProjectReview).
+  void setSaveBlocked(const QString& reason) { save_blocked_ = reason; }
+  const QString& saveBlocked() const { return save_blocked_; }
   // Saves into another dataset folder (DATASET/sequences/NN/labels/NNNNNN.label).
   bool saveLabelsToDataset(const QString& dataset_folder);
   // Writes the scans edited in this session (of the current scan's sequence) in SemanticKITTI
@@ -230,6 +243,7 @@ class MainWindow : public QMainWindow {
   ColourMode mode_ = ColourMode::kSemantic;
   ColouringOptions colouring_;
   RecentDatasets recent_;
+  std::vector<std::size_t> journal_scans_;  // found when the dataset opened
 
   QSplitter* splitter_ = nullptr;
   RangeImagePanel* range_panel_ = nullptr;
@@ -258,6 +272,7 @@ class MainWindow : public QMainWindow {
   QAction* taller_rows_ = nullptr;
   QAction* shorter_rows_ = nullptr;
   QAction* reset_range_view_ = nullptr;
+  QAction* fit_range_width_ = nullptr;  // QSettings "rangeFitWidth"
   QAction* camera_birds_eye_ = nullptr;
   QAction* camera_driver_ = nullptr;
   QAction* camera_orbit_ = nullptr;
@@ -281,6 +296,7 @@ class MainWindow : public QMainWindow {
   float brush_radius_ = 3.f;
   bool visible_only_ = true;
   bool include_hidden_ = false;
+  QString save_blocked_;
   std::vector<Rgb> point_colours_;  // what the views were drawn with, patched per edit
   std::shared_ptr<const PanopticLabels> display_labels_;  // setDisplayOverride
   std::vector<uint8_t> display_mask_;
@@ -306,6 +322,7 @@ class MainWindow : public QMainWindow {
   QAction* bigger_brush_ = nullptr;
   QAction* smaller_brush_ = nullptr;
   QAction* keys_ = nullptr;
+  QAction* all_classes_ = nullptr;  // palette mode, kept in QSettings "paletteAllClasses"
 };
 
 }  // namespace lps
