@@ -11,4 +11,5 @@ lps_add_gtest(test_annotation
     test_provenance_file.cpp
     test_small_instances.cpp
     test_document_disk_changes.cpp
+    test_annotation_registry.cpp
   LIBS lps_model LABELS unit data)
