@@ -18,9 +18,9 @@ double yawDegrees(double x, double y) {
   return yaw < 0.0 ? yaw + 360.0 : yaw;
 }
 
-// The sensor's path during one sweep: GroundPose::advanced's motion, with the start heading's
-// cosine and sine computed once, and the heading's handed out with the position, so that a
-// firing costs one sincos for its heading (none when driving straight).
+// The ego's path at constant speed (m/s, along the heading) and yaw rate (rad/s), with the start
+// heading's cosine and sine computed once and the heading's handed out with the position, so
+// that a firing of a sweep costs one sincos for its heading (none when driving straight).
 class SweepMotion {
  public:
   SweepMotion(const GroundPose& start, double speed, double yaw_rate)
@@ -54,14 +54,9 @@ class SweepMotion {
 
 GroundPose GroundPose::advanced(double speed, double yaw_rate, double dt) const {
   GroundPose out = *this;
+  double c, s;
+  SweepMotion(*this, speed, yaw_rate).at(dt, out.x, out.y, c, s);
   out.heading = heading + yaw_rate * dt;
-  if (std::abs(yaw_rate) < 1e-9) {
-    out.x += speed * dt * std::cos(heading);
-    out.y += speed * dt * std::sin(heading);
-  } else {
-    out.x += speed / yaw_rate * (std::sin(out.heading) - std::sin(heading));
-    out.y += speed / yaw_rate * (std::cos(heading) - std::cos(out.heading));
-  }
   return out;
 }
 

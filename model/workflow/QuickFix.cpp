@@ -3,50 +3,11 @@
 #include <algorithm>
 #include <map>
 
+#include "model/annotation/InstanceIds.h"
 #include "model/annotation/MovingClasses.h"
-#include "model/annotation/PointComponents.h"
 #include "model/workflow/VoxelNeighbourhood.h"
 
 namespace lps {
-namespace {
-
-// The smallest id above every id in use, else the smallest free one.
-std::optional<uint32_t> idUnusedByAnyClass(const PanopticLabels& labels) {
-  std::vector<bool> used(kMaxInstanceId + 1, false);
-  uint32_t largest = 0;
-  for (uint32_t value : labels.values()) {
-    const uint32_t id = PanopticLabels::instanceOf(value);
-    used[id] = true;
-    largest = std::max(largest, id);
-  }
-  if (largest < kMaxInstanceId) return largest + 1;
-  for (uint32_t id = 1; id <= kMaxInstanceId; ++id) {
-    if (!used[id]) return id;
-  }
-  return std::nullopt;
-}
-
-// Like AnnotationDocument::splitInstanceByConnectivity (the largest piece keeps the id), but the
-// pieces get ids no class uses, so that the fix makes no instance_multiple_classes; one step.
-Status splitOffDistantPieces(AnnotationDocument& doc, const InstanceRef& instance, float distance) {
-  const std::vector<uint32_t> members = instanceMembers(doc.labels(), instance);
-  const PointComponents parts = connectedComponents(doc.scan().points, members, distance);
-  if (parts.count < 2) return Status::ok();
-  std::vector<std::vector<uint32_t>> pieces(parts.count);
-  for (std::size_t k = 0; k < members.size(); ++k)
-    pieces[parts.component_of[k]].push_back(members[k]);
-  doc.beginStroke();
-  Status status;
-  for (uint32_t c = 1; c < parts.count && status.isOk(); ++c) {
-    const std::optional<uint32_t> id = idUnusedByAnyClass(doc.labels());
-    status = id ? doc.setInstanceId(pieces[c], *id)
-                : Status(badInput("no free instance id left in this scan"));
-  }
-  doc.endStroke();
-  return status;
-}
-
-}  // namespace
 
 std::optional<InstanceRef> nearestInstance(const Scan& scan, const PanopticLabels& labels,
                                            const std::vector<uint32_t>& points, uint32_t semantic,
@@ -85,9 +46,9 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
                 std::to_string(near->id),
             [points, near](AnnotationDocument& d) { return d.addToInstance(points, *near); }};
       }
-      // An id no class uses in this scan: one also used by another class would be reported as
-      // instance_multiple_classes (createInstance only avoids the ids of the same class).
-      const std::optional<uint32_t> id = idUnusedByAnyClass(document.labels());
+      // Free ids are unused by every class of the scan, so the fix makes no
+      // instance_multiple_classes.
+      const std::optional<uint32_t> id = freeInstanceId(document.labels(), semantic);
       if (!id) return std::nullopt;
       return QuickFix{"Give the points a new instance",
                       [points, id](AnnotationDocument& d) { return d.setInstanceId(points, *id); }};
@@ -116,7 +77,9 @@ std::optional<QuickFix> quickFixFor(const AnnotationDocument& document,
       const float distance = options.split_distance;
       return QuickFix{"Make the distant pieces instances of their own",
                       [instance, distance](AnnotationDocument& d) {
-                        return splitOffDistantPieces(d, instance, distance);
+                        // Every piece keeps its points (no minimum size): the largest keeps the
+                        // id, the others get free ones, in one undo step.
+                        return d.splitInstanceByConnectivity(instance, distance).status();
                       }};
     }
     default:
