@@ -30,7 +30,9 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
   tree_ = new QTreeWidget(body);
   tree_->setColumnCount(4);
   tree_->setHeaderLabels({tr("Scan"), tr("Status"), tr("Review"), tr("Assignee")});
-  tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+  // The scan name keeps room for its six digits under the sequence's indentation; with four
+  // columns in a narrow dock a stretched first column was squeezed to nothing.
+  tree_->setColumnWidth(0, 2 * tree_->indentation() + fontMetrics().horizontalAdvance("00000000"));
   tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
   layout->addWidget(tree_);
 
