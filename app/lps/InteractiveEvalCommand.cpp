@@ -10,10 +10,8 @@
 #include "app/lps/AssistInput.h"
 #include "app/lps/CliSupport.h"
 #include "app/lps/Subcommands.h"
-#include "model/assist/GroundSegmentation.h"
 #include "model/assist/InteractiveScore.h"
-#include "model/assist/PointGraph.h"
-#include "model/assist/ScanIcp.h"
+#include "model/assist/ScanPointGraph.h"
 
 namespace lps::cli {
 namespace {
@@ -39,13 +37,6 @@ nlohmann::json summaryJson(const InteractiveSummary& s) {
           {"max_ms_per_click", s.max_ms_per_click}};
 }
 
-// The graph of a scan: its points, the ground (GroundSegmentation) as the region prior.
-PointGraph scanGraph(const Scan& scan, const PointGraphOptions& o) {
-  const GroundSegmentation ground = segmentGround(scan);
-  const std::vector<uint32_t> region(ground.is_ground.begin(), ground.is_ground.end());
-  return PointGraph::build(scanPositions(scan), region, o);
-}
-
 int runInteractiveEval(const InteractiveEvalOptions& o) {
   auto schema = loadSchema(o.schema_path);
   if (!schema) return fail(schema.error());
@@ -61,7 +52,7 @@ int runInteractiveEval(const InteractiveEvalOptions& o) {
     auto labels = SemanticKittiDataset::loadLabels(entry, scan->size());
     if (!labels) return fail(labels.error());
     const auto start = std::chrono::steady_clock::now();
-    const PointGraph graph = scanGraph(*scan, o.graph);
+    const PointGraph graph = scanPointGraph(*scan, {}, o.graph);
     graph_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::vector<InstanceClicks> found = evaluateClicks(graph, *labels, *schema, o.clicks);

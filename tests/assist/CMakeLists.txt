@@ -13,6 +13,7 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_assist_gui
     SOURCES ../widgets/studio_test_main.cpp test_ground_labelling_gui.cpp
+      test_click_segmenting_gui.cpp
     LIBS lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_assist_gui PROPERTIES AUTOMOC ON)
 endif()

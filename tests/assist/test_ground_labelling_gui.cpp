@@ -15,8 +15,7 @@
 #include "model/assist/ObjectClusters.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
-#include "tests/support/TestData.h"
-#include "tests/widgets/StudioTestSupport.h"
+#include "tests/assist/AssistWindow.h"
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
 #include "widgets/rangeview/RangeImageView.h"
@@ -25,30 +24,12 @@
 namespace lps {
 namespace {
 
-namespace fs = std::filesystem;
-
-const char* kScan0 = "semantickitti/sequences/00/velodyne/000000.bin";
-const char* kLabels0 = "semantickitti/sequences/00/labels/000000.label";
-
-// A dataset holding scan 0 without labels: every point starts unlabelled.
-std::unique_ptr<MainWindow> openUnlabelledScan(const test::TempDir& dir) {
-  fs::create_directories(dir.file("sequences/00/velodyne"));
-  fs::copy_file(test::sharedData(kScan0), dir.file("sequences/00/velodyne/000000.bin"));
-  auto window = std::make_unique<MainWindow>(
-      test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
-  window->resize(1200, 800);
-  window->show();
-  EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-  QApplication::setActiveWindow(window.get());
-  QSignalSpy shown(window.get(), &MainWindow::scanShown);
-  EXPECT_TRUE(window->openPath(QString::fromStdString(dir.path())));
-  EXPECT_TRUE(test::waitForScan(*window, shown, 0));
-  EXPECT_TRUE(QTest::qWaitFor([&] { return window->editing()->document() != nullptr; }, 30000));
-  return window;
-}
+using test::kAssistLabels0;
+using test::kAssistScan0;
+using test::openUnlabelledScan;
 
 std::vector<uint8_t> groundOfScan0() {
-  auto scan = readPointCloud(test::sharedData(kScan0));
+  auto scan = readPointCloud(test::sharedData(kAssistScan0));
   EXPECT_TRUE(scan) << scan.message();
   return scan ? segmentGround(*scan).is_ground : std::vector<uint8_t>();
 }
@@ -94,7 +75,7 @@ TEST(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) 
   EXPECT_FALSE(doc->canUndo());
 
   // The ground truth stands in for a network's prediction.
-  auto truth = readLabelFile(test::sharedData(kLabels0), doc->size());
+  auto truth = readLabelFile(test::sharedData(kAssistLabels0), doc->size());
   ASSERT_TRUE(truth) << truth.message();
   ASSERT_TRUE(window->attachPrediction(0, *truth, {}));
   doc = window->editing()->document();
@@ -132,9 +113,9 @@ TEST(ClusterPickingWindow, HoverPreviewsTheClusterAndAClickMakesItAnInstance) {
   ASSERT_NE(tool, nullptr);
 
   // Independently: the clusters of the scan, and a pixel whose closest point is a large car.
-  auto scan = readPointCloud(test::sharedData(kScan0));
+  auto scan = readPointCloud(test::sharedData(kAssistScan0));
   ASSERT_TRUE(scan) << scan.message();
-  auto truth = readLabelFile(test::sharedData(kLabels0), scan->size());
+  auto truth = readLabelFile(test::sharedData(kAssistLabels0), scan->size());
   ASSERT_TRUE(truth) << truth.message();
   const ObjectClusters clusters = clusterObjects(*scan, segmentGround(*scan).is_ground);
   const RangeImage& image = window->currentScan()->image;

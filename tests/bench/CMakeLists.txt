@@ -27,3 +27,4 @@ lps_add_benchmark(bench_aggregation SOURCES bench_aggregation.cpp LIBS lps_model
 lps_add_benchmark(bench_review_curation SOURCES bench_review_curation.cpp LIBS lps_model)
 lps_add_benchmark(bench_check SOURCES bench_check.cpp LIBS lps_model)
 lps_add_benchmark(bench_assist SOURCES bench_assist.cpp LIBS lps_model)
+lps_add_benchmark(bench_click_segment SOURCES bench_click_segment.cpp LIBS lps_model)

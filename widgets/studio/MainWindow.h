@@ -184,9 +184,11 @@ class MainWindow : public QMainWindow {
   const std::shared_ptr<AnnotationRegistry>& registry() const { return registry_; }
   QAction* undoAction() const { return undo_; }
   QAction* redoAction() const { return redo_; }
+  QAction* clearSelectionAction() const { return clear_selection_; }  // Esc
 
  signals:
   void scanShown(int index);
+  void editToolChanged(EditTool tool);
   void exportFinished(bool ok, QString message);
 
  protected:

@@ -10,6 +10,7 @@
 #include <QToolBar>
 
 #include "widgets/aggregation/AggregationMenu.h"
+#include "widgets/assist/ClickSegmenting.h"
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
 #include "widgets/classes/ClassPanelDock.h"
@@ -240,6 +241,7 @@ void MainWindow::createMenus() {
   QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
   GroundLabelling::install(this, assist);  // label the scan's ground in one step
   ClusterPicking::install(this, assist);   // one click: an object cluster becomes an instance
+  ClickSegmenting::install(this, assist);  // positive / negative clicks select an object
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);

@@ -292,6 +292,9 @@ QString MainWindow::keyMapText() const {
       "  parking where the prediction says so\n"
       "C: cluster tool: the object under the cursor is previewed; click: new instance of the\n"
       "  palette class; Shift+click: add to the active instance\n"
+      "K: click-to-segment: click adds the object there, Ctrl+click removes; Enter: the\n"
+      "  selection as a new instance of the palette class; Shift+Enter: add it to the active\n"
+      "  instance; Esc: discard the clicks\n"
       "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
       "W: range image fit to width (off: one column per screen pixel, scrolling to the point\n"
       "  picked in 3D); Ctrl+0: reset its zoom\n"
@@ -312,6 +315,7 @@ void MainWindow::setEditTool(EditTool tool) {
   rangeView()->setTool(range);
   cloud_view_->setTool(cloud);
   updateToolInfo();
+  emit editToolChanged(tool);
 }
 
 void MainWindow::updateToolInfo() {

@@ -1,0 +1,224 @@
+// The click-to-segment tool (K) in the lps-studio window (run under xvfb-run), on the real scan 0
+// opened without labels and scored against its ground truth: a click on a car selects that car
+// (IoU with the true instance), a Ctrl+click removes a wrongly selected part, Enter makes one new
+// instance of the palette class that one Ctrl+Z takes back exactly, Esc and another tool
+// discard the clicks and leave the labels alone.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QTest>
+#include <algorithm>
+#include <map>
+
+#include "model/io/LabelFile.h"
+#include "model/io/PointCloudReaders.h"
+#include "tests/assist/AssistWindow.h"
+#include "widgets/assist/ClickSegmenting.h"
+#include "widgets/cloudview/PointCloudView.h"
+#include "widgets/rangeview/RangeImageView.h"
+#include "widgets/selection/ViewSelectionModel.h"
+
+namespace lps {
+namespace {
+
+constexpr uint32_t kCar = 10;
+
+struct TrueCar {
+  std::vector<uint32_t> points;  // ascending
+  int pixel = -1;                // a range-image pixel whose closest point lies on the car
+};
+
+// The scan's true cars with at least 200 points, largest first; each with the pixel of its
+// point nearest to the car's centroid among the points a pixel shows first.
+std::vector<TrueCar> trueCars(const MainWindow& window) {
+  const ViewedScan& shown = *window.currentScan();
+  auto truth = readLabelFile(test::sharedData(test::kAssistLabels0), shown.pointCount());
+  EXPECT_TRUE(truth) << truth.message();
+  if (!truth) return {};
+  std::map<uint32_t, TrueCar> cars;
+  for (uint32_t i = 0; i < shown.pointCount(); ++i) {
+    if (truth->semantic(i) == kCar) cars[truth->instance(i)].points.push_back(i);
+  }
+  std::vector<TrueCar> out;
+  for (auto& [id, car] : cars) {
+    if (car.points.size() < 200) continue;
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (uint32_t p : car.points) {
+      const LidarPoint& q = shown.scan.points[p];
+      centre += Eigen::Vector3f(q.x, q.y, q.z);
+    }
+    centre /= static_cast<float>(car.points.size());
+    float best = 1e9f;
+    for (int px = 0; px < shown.image.pixelCount(); ++px) {
+      const int32_t p = shown.image.closestPoint(px);
+      if (p < 0 || !std::binary_search(car.points.begin(), car.points.end(), uint32_t(p))) continue;
+      const LidarPoint& q = shown.scan.points[p];
+      const float d = (Eigen::Vector3f(q.x, q.y, q.z) - centre).norm();
+      if (d < best) best = d, car.pixel = px;
+    }
+    if (car.pixel >= 0) out.push_back(std::move(car));
+  }
+  std::sort(out.begin(), out.end(),
+            [](const TrueCar& a, const TrueCar& b) { return a.points.size() > b.points.size(); });
+  return out;
+}
+
+std::size_t overlap(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  std::vector<uint32_t> both;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+  return both.size();
+}
+
+double iou(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  const std::size_t inter = overlap(a, b);
+  return a.empty() && b.empty() ? 1.0 : double(inter) / double(a.size() + b.size() - inter);
+}
+
+struct ToolWindow {
+  test::TempDir dir;
+  std::unique_ptr<MainWindow> window;
+  ClickSegmenting* tool = nullptr;
+  std::vector<TrueCar> cars;
+};
+
+// The window on the unlabelled scan 0 with K pressed (the graph may still be building).
+void openWithTool(ToolWindow& w) {
+  w.window = test::openUnlabelledScan(w.dir);
+  w.tool = ClickSegmenting::of(w.window.get());
+  ASSERT_NE(w.tool, nullptr);
+  w.cars = trueCars(*w.window);
+  ASSERT_FALSE(w.cars.empty());
+  QTest::keyClick(w.window.get(), Qt::Key_K);
+  ASSERT_TRUE(w.tool->isActive());
+}
+
+std::vector<uint32_t> windowSelection(const MainWindow& window) {
+  std::vector<int32_t> s = window.selection()->selectedPoints();
+  std::sort(s.begin(), s.end());
+  return std::vector<uint32_t>(s.begin(), s.end());
+}
+
+TEST(ClickSegmentingWindow, AClickSelectsTheCarAndEnterMakesOneInstanceThatCtrlZUndoes) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ToolWindow w;
+  openWithTool(w);
+  if (HasFatalFailure()) return;
+  AnnotationDocument* doc = w.window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  const TrueCar& car = w.cars.front();
+
+  // Clicked at once: the graph of the scan takes about a second, the click waits for it.
+  emit w.window->rangeView()->pixelClicked(car.pixel);
+  ASSERT_EQ(w.tool->clicks().size(), 1u);
+  EXPECT_TRUE(w.tool->clicks().front().positive);
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return w.tool->isReady() && !w.tool->selection().empty(); }, 60000));
+  const std::vector<uint32_t> selected = w.tool->selection();
+  EXPECT_GE(iou(selected, car.points), 0.85)
+      << selected.size() << " selected, " << car.points.size() << " true";
+  EXPECT_EQ(windowSelection(*w.window), selected);  // the preview is the window's selection
+
+  const PanopticLabels before = doc->labels();
+  w.window->editing()->setCurrentClass(kCar);
+  QTest::keyClick(w.window.get(), Qt::Key_Return);
+  ASSERT_TRUE(doc->canUndo());
+  EXPECT_TRUE(w.tool->clicks().empty());
+  const uint32_t made = doc->labels().instance(selected.front());
+  EXPECT_GT(made, 0u);
+  for (uint32_t i = 0; i < doc->size(); ++i) {
+    const bool in = std::binary_search(selected.begin(), selected.end(), i);
+    ASSERT_EQ(doc->labels().raw(i), in ? PanopticLabels::compose(kCar, made) : before.raw(i)) << i;
+  }
+  QTest::keyClick(w.window.get(), Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_FALSE(doc->canUndo());  // the commit was one step
+  for (uint32_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), before.raw(i)) << i;
+}
+
+TEST(ClickSegmentingWindow, ACtrlClickInTheWronglySelectedPartTakesItOut) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ToolWindow w;
+  openWithTool(w);
+  if (HasFatalFailure()) return;
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.tool->isReady(); }, 60000));
+  const Scan& scan = w.window->currentScan()->scan;
+
+  // A car whose first click also takes something else; the negative click goes to the wrongly
+  // selected point farthest from the car.
+  for (const TrueCar& car : w.cars) {
+    w.tool->discard();
+    emit w.window->rangeView()->pixelClicked(car.pixel);
+    const std::vector<uint32_t> first = w.tool->selection();
+    std::vector<uint32_t> wrong;
+    std::set_difference(first.begin(), first.end(), car.points.begin(), car.points.end(),
+                        std::back_inserter(wrong));
+    if (wrong.size() < 20) continue;
+    auto distanceToCar = [&](uint32_t p) {
+      float best = 1e9f;
+      for (uint32_t c : car.points) {
+        const float dx = scan.points[p].x - scan.points[c].x;
+        const float dy = scan.points[p].y - scan.points[c].y;
+        const float dz = scan.points[p].z - scan.points[c].z;
+        best = std::min(best, dx * dx + dy * dy + dz * dz);
+      }
+      return best;
+    };
+    const uint32_t negative = *std::max_element(
+        wrong.begin(), wrong.end(),
+        [&](uint32_t a, uint32_t b) { return distanceToCar(a) < distanceToCar(b); });
+
+    // Ctrl held while the 3D view reports the picked point.
+    QTest::keyPress(w.window->cloudView(), Qt::Key_Control, Qt::ControlModifier);
+    emit w.window->cloudView()->pointPicked(static_cast<int>(negative));
+    QTest::keyRelease(w.window->cloudView(), Qt::Key_Control, Qt::ControlModifier);
+    ASSERT_EQ(w.tool->clicks().size(), 2u);
+    EXPECT_FALSE(w.tool->clicks().back().positive);
+    const std::vector<uint32_t>& second = w.tool->selection();
+    EXPECT_FALSE(std::binary_search(second.begin(), second.end(), negative));
+    std::vector<uint32_t> still_wrong;
+    std::set_difference(second.begin(), second.end(), car.points.begin(), car.points.end(),
+                        std::back_inserter(still_wrong));
+    EXPECT_LT(still_wrong.size(), wrong.size() / 2) << wrong.size() << " wrong before";
+    EXPECT_GT(iou(second, car.points), iou(first, car.points));
+    EXPECT_GE(overlap(second, car.points), overlap(first, car.points) * 9 / 10);
+    EXPECT_EQ(windowSelection(*w.window), second);
+    return;
+  }
+  FAIL() << "no car of scan 0 with a wrongly selected part after one click";
+}
+
+TEST(ClickSegmentingWindow, EscAndAnotherToolDiscardTheClicksAndLeaveTheLabels) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ToolWindow w;
+  openWithTool(w);
+  if (HasFatalFailure()) return;
+  AnnotationDocument* doc = w.window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.tool->isReady(); }, 60000));
+  const uint64_t revision = doc->revision();
+
+  emit w.window->rangeView()->pixelClicked(w.cars.front().pixel);
+  ASSERT_FALSE(w.tool->selection().empty());
+  QTest::keyClick(w.window.get(), Qt::Key_Escape);
+  EXPECT_TRUE(w.tool->clicks().empty());
+  EXPECT_TRUE(w.tool->selection().empty());
+  EXPECT_TRUE(w.window->selection()->selectedPoints().empty());
+  QTest::keyClick(w.window.get(), Qt::Key_Return);  // nothing left to commit
+  EXPECT_EQ(doc->revision(), revision);
+  EXPECT_FALSE(doc->canUndo());
+  EXPECT_TRUE(w.tool->isActive());
+
+  emit w.window->rangeView()->pixelClicked(w.cars.front().pixel);
+  ASSERT_FALSE(w.tool->selection().empty());
+  QTest::keyClick(w.window.get(), Qt::Key_1);  // the brush
+  EXPECT_FALSE(w.tool->isActive());
+  EXPECT_TRUE(w.tool->clicks().empty());
+  EXPECT_EQ(doc->revision(), revision);
+  for (uint32_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), 0u) << i;
+}
+
+}  // namespace
+}  // namespace lps

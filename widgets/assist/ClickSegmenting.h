@@ -1,0 +1,91 @@
+#pragma once
+// The click-to-segment tool (Assist menu, K): while it is on, a click on a point in the range
+// image or the 3D view is a positive click (the object there joins the selection), Ctrl+click a
+// negative one (what is around it leaves the selection); after every click the selection
+// (model/assist/ClickSegmentation.h) is shown as the window's selection in both views. Enter
+// makes it a new instance of the palette class, Shift+Enter adds it to the active instance (one
+// undo step either way); Esc, another scan or another tool discards the clicks.
+//
+// The point graph (model/assist/ScanPointGraph.h, about 1.5 s of CPU per real scan) is built on
+// a worker thread when the tool is switched on or the scan changes while it is on; clicks made
+// meanwhile wait and are applied when it is ready (the status bar says it is preparing). Where
+// the scan has a prediction, its classes are regions of the graph beside the ground.
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/assist/ClickSegmentation.h"
+#include "model/assist/PointGraph.h"
+
+class QAction;
+class QMenu;
+
+namespace lps {
+
+class MainWindow;
+
+class ClickSegmenting : public QObject {
+  Q_OBJECT
+ public:
+  static ClickSegmenting* install(MainWindow* window, QMenu* menu);
+  static ClickSegmenting* of(MainWindow* window);
+
+  void setActive(bool on);
+  bool isActive() const { return active_; }
+  // True when the graph of the scan on screen is built (clicks are answered at once).
+  bool isReady();
+  // A click on `point`; positive adds, negative removes. Waits while the graph is built.
+  void click(int32_t point, bool positive);
+  const std::vector<Click>& clicks() const { return clicks_; }
+  // The points the clicks select (ascending); empty while the graph is being built.
+  const std::vector<uint32_t>& selection() const { return selection_; }
+  // Enter / Shift+Enter: the selection becomes a new instance of the palette class or joins the
+  // active instance, in one undo step; the clicks are then cleared. False when nothing changed.
+  bool commit(bool add_to_active);
+  void discard();  // Esc
+  QAction* toolAction() const { return tool_; }
+
+ signals:
+  void selectionUpdated();  // after every click once the graph is ready, and after discard()
+  void graphReady();
+
+ private:
+  // What the graph is built from: the scan file and the predicted classes (empty when none).
+  struct GraphKey {
+    std::string scan_path;
+    std::vector<uint32_t> classes;
+    bool operator==(const GraphKey& o) const {
+      return scan_path == o.scan_path && classes == o.classes;
+    }
+  };
+  struct BuiltGraph {
+    GraphKey key;
+    std::shared_ptr<const PointGraph> graph;
+  };
+
+  ClickSegmenting(MainWindow* window, QMenu* menu);
+  bool currentKey(GraphKey& key) const;
+  void ensureGraph();
+  void onGraphBuilt();
+  void onScanShown();
+  void onViewClick(int32_t point);
+  void updateSelection();
+  void showStatus();
+
+  MainWindow* window_;
+  bool active_ = false;
+  std::vector<Click> clicks_;
+  std::vector<uint32_t> selection_;
+  BuiltGraph graph_;
+  bool building_ = false;
+  GraphKey building_key_;
+  QFutureWatcher<BuiltGraph>* watcher_ = nullptr;
+  QAction* tool_ = nullptr;
+  QAction* commit_ = nullptr;
+  QAction* commit_to_active_ = nullptr;
+};
+
+}  // namespace lps
