@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "model/io/LabelFile.h"
@@ -22,7 +23,9 @@
 #include "tests/support/ScanFiles.h"
 #include "tests/support/TestData.h"
 #include "tests/widgets/StudioTestSupport.h"
+#include "widgets/aggregation/AggregateClickSegmenting.h"
 #include "widgets/aggregation/AggregateWindow.h"
+#include "widgets/assist/ClickSelection.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
 
@@ -392,6 +395,76 @@ TEST(AggregateWindowLoading, MissingPosesIsReported) {
   EXPECT_FALSE(loaded.front().at(0).toBool());
   EXPECT_TRUE(loaded.front().at(1).toString().contains("no poses.txt"));
   EXPECT_FALSE(window.hasAggregate());
+}
+
+// Click-to-segment (K) on the drawn points: a click on the window's largest car selects about
+// its drawn points (IoU with the truth of the drawn points' labels), Enter makes one instance of
+// the chosen class over the voxels' original points in one undo step, Esc discards the clicks
+// and leaves the window open.
+TEST_F(AggregateWindowTest, ClickToSegmentSelectsACarAndEnterMakesOneInstance) {
+  auto* tool = AggregateClickSegmenting::of(window_.get());
+  ASSERT_NE(tool, nullptr);
+  QTest::keyClick(window_.get(), Qt::Key_K);
+  ASSERT_TRUE(tool->isActive());
+  EXPECT_EQ(window_->view()->tool(), CloudTool::kNone);
+
+  // The truth: drawn points grouped by their representative's full label; the largest car.
+  const VoxelDisplaySubset& subset = window_->displaySubset();
+  const std::vector<uint32_t>& drawn = subset.displayPoints();
+  std::map<uint32_t, std::vector<uint32_t>> cars;
+  for (uint32_t v = 0; v < drawn.size(); ++v) {
+    const uint32_t label = window_->annotation()->labelOf(drawn[v]);
+    if (PanopticLabels::semanticOf(label) == 10) cars[label].push_back(v);
+  }
+  ASSERT_FALSE(cars.empty());
+  std::vector<uint32_t> car;
+  for (auto& [label, points] : cars) {
+    if (points.size() > car.size()) car = points;
+  }
+  const auto& positions = window_->aggregate()->positions();
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (uint32_t v : car) centre += positions[drawn[v]];
+  centre /= static_cast<float>(car.size());
+  const uint32_t clicked = *std::min_element(car.begin(), car.end(), [&](uint32_t a, uint32_t b) {
+    return (positions[drawn[a]] - centre).norm() < (positions[drawn[b]] - centre).norm();
+  });
+
+  emit window_->view()->pointPicked(static_cast<int>(clicked));
+  ASSERT_EQ(tool->session()->clicks().size(), 1u);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !tool->session()->selection().empty(); }, 60000));
+  const std::vector<uint32_t> selected = tool->session()->selection();
+  std::vector<uint32_t> both;
+  std::set_intersection(selected.begin(), selected.end(), car.begin(), car.end(),
+                        std::back_inserter(both));
+  const double iou = double(both.size()) / double(selected.size() + car.size() - both.size());
+  EXPECT_GE(iou, 0.8) << selected.size() << " selected, " << car.size() << " true";
+  RecordProperty("car_iou_after_one_click", std::to_string(iou));
+  RecordProperty("drawn_points", std::to_string(drawn.size()));
+
+  const std::vector<uint32_t> before = window_->annotation()->aggregateLabels();
+  window_->setCurrentClass(10);
+  QSignalSpy edited(window_.get(), &AggregateWindow::edited);
+  QTest::keyClick(window_.get(), Qt::Key_Return);
+  ASSERT_EQ(edited.count(), 1);
+  EXPECT_TRUE(tool->session()->clicks().empty());
+  const std::vector<uint32_t> expanded = subset.expand(selected);
+  const std::vector<uint32_t> after = window_->annotation()->aggregateLabels();
+  const uint32_t made = after[expanded.front()];
+  EXPECT_EQ(PanopticLabels::semanticOf(made), 10u);
+  EXPECT_GT(PanopticLabels::instanceOf(made), 0u);
+  for (uint32_t i = 0; i < after.size(); ++i) {
+    const bool in = std::binary_search(expanded.begin(), expanded.end(), i);
+    ASSERT_EQ(after[i], in ? made : before[i]) << i;
+  }
+  ASSERT_TRUE(window_->undo());
+  EXPECT_EQ(window_->annotation()->aggregateLabels(), before);
+
+  emit window_->view()->pointPicked(static_cast<int>(clicked));
+  ASSERT_FALSE(tool->session()->selection().empty());
+  QTest::keyClick(window_.get(), Qt::Key_Escape);
+  EXPECT_TRUE(tool->session()->clicks().empty());
+  EXPECT_TRUE(window_->isVisible());  // Esc is the tool's while it is on
+  EXPECT_EQ(window_->annotation()->aggregateLabels(), before);
 }
 
 TEST(AggregateWindowMenu, MainWindowOffersAggregateScansInTheViewMenu) {

@@ -1,7 +1,7 @@
 // The click-to-segment tool (K) in the lps-studio window (run under xvfb-run), on the real scan 0
 // opened without labels and scored against its ground truth: a click on a car selects that car
-// (IoU with the true instance), a Ctrl+click removes a wrongly selected part, Enter makes one new
-// instance of the palette class that one Ctrl+Z takes back exactly, Esc and another tool
+// (IoU with the true instance), a Ctrl+click takes back the part a slipped click added, Enter makes
+// one new instance of the palette class that one Ctrl+Z takes back exactly, Esc and another tool
 // discard the clicks and leave the labels alone.
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <QTest>
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
@@ -118,7 +119,9 @@ TEST(ClickSegmentingWindow, AClickSelectsTheCarAndEnterMakesOneInstanceThatCtrlZ
   const std::vector<uint32_t> selected = w.tool->selection();
   EXPECT_GE(iou(selected, car.points), 0.85)
       << selected.size() << " selected, " << car.points.size() << " true";
-  EXPECT_EQ(windowSelection(*w.window), selected);  // the preview is the window's selection
+  RecordProperty("car_iou_after_one_click", std::to_string(iou(selected, car.points)));
+  // The preview is the window's selection.
+  EXPECT_TRUE(QTest::qWaitFor([&] { return windowSelection(*w.window) == selected; }, 5000));
 
   const PanopticLabels before = doc->labels();
   w.window->editing()->setCurrentClass(kCar);
@@ -136,57 +139,62 @@ TEST(ClickSegmentingWindow, AClickSelectsTheCarAndEnterMakesOneInstanceThatCtrlZ
   for (uint32_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), before.raw(i)) << i;
 }
 
-TEST(ClickSegmentingWindow, ACtrlClickInTheWronglySelectedPartTakesItOut) {
+TEST(ClickSegmentingWindow, ACtrlClickTakesAWronglySelectedPartOut) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
   ToolWindow w;
   openWithTool(w);
   if (HasFatalFailure()) return;
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.tool->isReady(); }, 60000));
-  const Scan& scan = w.window->currentScan()->scan;
+  const ViewedScan& shown = *w.window->currentScan();
+  auto truth = readLabelFile(test::sharedData(test::kAssistLabels0), shown.pointCount());
+  ASSERT_TRUE(truth) << truth.message();
+  const TrueCar& car = w.cars.front();
+  emit w.window->rangeView()->pixelClicked(car.pixel);
+  const std::vector<uint32_t> first = w.tool->selection();
+  ASSERT_GE(iou(first, car.points), 0.85);
 
-  // A car whose first click also takes something else; the negative click goes to the wrongly
-  // selected point farthest from the car.
-  for (const TrueCar& car : w.cars) {
-    w.tool->discard();
-    emit w.window->rangeView()->pixelClicked(car.pixel);
-    const std::vector<uint32_t> first = w.tool->selection();
-    std::vector<uint32_t> wrong;
-    std::set_difference(first.begin(), first.end(), car.points.begin(), car.points.end(),
-                        std::back_inserter(wrong));
-    if (wrong.size() < 20) continue;
-    auto distanceToCar = [&](uint32_t p) {
-      float best = 1e9f;
-      for (uint32_t c : car.points) {
-        const float dx = scan.points[p].x - scan.points[c].x;
-        const float dy = scan.points[p].y - scan.points[c].y;
-        const float dz = scan.points[p].z - scan.points[c].z;
-        best = std::min(best, dx * dx + dy * dy + dz * dz);
-      }
-      return best;
-    };
-    const uint32_t negative = *std::max_element(
-        wrong.begin(), wrong.end(),
-        [&](uint32_t a, uint32_t b) { return distanceToCar(a) < distanceToCar(b); });
-
-    // Ctrl held while the 3D view reports the picked point.
-    QTest::keyPress(w.window->cloudView(), Qt::Key_Control, Qt::ControlModifier);
-    emit w.window->cloudView()->pointPicked(static_cast<int>(negative));
-    QTest::keyRelease(w.window->cloudView(), Qt::Key_Control, Qt::ControlModifier);
-    ASSERT_EQ(w.tool->clicks().size(), 2u);
-    EXPECT_FALSE(w.tool->clicks().back().positive);
-    const std::vector<uint32_t>& second = w.tool->selection();
-    EXPECT_FALSE(std::binary_search(second.begin(), second.end(), negative));
-    std::vector<uint32_t> still_wrong;
-    std::set_difference(second.begin(), second.end(), car.points.begin(), car.points.end(),
-                        std::back_inserter(still_wrong));
-    EXPECT_LT(still_wrong.size(), wrong.size() / 2) << wrong.size() << " wrong before";
-    EXPECT_GT(iou(second, car.points), iou(first, car.points));
-    EXPECT_GE(overlap(second, car.points), overlap(first, car.points) * 9 / 10);
-    EXPECT_EQ(windowSelection(*w.window), second);
-    return;
+  // A slip: a positive click on the nearest thing beside the car that is neither car nor
+  // ground (a wall, a hedge, a pole) adds a wrong part.
+  const Eigen::Vector3f centre = [&] {
+    Eigen::Vector3f c = Eigen::Vector3f::Zero();
+    for (uint32_t p : car.points) {
+      c += Eigen::Vector3f(shown.scan.points[p].x, shown.scan.points[p].y, shown.scan.points[p].z);
+    }
+    return Eigen::Vector3f(c / static_cast<float>(car.points.size()));
+  }();
+  const std::set<uint32_t> skipped = {0, kCar, 40, 44, 48, 49, 60, 72};  // and the ground
+  int32_t slip = -1;
+  float nearest = 1e9f;
+  for (uint32_t i = 0; i < shown.pointCount(); ++i) {
+    if (skipped.count(truth->semantic(i))) continue;
+    const LidarPoint& q = shown.scan.points[i];
+    const float d = (Eigen::Vector3f(q.x, q.y, q.z) - centre).norm();
+    if (d < nearest) nearest = d, slip = static_cast<int32_t>(i);
   }
-  FAIL() << "no car of scan 0 with a wrongly selected part after one click";
+  ASSERT_GE(slip, 0);
+  emit w.window->cloudView()->pointPicked(slip);
+  std::vector<uint32_t> wrong;  // what the slip added
+  std::set_difference(w.tool->selection().begin(), w.tool->selection().end(), first.begin(),
+                      first.end(), std::back_inserter(wrong));
+  ASSERT_GE(wrong.size(), 20u) << "the slip at " << nearest << " m added too little to test";
+
+  // Ctrl held while the 3D view reports the same point: the negative click overrides the slip,
+  // and what the car's click reaches on its own is all that stays (with one click every point
+  // within the reach is selected, so nothing the slip added was within the car click's reach).
+  QTest::keyPress(w.window->cloudView(), Qt::Key_Control, Qt::ControlModifier);
+  emit w.window->cloudView()->pointPicked(slip);
+  QTest::keyRelease(w.window->cloudView(), Qt::Key_Control, Qt::ControlModifier);
+  ASSERT_EQ(w.tool->clicks().size(), 3u);
+  EXPECT_FALSE(w.tool->clicks().back().positive);
+  const std::vector<uint32_t>& last = w.tool->selection();
+  std::vector<uint32_t> still_wrong;
+  std::set_intersection(last.begin(), last.end(), wrong.begin(), wrong.end(),
+                        std::back_inserter(still_wrong));
+  EXPECT_EQ(still_wrong.size(), 0u) << wrong.size() << " wrong before";
+  EXPECT_FALSE(std::binary_search(last.begin(), last.end(), uint32_t(slip)));
+  EXPECT_EQ(last, first);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return windowSelection(*w.window) == last; }, 5000));
 }
 
 TEST(ClickSegmentingWindow, EscAndAnotherToolDiscardTheClicksAndLeaveTheLabels) {

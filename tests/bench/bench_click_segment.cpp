@@ -1,13 +1,19 @@
 // Click-to-segment on the real 124,668-point scan 0 of sequence 00, one thread: one click's
 // selection update (what the window's K tool computes after every click, on the graph it built
-// once per scan) and, for scale, building that graph.
+// once per scan) and, for scale, building that graph; the same for the aggregation window's
+// drawn points of the first 20 scans of the real run.
 // build/tests/bench/bench_click_segment --benchmark_min_time=1
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
+#include <memory>
 
+#include "model/aggregation/SequenceAggregate.h"
+#include "model/aggregation/VoxelDisplaySubset.h"
 #include "model/assist/ClickSegmentation.h"
+#include "model/assist/DrawnPointsGraph.h"
 #include "model/assist/ScanPointGraph.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
@@ -95,6 +101,78 @@ void BM_ScanPointGraph(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ScanPointGraph)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The aggregation window's graph: the drawn points (0.15 m voxels) of the first 20 scans of the
+// real run, and one click on the drawn point nearest the centre of scan 0's largest car.
+struct RealWindow {
+  std::unique_ptr<lps::SequenceAggregate> aggregate;
+  lps::VoxelDisplaySubset subset;
+  uint32_t click = 0;
+};
+
+const RealWindow* realWindow() {
+  static const std::unique_ptr<RealWindow> loaded = []() -> std::unique_ptr<RealWindow> {
+    const RealScan* s = realScan();
+    auto dataset =
+        lps::SemanticKittiDataset::open(lps::test::sharedData("semantickitti_seq00_run"));
+    if (!s || !dataset) return nullptr;
+    auto aggregate = lps::SequenceAggregate::build(*dataset, "00", 0, 19);
+    if (!aggregate) return nullptr;
+    auto out = std::make_unique<RealWindow>();
+    out->aggregate = std::make_unique<lps::SequenceAggregate>(std::move(*aggregate));
+    out->subset = lps::VoxelDisplaySubset::build(out->aggregate->positions());
+    // Scan 0 of the run is the labelled scan 0 (same points, the window's first frame).
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    int n = 0;
+    for (std::size_t i = 0; i < s->largest_car.size(); ++i) {
+      if (!s->largest_car[i]) continue;
+      centre += Eigen::Vector3f(s->scan.points[i].x, s->scan.points[i].y, s->scan.points[i].z);
+      ++n;
+    }
+    centre /= static_cast<float>(std::max(n, 1));
+    float best = 1e9f;
+    const auto& drawn = out->subset.displayPoints();
+    for (uint32_t v = 0; v < drawn.size(); ++v) {
+      const float d = (out->aggregate->positions()[drawn[v]] - centre).norm();
+      if (d < best) best = d, out->click = v;
+    }
+    return out;
+  }();
+  return loaded.get();
+}
+
+void BM_DrawnPointsGraph20Scans(benchmark::State& state) {
+  const RealWindow* w = realWindow();
+  if (!w)
+    return state.SkipWithError("shared data not found: ../shared/data/semantickitti_seq00_run");
+  for (auto _ : state) {
+    lps::PointGraph graph = lps::drawnPointsGraphBuilder(*w->aggregate, w->subset)();
+    benchmark::DoNotOptimize(graph.edgeCount());
+  }
+  state.counters["drawn"] = static_cast<double>(w->subset.voxelCount());
+  state.counters["points"] = static_cast<double>(w->aggregate->size());
+}
+BENCHMARK(BM_DrawnPointsGraph20Scans)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_DrawnPointsClickUpdate(benchmark::State& state) {
+  const RealWindow* w = realWindow();
+  if (!w)
+    return state.SkipWithError("shared data not found: ../shared/data/semantickitti_seq00_run");
+  static const lps::PointGraph graph = lps::drawnPointsGraphBuilder(*w->aggregate, w->subset)();
+  const std::vector<lps::Click> clicks = {{w->click, true}};
+  std::size_t chosen = 0;
+  for (auto _ : state) {
+    const std::vector<uint8_t> selected = lps::segmentFromClicks(graph, clicks);
+    std::vector<uint32_t> points;
+    for (std::size_t i = 0; i < selected.size(); ++i) {
+      if (selected[i]) points.push_back(static_cast<uint32_t>(i));
+    }
+    chosen = points.size();
+    benchmark::DoNotOptimize(points.data());
+  }
+  state.counters["selected"] = static_cast<double>(chosen);
+}
+BENCHMARK(BM_DrawnPointsClickUpdate)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -14,6 +14,7 @@
 
 #include "model/viewing/ScreenSelection.h"
 #include "model/viewing/ViewedScan.h"
+#include "widgets/aggregation/AggregateClickSegmenting.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/PaletteKeys.h"
@@ -45,6 +46,7 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
   status_ = new QLabel(tr("No scans loaded"), this);
   statusBar()->addWidget(status_, 1);
   createActions();
+  AggregateClickSegmenting::install(this);  // K: positive / negative clicks select an object
   connect(&watcher_, &QFutureWatcher<std::shared_ptr<Loaded>>::finished, this,
           &AggregateWindow::onLoaded);
   connectShapes();
@@ -423,6 +425,7 @@ void AggregateWindow::setTool(CloudTool tool) {
                     : tool == CloudTool::kBox   ? box_
                                                 : navigate_;
   action->setChecked(true);
+  emit toolChanged(tool);
 }
 
 void AggregateWindow::setCurrentClass(uint32_t raw) {

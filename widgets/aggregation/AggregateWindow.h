@@ -124,9 +124,12 @@ class AggregateWindow : public QMainWindow {
   Status redo();
   Result<std::size_t> save();
   Result<std::size_t> linkInstances();
+  QAction* closeAction() const { return close_; }  // Ctrl+W, Esc
+  QLabel* statusLabel() const { return status_; }
 
  signals:
   void loaded(bool ok, QString message);
+  void toolChanged(CloudTool tool);
   void edited();
   // After a save: the label files written (each scan's .label path).
   void labelFilesSaved(QStringList label_paths);

@@ -3,7 +3,6 @@
 #include <QAction>
 #include <QApplication>
 #include <QMenu>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
 #include "model/assist/ScanPointGraph.h"
@@ -27,7 +26,7 @@ ClickSegmenting* ClickSegmenting::of(MainWindow* window) {
 }
 
 ClickSegmenting::ClickSegmenting(MainWindow* window, QMenu* menu)
-    : QObject(window), window_(window) {
+    : QObject(window), window_(window), session_(new ClickSelection(this)) {
   setObjectName("ClickSegmenting");
   tool_ = new QAction(tr("Clic&k-to-segment: click adds, Ctrl+click removes"), window);
   tool_->setShortcut(QKeySequence(tr("K")));
@@ -52,7 +51,10 @@ ClickSegmenting::ClickSegmenting(MainWindow* window, QMenu* menu)
   connect(window->clearSelectionAction(), &QAction::triggered, this, [this] {
     if (active_) discard();
   });
-  connect(window, &MainWindow::scanShown, this, &ClickSegmenting::onScanShown);
+  connect(window, &MainWindow::scanShown, this, [this] {
+    discard();
+    if (active_) prepare();
+  });
   connect(window, &MainWindow::editToolChanged, this, [this](MainWindow::EditTool tool) {
     if (tool != MainWindow::EditTool::kNavigate) setActive(false);
   });
@@ -61,15 +63,18 @@ ClickSegmenting::ClickSegmenting(MainWindow* window, QMenu* menu)
       if (on) setActive(false);
     });
   }
-  // Connected after the window's own handlers, so the tool's selection replaces the pixel's.
   connect(window->rangeView(), &RangeImageView::pixelClicked, this, [this](int pixel) {
     const ViewedScanPtr& scan = window_->currentScan();
     if (!active_ || !scan || pixel < 0 || pixel >= scan->image.pixelCount()) return;
     onViewClick(scan->image.closestPoint(pixel));
   });
   connect(window->cloudView(), &PointCloudView::pointPicked, this, &ClickSegmenting::onViewClick);
-  watcher_ = new QFutureWatcher<BuiltGraph>(this);
-  connect(watcher_, &QFutureWatcherBase::finished, this, &ClickSegmenting::onGraphBuilt);
+  // Queued: the window's own click handler (selecting the clicked pixel or point) runs first,
+  // whichever was connected first, and the tool's selection replaces it.
+  connect(session_, &ClickSelection::selectionChanged, this, &ClickSegmenting::showSelection,
+          Qt::QueuedConnection);
+  connect(session_, &ClickSelection::preparing, this, &ClickSegmenting::showStatus);
+  connect(session_, &ClickSelection::graphReady, this, &ClickSegmenting::showStatus);
 }
 
 void ClickSegmenting::setActive(bool on) {
@@ -84,18 +89,17 @@ void ClickSegmenting::setActive(bool on) {
     if (clusters && clusters->isActive()) clusters->setActive(false);
     // Clicks must reach the tool, not a brush or lasso.
     window_->setEditTool(MainWindow::EditTool::kNavigate);
-    ensureGraph();
+    prepare();
   } else if (window_->editTool() == MainWindow::EditTool::kNavigate) {
     window_->setEditTool(MainWindow::EditTool::kNavigate);  // the status bar's tool text
   }
   showStatus();
 }
 
-bool ClickSegmenting::currentKey(GraphKey& key) const {
-  const ViewedScanPtr& scan = window_->currentScan();
-  if (!scan) return false;
-  key.scan_path = scan->entry.scan_path;
-  key.classes.clear();
+void ClickSegmenting::prepare() {
+  const ViewedScanPtr scan = window_->currentScan();
+  if (!scan) return;
+  ClickGraphKey key{scan->entry.scan_path, {}};
   if (scan->hasPrediction()) {
     const LabelSchema& schema = window_->schema();
     key.classes.resize(scan->pointCount());
@@ -103,46 +107,11 @@ bool ClickSegmenting::currentKey(GraphKey& key) const {
       key.classes[i] = static_cast<uint32_t>(schema.toLearning(scan->prediction->semantic(i)) + 1);
     }
   }
-  return true;
-}
-
-bool ClickSegmenting::isReady() {
-  GraphKey key;
-  return graph_.graph && currentKey(key) && key == graph_.key;
-}
-
-void ClickSegmenting::ensureGraph() {
-  GraphKey key;
-  if (!currentKey(key) || (graph_.graph && key == graph_.key)) return;
-  if (building_ && key == building_key_) return;
-  building_ = true;
-  building_key_ = key;
-  const ViewedScanPtr scan = window_->currentScan();
-  watcher_->setFuture(QtConcurrent::run([scan, key]() {
-    return BuiltGraph{key,
-                      std::make_shared<const PointGraph>(scanPointGraph(scan->scan, key.classes))};
-  }));
-  showStatus();
-}
-
-void ClickSegmenting::onGraphBuilt() {
-  building_ = false;
-  BuiltGraph built = watcher_->result();
-  GraphKey key;
-  if (currentKey(key) && key == built.key) {
-    graph_ = std::move(built);
-    emit graphReady();
-    if (!clicks_.empty()) updateSelection();
-  } else if (active_) {
-    ensureGraph();  // the scan changed while it was built
-  }
-  showStatus();
-}
-
-void ClickSegmenting::onScanShown() {
-  discard();
-  if (active_) ensureGraph();
-  showStatus();
+  if (session_->wants(key)) return;
+  std::vector<uint32_t> classes = key.classes;
+  session_->prepare(std::move(key), [scan, classes = std::move(classes)] {
+    return scanPointGraph(scan->scan, classes);
+  });
 }
 
 void ClickSegmenting::onViewClick(int32_t point) {
@@ -153,45 +122,34 @@ void ClickSegmenting::onViewClick(int32_t point) {
 void ClickSegmenting::click(int32_t point, bool positive) {
   const ViewedScanPtr& scan = window_->currentScan();
   if (!scan || point < 0 || static_cast<std::size_t>(point) >= scan->pointCount()) return;
-  clicks_.push_back(Click{static_cast<uint32_t>(point), positive});
-  if (isReady()) {
-    updateSelection();
-  } else {
-    ensureGraph();
-    showStatus();
-  }
+  prepare();  // a prediction attached since asks for another graph
+  session_->add(Click{static_cast<uint32_t>(point), positive});
+  showStatus();
 }
 
-void ClickSegmenting::updateSelection() {
-  selection_.clear();
-  if (!clicks_.empty() && isReady()) {
-    const std::vector<uint8_t> chosen = segmentFromClicks(*graph_.graph, clicks_);
-    for (std::size_t i = 0; i < chosen.size(); ++i) {
-      if (chosen[i]) selection_.push_back(static_cast<uint32_t>(i));
-    }
-  }
+void ClickSegmenting::showSelection() {
+  if (!active_ || clicks().empty()) return showStatus();  // discard() clears the selection
   // The last click's point first: the range image keeps it in view.
-  std::vector<int32_t> shown(selection_.begin(), selection_.end());
-  if (!clicks_.empty()) {
-    auto last = std::lower_bound(shown.begin(), shown.end(), int32_t(clicks_.back().point));
-    if (last != shown.end() && *last == int32_t(clicks_.back().point)) {
-      std::rotate(shown.begin(), last, last + 1);
-    }
+  const std::vector<uint32_t>& selected = session_->selection();
+  std::vector<int32_t> shown(selected.begin(), selected.end());
+  if (!clicks().empty()) {
+    const auto last_point = static_cast<int32_t>(clicks().back().point);
+    auto last = std::lower_bound(shown.begin(), shown.end(), last_point);
+    if (last != shown.end() && *last == last_point) std::rotate(shown.begin(), last, last + 1);
   }
   window_->selection()->selectPoints(std::move(shown));
   showStatus();
-  emit selectionUpdated();
 }
 
 bool ClickSegmenting::commit(bool add_to_active) {
   AnnotationController* editing = window_->editing();
   StudioStatusBar* status = window_->studioStatusBar();
   if (!active_ || !editing->document()) return false;
-  if (!clicks_.empty() && !isReady()) {
+  if (!clicks().empty() && !isReady()) {
     status->setWarning(tr("click-to-segment is still preparing the scan: press Enter again then"));
     return false;
   }
-  if (selection_.empty()) {
+  if (selection().empty()) {
     status->setWarning(tr("nothing selected: click an object first"));
     return false;
   }
@@ -201,39 +159,32 @@ bool ClickSegmenting::commit(bool add_to_active) {
   }
   const uint64_t before = editing->document()->revision();
   editing->applyToPoints(add_to_active ? StrokeMode::kExtendInstance : StrokeMode::kNewInstance,
-                         selection_);
+                         selection());
   if (editing->document()->revision() == before) return false;
   discard();
   return true;
 }
 
 void ClickSegmenting::discard() {
-  const bool had = !clicks_.empty() || !selection_.empty();
-  clicks_.clear();
-  selection_.clear();
-  if (had) {
-    window_->selection()->clearSelection();
-    emit selectionUpdated();
-  }
+  const bool had = !clicks().empty() || !selection().empty();
+  session_->clear();
+  if (had) window_->selection()->clearSelection();
   showStatus();
 }
 
 void ClickSegmenting::showStatus() {
   if (!active_) return;
-  StudioStatusBar* status = window_->studioStatusBar();
-  int positive = 0;
-  for (const Click& c : clicks_) positive += c.positive;
+  const int positive = session_->positiveClicks();
   const QString counts = tr("%1 positive, %2 negative clicks")
                              .arg(positive)
-                             .arg(static_cast<int>(clicks_.size()) - positive);
-  if (building_) {
-    status->setToolInfo(tr("tool: click-to-segment, preparing the scan (%1 wait)").arg(counts));
-  } else {
-    status->setToolInfo(tr("tool: click-to-segment, %1, %2 points (Enter: new instance, "
-                           "Shift+Enter: add to active, Ctrl+click: remove, Esc: discard)")
-                            .arg(counts)
-                            .arg(selection_.size()));
-  }
+                             .arg(static_cast<int>(clicks().size()) - positive);
+  window_->studioStatusBar()->setToolInfo(
+      session_->isBuilding() && !isReady()
+          ? tr("tool: click-to-segment, preparing the scan (%1 wait)").arg(counts)
+          : tr("tool: click-to-segment, %1, %2 points (Enter: new instance, Shift+Enter: add to "
+               "active, Ctrl+click: remove, Esc: discard)")
+                .arg(counts)
+                .arg(selection().size()));
 }
 
 }  // namespace lps

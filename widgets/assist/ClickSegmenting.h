@@ -8,17 +8,13 @@
 //
 // The point graph (model/assist/ScanPointGraph.h, about 1.5 s of CPU per real scan) is built on
 // a worker thread when the tool is switched on or the scan changes while it is on; clicks made
-// meanwhile wait and are applied when it is ready (the status bar says it is preparing). Where
+// meanwhile wait and are answered when it is ready (the status bar says it is preparing). Where
 // the scan has a prediction, its classes are regions of the graph beside the ground.
 
-#include <QFutureWatcher>
 #include <QObject>
-#include <memory>
-#include <string>
 #include <vector>
 
-#include "model/assist/ClickSegmentation.h"
-#include "model/assist/PointGraph.h"
+#include "widgets/assist/ClickSelection.h"
 
 class QAction;
 class QMenu;
@@ -36,53 +32,28 @@ class ClickSegmenting : public QObject {
   void setActive(bool on);
   bool isActive() const { return active_; }
   // True when the graph of the scan on screen is built (clicks are answered at once).
-  bool isReady();
+  bool isReady() const { return session_->isReady(); }
   // A click on `point`; positive adds, negative removes. Waits while the graph is built.
   void click(int32_t point, bool positive);
-  const std::vector<Click>& clicks() const { return clicks_; }
+  const std::vector<Click>& clicks() const { return session_->clicks(); }
   // The points the clicks select (ascending); empty while the graph is being built.
-  const std::vector<uint32_t>& selection() const { return selection_; }
+  const std::vector<uint32_t>& selection() const { return session_->selection(); }
   // Enter / Shift+Enter: the selection becomes a new instance of the palette class or joins the
   // active instance, in one undo step; the clicks are then cleared. False when nothing changed.
   bool commit(bool add_to_active);
   void discard();  // Esc
   QAction* toolAction() const { return tool_; }
 
- signals:
-  void selectionUpdated();  // after every click once the graph is ready, and after discard()
-  void graphReady();
-
  private:
-  // What the graph is built from: the scan file and the predicted classes (empty when none).
-  struct GraphKey {
-    std::string scan_path;
-    std::vector<uint32_t> classes;
-    bool operator==(const GraphKey& o) const {
-      return scan_path == o.scan_path && classes == o.classes;
-    }
-  };
-  struct BuiltGraph {
-    GraphKey key;
-    std::shared_ptr<const PointGraph> graph;
-  };
-
   ClickSegmenting(MainWindow* window, QMenu* menu);
-  bool currentKey(GraphKey& key) const;
-  void ensureGraph();
-  void onGraphBuilt();
-  void onScanShown();
+  void prepare();  // the graph of the scan on screen
   void onViewClick(int32_t point);
-  void updateSelection();
+  void showSelection();
   void showStatus();
 
   MainWindow* window_;
+  ClickSelection* session_;
   bool active_ = false;
-  std::vector<Click> clicks_;
-  std::vector<uint32_t> selection_;
-  BuiltGraph graph_;
-  bool building_ = false;
-  GraphKey building_key_;
-  QFutureWatcher<BuiltGraph>* watcher_ = nullptr;
   QAction* tool_ = nullptr;
   QAction* commit_ = nullptr;
   QAction* commit_to_active_ = nullptr;
