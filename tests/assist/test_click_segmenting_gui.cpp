@@ -1,8 +1,8 @@
 // The click-to-segment tool (K) in the lps-studio window (run under xvfb-run), on the real scan 0
 // opened without labels and scored against its ground truth: a click on a car selects that car
 // (IoU with the true instance), a Ctrl+click takes back the part a slipped click added, Enter makes
-// one new instance of the palette class that one Ctrl+Z takes back exactly, Esc and another tool
-// discard the clicks and leave the labels alone.
+// one new instance of the palette class that one Ctrl+Z takes back exactly, Shift+Enter adds to
+// the active instance in one step, Esc and another tool discard the clicks and leave the labels.
 
 #include <gtest/gtest.h>
 
@@ -195,6 +195,39 @@ TEST(ClickSegmentingWindow, ACtrlClickTakesAWronglySelectedPartOut) {
   EXPECT_FALSE(std::binary_search(last.begin(), last.end(), uint32_t(slip)));
   EXPECT_EQ(last, first);
   EXPECT_TRUE(QTest::qWaitFor([&] { return windowSelection(*w.window) == last; }, 5000));
+}
+
+TEST(ClickSegmentingWindow, ShiftEnterAddsTheSelectionToTheActiveInstance) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ToolWindow w;
+  openWithTool(w);
+  if (HasFatalFailure()) return;
+  ASSERT_GE(w.cars.size(), 2u);
+  AnnotationDocument* doc = w.window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.tool->isReady(); }, 60000));
+  w.window->editing()->setCurrentClass(kCar);
+
+  QTest::keyClick(w.window.get(), Qt::Key_Return, Qt::ShiftModifier);  // no instance yet
+  EXPECT_FALSE(doc->canUndo());
+  emit w.window->rangeView()->pixelClicked(w.cars[0].pixel);
+  const std::vector<uint32_t> first = w.tool->selection();
+  QTest::keyClick(w.window.get(), Qt::Key_Return);
+  ASSERT_TRUE(doc->canUndo());
+  const uint32_t made = doc->labels().raw(first.front());
+  const PanopticLabels after_first = doc->labels();
+
+  emit w.window->rangeView()->pixelClicked(w.cars[1].pixel);
+  const std::vector<uint32_t> second = w.tool->selection();
+  ASSERT_FALSE(second.empty());
+  QTest::keyClick(w.window.get(), Qt::Key_Return, Qt::ShiftModifier);
+  for (uint32_t i = 0; i < doc->size(); ++i) {
+    const bool in = std::binary_search(second.begin(), second.end(), i);
+    ASSERT_EQ(doc->labels().raw(i), in ? made : after_first.raw(i)) << i;
+  }
+  ASSERT_TRUE(doc->undo());  // one step: back to the first instance alone
+  for (uint32_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), after_first.raw(i));
 }
 
 TEST(ClickSegmentingWindow, EscAndAnotherToolDiscardTheClicksAndLeaveTheLabels) {
