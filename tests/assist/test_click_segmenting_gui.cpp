@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QSignalSpy>
 #include <QTest>
 #include <algorithm>
 #include <map>
@@ -84,8 +85,8 @@ struct ToolWindow {
 };
 
 // The window on the unlabelled scan 0 with K pressed (the graph may still be building).
-void openWithTool(ToolWindow& w) {
-  w.window = test::openUnlabelledScan(w.dir);
+void openWithTool(ToolWindow& w, int scans = 1) {
+  w.window = test::openUnlabelledScan(w.dir, scans);
   w.tool = ClickSegmenting::of(w.window.get());
   ASSERT_NE(w.tool, nullptr);
   w.cars = trueCars(*w.window);
@@ -259,6 +260,33 @@ TEST(ClickSegmentingWindow, EscAndAnotherToolDiscardTheClicksAndLeaveTheLabels) 
   EXPECT_TRUE(w.tool->clicks().empty());
   EXPECT_EQ(doc->revision(), revision);
   for (uint32_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), 0u) << i;
+}
+
+TEST(ClickSegmentingWindow, AnotherScanDiscardsTheClicksAndGetsItsOwnGraph) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  ToolWindow w;
+  openWithTool(w, 2);
+  if (HasFatalFailure()) return;
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.tool->isReady(); }, 60000));
+  emit w.window->rangeView()->pixelClicked(w.cars.front().pixel);
+  ASSERT_FALSE(w.tool->selection().empty());
+
+  QSignalSpy shown(w.window.get(), &MainWindow::scanShown);
+  QTest::keyClick(w.window.get(), Qt::Key_Right);
+  ASSERT_TRUE(test::waitForScan(*w.window, shown, 1));
+  EXPECT_TRUE(w.tool->isActive());
+  EXPECT_TRUE(w.tool->clicks().empty());
+  EXPECT_TRUE(w.tool->selection().empty());
+  // The next scan's graph: a click there is answered once it is built.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.tool->isReady(); }, 60000));
+  const RangeImage& image = w.window->currentScan()->image;
+  int pixel = image.pixelCount() / 2;
+  while (pixel < image.pixelCount() && image.closestPoint(pixel) < 0) ++pixel;
+  ASSERT_LT(pixel, image.pixelCount());
+  emit w.window->rangeView()->pixelClicked(pixel);
+  EXPECT_EQ(w.tool->clicks().size(), 1u);
+  EXPECT_FALSE(w.tool->selection().empty());
 }
 
 }  // namespace
