@@ -17,6 +17,7 @@ Result<PointErrorMap> classifyPointErrors(const PanopticLabels& gt, const Panopt
   }
   PointErrorMap map;
   map.points.resize(gt.size(), PointError::kIgnored);
+  map.with_baseline = baseline != nullptr;
   for (std::size_t i = 0; i < gt.size(); ++i) {
     const int truth = schema.toLearning(gt.semantic(i));
     if (truth < 0 || schema.isIgnored(truth)) {

@@ -22,6 +22,7 @@ struct PointErrorCounts {
 struct PointErrorMap {
   std::vector<PointError> points;
   PointErrorCounts counts;
+  bool with_baseline = false;  // kFixed is possible
 };
 
 // `baseline` may be null. Fails when the label counts differ.

@@ -19,9 +19,10 @@ struct ModelTally {
       : panoptic(schema, PanopticEvaluatorOptions().minPoints(min_points)), border(schema) {}
 };
 
+// `confusion` (may be null) receives the scan's confusion matrix.
 Result<ScanScore> addScan(ModelTally& tally, const LabelSchema& schema, std::size_t index,
                           const PanopticLabels& gt, const std::string& pred_path,
-                          const RangeImage* image) {
+                          const RangeImage* image, ConfusionMatrix* confusion = nullptr) {
   auto pred = readLabelFile(pred_path);
   if (!pred) return pred.error();
   if (pred->size() != gt.size()) {
@@ -30,6 +31,7 @@ Result<ScanScore> addScan(ModelTally& tally, const LabelSchema& schema, std::siz
   }
   auto counts = tally.panoptic.countScan(gt, *pred);
   if (!counts) return badInput(pred_path + ": " + counts.message());
+  if (confusion) *confusion = confusionFromCounts(*counts, schema);
   const Status added = tally.panoptic.addScanCounts(*counts, static_cast<int64_t>(index));
   if (!added) return added.error();
   if (image) {
@@ -63,6 +65,7 @@ Result<ReviewSession> ReviewSession::open(const ReviewOptions& options, const La
   }
 
   ReviewSession session(options, schema);
+  session.confusion_ = emptyConfusion(schema);
   bool with_border = options.border_iou;
   for (std::size_t i = 0; i < pairs->size(); ++i) {
     ReviewedScan scan;
@@ -93,8 +96,10 @@ Result<ReviewSession> ReviewSession::open(const ReviewOptions& options, const La
       projected = projectScan(*points, ProjectionConfig());
     }
     const RangeImage* image = projected ? &projected->image : nullptr;
-    auto score = addScan(pred_tally, schema, i, *gt, scan.pair.pred_path, image);
+    auto score = addScan(pred_tally, schema, i, *gt, scan.pair.pred_path, image, &scan.confusion);
     if (!score) return score.error();
+    const Status summed = session.confusion_.add(scan.confusion);
+    if (!summed) return summed.error();
     scan.score = *score;
     if (with_baseline) {
       auto base = addScan(base_tally, schema, i, *gt, scan.baseline_path, image);
@@ -138,6 +143,17 @@ Result<PointErrorMap> ReviewSession::errorMap(std::size_t index) const {
     baseline = std::move(b.value());
   }
   return classifyPointErrors(*gt, *pred, baseline ? &*baseline : nullptr, schema_);
+}
+
+Result<std::vector<int32_t>> ReviewSession::confusionCellPoints(std::size_t index, int row,
+                                                                int column) const {
+  if (index >= scans_.size()) return badInput("review: no scan " + std::to_string(index));
+  const ReviewedScan& scan = scans_[index];
+  auto gt = readLabelFile(scan.pair.gt_path);
+  if (!gt) return gt.error();
+  auto pred = readLabelFile(scan.pair.pred_path, gt->size());
+  if (!pred) return pred.error();
+  return pointsOfConfusionCell(schema_, *gt, *pred, row, column);
 }
 
 }  // namespace lps

@@ -17,6 +17,7 @@
 #include "model/metrics/PanopticEvaluator.h"
 #include "model/metrics/ScanScores.h"
 #include "model/review/PointErrorMap.h"
+#include "model/review/ReviewConfusion.h"
 #include "model/schema/LabelSchema.h"
 
 namespace lps {
@@ -60,6 +61,7 @@ struct ReviewedScan {
   std::string scan_path;      // DATASET/sequences/NN/velodyne/FRAME.bin
   ScanScore score;
   std::optional<ScanScore> baseline_score;
+  ConfusionMatrix confusion;  // the prediction's, of this scan alone
 };
 
 // What one model scored over the whole review.
@@ -90,6 +92,10 @@ class ReviewSession {
   std::vector<std::size_t> worstFirst() const;
   // Per-point error classes of one scan (the labels are read again).
   Result<PointErrorMap> errorMap(std::size_t index) const;
+  // The prediction's confusion matrix over every scan of the review (the sum of the scans').
+  const ConfusionMatrix& confusion() const { return confusion_; }
+  // The points of scan `index` in confusion cell (row, column) (the labels are read again).
+  Result<std::vector<int32_t>> confusionCellPoints(std::size_t index, int row, int column) const;
 
  private:
   ReviewSession(ReviewOptions options, LabelSchema schema)
@@ -100,6 +106,7 @@ class ReviewSession {
   std::vector<ReviewedScan> scans_;
   ReviewedModel prediction_;
   std::optional<ReviewedModel> baseline_;
+  ConfusionMatrix confusion_;
 };
 
 }  // namespace lps

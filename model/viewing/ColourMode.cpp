@@ -5,9 +5,9 @@
 namespace lps {
 
 const std::vector<ColourMode>& allColourModes() {
-  static const std::vector<ColourMode> modes = {ColourMode::kSemantic,   ColourMode::kInstance,
-                                                ColourMode::kRange,      ColourMode::kIntensity,
-                                                ColourMode::kConfidence, ColourMode::kError};
+  static const std::vector<ColourMode> modes = {
+      ColourMode::kSemantic,   ColourMode::kInstance, ColourMode::kRange, ColourMode::kIntensity,
+      ColourMode::kConfidence, ColourMode::kError,    ColourMode::kReview};
   return modes;
 }
 
@@ -25,6 +25,8 @@ std::string colourModeName(ColourMode mode) {
       return "confidence";
     case ColourMode::kError:
       return "error";
+    case ColourMode::kReview:
+      return "review";
   }
   return "semantic";
 }
@@ -51,6 +53,8 @@ bool colourModeAvailable(ColourMode mode, const ViewedScan& scan) {
       return scan.hasConfidence();
     case ColourMode::kError:
       return scan.hasLabels() && scan.hasPrediction();
+    case ColourMode::kReview:
+      return scan.hasReviewErrors();
   }
   return false;
 }
@@ -106,6 +110,8 @@ std::vector<Rgb> colourPoints(ColourMode mode, const ViewedScan& scan, const Pan
       }
       return out;
     }
+    case ColourMode::kReview:
+      return errorMapColours(*scan.review_errors);
   }
   return {};
 }

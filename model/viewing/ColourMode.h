@@ -10,7 +10,8 @@
 
 namespace lps {
 
-enum class ColourMode { kSemantic, kInstance, kRange, kIntensity, kConfidence, kError };
+// kReview: the failure review's error map (wrong, fixed over the baseline, correct, ignored).
+enum class ColourMode { kSemantic, kInstance, kRange, kIntensity, kConfidence, kError, kReview };
 
 // Every mode, in menu order.
 const std::vector<ColourMode>& allColourModes();

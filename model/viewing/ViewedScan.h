@@ -14,6 +14,7 @@
 #include "model/io/SemanticKittiDataset.h"
 #include "model/projection/RangeImage.h"
 #include "model/projection/ScanProjector.h"
+#include "model/review/PointErrorMap.h"
 
 namespace lps {
 
@@ -25,11 +26,16 @@ struct ViewedScan {
   std::optional<PanopticLabels> prediction;  // network output, when a model has run
   std::vector<float> confidence;             // per point in [0, 1]; empty when unknown
   std::vector<std::string> warnings;         // problems that did not stop the scan loading
+  // The failure review's error map of this scan, while a review covering it is open.
+  std::shared_ptr<const PointErrorMap> review_errors;
 
   std::size_t pointCount() const { return scan.size(); }
   bool hasLabels() const { return labels.has_value() && labels->size() == scan.size(); }
   bool hasPrediction() const { return prediction.has_value() && prediction->size() == scan.size(); }
   bool hasConfidence() const { return confidence.size() == scan.size() && !confidence.empty(); }
+  bool hasReviewErrors() const {
+    return review_errors && review_errors->points.size() == scan.size() && !scan.points.empty();
+  }
   // The labels the views colour by: the prediction when there is one and no labels, else labels.
   const PanopticLabels* displayedLabels() const;
 };

@@ -47,14 +47,22 @@ TEST(ReviewDock, OpensAReviewAndShowsTheErrorMapOfAClickedScan) {
   }
   EXPECT_EQ(dock->classTable()->rowCount(),
             static_cast<int>(session->prediction().scores.classes.size()));
-  // Heat map: the share of GT column g predicted as p, from the session's matrix.
+  // Heat map: rows are GT classes; the share of GT class g predicted as p from the session's
+  // matrix (confusion[p * k + g], the evaluated classes; the heat map's last column holds the
+  // points predicted as an ignored class).
   const auto& confusion = session->prediction().scores.confusion;
+  const ConfusionMatrix& matrix = dock->confusionMap()->matrix();
   const int k = dock->confusionMap()->classCount();
   ASSERT_EQ(k, static_cast<int>(session->prediction().scores.classes.size()));
-  int64_t column0 = 0;
-  for (int p = 0; p < k; ++p) column0 += confusion[static_cast<std::size_t>(p * k)];
-  if (column0 > 0) {
-    EXPECT_DOUBLE_EQ(dock->confusionMap()->share(0, 0), double(confusion[0]) / double(column0));
+  ASSERT_EQ(matrix.columns(), k + 1);
+  for (int g = 0; g < k; ++g) {
+    for (int p = 0; p < k; ++p) {
+      ASSERT_EQ(matrix.at(g, p), confusion[static_cast<std::size_t>(p * k + g)]) << g << ", " << p;
+    }
+  }
+  if (matrix.rowTotal(0) > 0) {
+    EXPECT_DOUBLE_EQ(dock->confusionMap()->shade(0, 0),
+                     double(matrix.at(0, 0)) / double(matrix.rowTotal(0)));
   }
   ASSERT_TRUE(session->prediction().border.has_value());
   EXPECT_EQ(dock->borderChart()->prediction().size(), session->prediction().border->classes.size());

@@ -1,12 +1,16 @@
 #include "widgets/review/ReviewDock.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -20,6 +24,7 @@
 #include "widgets/review/BorderIoUChart.h"
 #include "widgets/review/ConfusionHeatMap.h"
 #include "widgets/review/ReviewMenu.h"
+#include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/MainWindow.h"
 
 namespace lps {
@@ -68,11 +73,10 @@ ReviewDock::ReviewDock(MainWindow* window) : QDockWidget(tr("Review"), window), 
   tabs_ = new QTabWidget(body);
   scan_table_ = makeTable(tabs_, "ReviewScanTable");
   class_table_ = makeTable(tabs_, "ReviewClassTable");
-  confusion_ = new ConfusionHeatMap(tabs_);
   border_ = new BorderIoUChart(tabs_);
   tabs_->addTab(scan_table_, tr("Scans"));
   tabs_->addTab(class_table_, tr("Classes"));
-  tabs_->addTab(confusion_, tr("Confusion"));
+  tabs_->addTab(makeConfusionTab(), tr("Confusion"));
   tabs_->addTab(border_, tr("Border IoU"));
   layout->addWidget(summary_);
   layout->addWidget(error_map_);
@@ -85,10 +89,53 @@ ReviewDock::ReviewDock(MainWindow* window) : QDockWidget(tr("Review"), window), 
     if (QTableWidgetItem* item = scan_table_->item(row, 0))
       openScan(item->data(Qt::UserRole).toInt());
   });
-  connect(error_map_, &QCheckBox::toggled, this, [this](bool) {
-    if (window_->currentIndex() >= 0) onScanShown(window_->currentIndex());
-  });
+  connect(error_map_, &QCheckBox::toggled, this, &ReviewDock::onErrorMapToggled);
   connect(window_, &MainWindow::scanShown, this, &ReviewDock::onScanShown);
+  connect(window_, &MainWindow::colourModeChosen, this, &ReviewDock::onColourModeChosen);
+}
+
+QWidget* ReviewDock::makeConfusionTab() {
+  auto* tab = new QWidget(tabs_);
+  auto* layout = new QVBoxLayout(tab);
+  auto* controls = new QHBoxLayout;
+  confusion_normalised_ = new QCheckBox(tr("Shares per GT class (rows sum to 1)"), tab);
+  confusion_normalised_->setObjectName("ReviewConfusionNormalised");
+  confusion_normalised_->setChecked(true);
+  confusion_scope_ = new QComboBox(tab);
+  confusion_scope_->setObjectName("ReviewConfusionScope");
+  confusion_scope_->addItems({tr("All scans of the review"), tr("Scan on screen")});
+  auto* own_window = new QPushButton(tr("Own window"), tab);
+  own_window->setObjectName("ReviewConfusionOwnWindow");
+  own_window->setToolTip(tr("Float the review dock as a large window of its own"));
+  controls->addWidget(confusion_normalised_);
+  controls->addWidget(confusion_scope_);
+  controls->addStretch(1);
+  controls->addWidget(own_window);
+  confusion_ = new ConfusionHeatMap(tab);
+  auto* scroll = new QScrollArea(tab);
+  scroll->setObjectName("ReviewConfusionScroll");
+  scroll->setWidgetResizable(true);
+  scroll->setWidget(confusion_);
+  confusion_result_ = new QLabel(tr("Click a cell to select its points."), tab);
+  confusion_result_->setObjectName("ReviewConfusionResult");
+  confusion_result_->setWordWrap(true);
+  confusion_result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addLayout(controls);
+  layout->addWidget(scroll, 1);
+  layout->addWidget(confusion_result_);
+
+  connect(confusion_normalised_, &QCheckBox::toggled, confusion_, &ConfusionHeatMap::setNormalised);
+  connect(confusion_scope_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          &ReviewDock::showConfusion);
+  connect(confusion_, &ConfusionHeatMap::cellClicked, this, &ReviewDock::selectConfusionCell);
+  connect(own_window, &QPushButton::clicked, this, [this] {
+    setFloating(true);
+    const QSize wanted = confusion_->sizeHint() + QSize(60, 220);
+    resize(std::max(width(), wanted.width()), std::max(height(), wanted.height()));
+    tabs_->setCurrentWidget(tabs_->widget(2));
+    raise();
+  });
+  return tab;
 }
 
 ReviewDock::~ReviewDock() {
@@ -169,8 +216,17 @@ void ReviewDock::onFinished() {
     return;
   }
   session_ = std::make_unique<ReviewSession>(std::move(outcome->value()));
+  shown_map_.reset();
   shown_map_scan_ = -1;
+  pending_cell_ = PendingCell();
   fillTables();
+  // The scan on screen when the review opened gets its colours too (toggling the switch on
+  // shows them).
+  if (!error_map_->isChecked()) {
+    error_map_->setChecked(true);
+  } else if (window_->currentIndex() >= 0) {
+    onScanShown(window_->currentIndex());
+  }
   emit reviewReady();
 }
 
@@ -225,12 +281,11 @@ void ReviewDock::fillTables() {
   class_table_->setColumnCount(class_columns.size());
   class_table_->setHorizontalHeaderLabels(class_columns);
   class_table_->setRowCount(static_cast<int>(scores.classes.size()));
-  QStringList names, border_names;
+  QStringList border_names;
   std::vector<double> border_pred, border_base;
   for (std::size_t c = 0; c < scores.classes.size(); ++c) {
     const ClassScores& cs = scores.classes[c];
     const int row = static_cast<int>(c);
-    names << QString::fromStdString(cs.name);
     class_table_->setItem(row, 0, textItem(QString::fromStdString(cs.name)));
     class_table_->setItem(row, 1, numberItem(cs.pq));
     class_table_->setItem(row, 2, numberItem(cs.sq));
@@ -262,7 +317,7 @@ void ReviewDock::fillTables() {
     }
   }
   class_table_->setSortingEnabled(true);
-  confusion_->setMatrix(names, scores.confusion);
+  showConfusion();
   border_->setValues(border_names, border_pred, border_base);
 }
 
@@ -288,38 +343,168 @@ void ReviewDock::setErrorMapShown(bool shown) { error_map_->setChecked(shown); }
 
 bool ReviewDock::errorMapShown() const { return error_map_->isChecked(); }
 
+const PointErrorMap& ReviewDock::shownErrorMap() const {
+  static const PointErrorMap none;
+  return shown_map_ ? *shown_map_ : none;
+}
+
+int ReviewDock::reviewScanOnScreen() const {
+  const int at = window_->currentIndex();
+  if (!session_ || !window_->catalogue() || at < 0 || !window_->currentScan()) return -1;
+  if (!samePath(window_->catalogue()->path(), session_->options().dataset)) return -1;
+  const ScanEntry& entry = window_->catalogue()->entry(static_cast<std::size_t>(at));
+  return session_->find(entry.sequence, entry.frame);
+}
+
 void ReviewDock::onScanShown(int catalogue_index) {
-  if (!session_ || !window_->catalogue() || catalogue_index < 0) return;
-  const ScanEntry& entry = window_->catalogue()->entry(static_cast<std::size_t>(catalogue_index));
-  const int index = session_->find(entry.sequence, entry.frame);
-  if (index < 0 || !samePath(window_->catalogue()->path(), session_->options().dataset)) return;
-  if (error_map_->isChecked()) {
-    applyErrorMap(index);
-  } else {
-    // Give the window its own colours back.
-    window_->setColourMode(window_->colourMode());
-    shown_map_scan_ = -1;
+  if (!session_ || catalogue_index < 0) return;
+  const int index = reviewScanOnScreen();
+  if (index < 0) {
+    // Not a scan of this review: no map (a copy may come back from the window's cache).
+    window_->attachReviewErrors(catalogue_index, nullptr);
+    return;
+  }
+  applyErrorMap(index);
+  if (confusionScope() == ConfusionScope::kScanOnScreen) showConfusion();
+  if (pending_cell_.scan == index) {
+    const PendingCell cell = pending_cell_;
+    pending_cell_ = PendingCell();
+    selectCellOnScreen(cell.scan, cell.row, cell.column);
   }
 }
 
 void ReviewDock::applyErrorMap(int review_index) {
   const ViewedScanPtr& viewed = window_->currentScan();
   if (!viewed) return;
-  auto map = session_->errorMap(static_cast<std::size_t>(review_index));
-  if (!map || map->points.size() != viewed->pointCount()) {
-    summary_->setText(tr("Error map: %1")
-                          .arg(map ? tr("point count differs from the scan")
-                                   : QString::fromStdString(map.message())));
+  // The map stays attached to the scan on screen: only read it again for another scan.
+  if (review_index != shown_map_scan_ || !shown_map_ || viewed->review_errors != shown_map_) {
+    auto map = session_->errorMap(static_cast<std::size_t>(review_index));
+    if (!map || map->points.size() != viewed->pointCount()) {
+      summary_->setText(tr("Error map: %1")
+                            .arg(map ? tr("point count differs from the scan")
+                                     : QString::fromStdString(map.message())));
+      return;
+    }
+    shown_map_ = std::make_shared<const PointErrorMap>(std::move(map.value()));
+    shown_map_scan_ = review_index;
+    window_->attachReviewErrors(window_->currentIndex(), shown_map_);
+  }
+  if (!error_map_->isChecked()) return;
+  if (window_->colourMode() != ColourMode::kReview) other_mode_ = window_->colourMode();
+  window_->setColourMode(ColourMode::kReview);
+  emit errorMapApplied(review_index);
+}
+
+void ReviewDock::onErrorMapToggled(bool on) {
+  if (on) {
+    if (window_->currentIndex() >= 0) onScanShown(window_->currentIndex());
     return;
   }
-  shown_map_ = std::move(map.value());
-  shown_map_scan_ = review_index;
-  const std::vector<Rgb> colours = errorMapColours(shown_map_);
-  const RangeImage& image = viewed->image;
-  window_->rangeView()->setImage(pixelColours(image, colours, {}), image.height(), image.width());
-  window_->cloudView()->setPointColours(colours);
-  window_->cloudView()->requestRender();
-  emit errorMapApplied(review_index);
+  // Give the window its own colours back.
+  if (window_->colourMode() != ColourMode::kReview) return;
+  const ViewedScanPtr& viewed = window_->currentScan();
+  window_->setColourMode(viewed && !colourModeAvailable(other_mode_, *viewed)
+                             ? preferredColourMode(*viewed)
+                             : other_mode_);
+}
+
+void ReviewDock::onColourModeChosen(ColourMode mode) {
+  // The Colour-by actions and the error map switch are one choice: they agree while a review
+  // is open.
+  if (mode != ColourMode::kReview) other_mode_ = mode;
+  if (!session_) return;
+  const bool review = mode == ColourMode::kReview;
+  if (error_map_->isChecked() != review) error_map_->setChecked(review);
+}
+
+void ReviewDock::setConfusionScope(ConfusionScope scope) {
+  confusion_scope_->setCurrentIndex(scope == ConfusionScope::kAllScans ? 0 : 1);
+}
+
+ReviewDock::ConfusionScope ReviewDock::confusionScope() const {
+  return confusion_scope_->currentIndex() == 1 ? ConfusionScope::kScanOnScreen
+                                               : ConfusionScope::kAllScans;
+}
+
+void ReviewDock::showConfusion() {
+  if (!session_) return;
+  if (confusionScope() == ConfusionScope::kAllScans) {
+    confusion_->setMatrix(session_->confusion());
+    return;
+  }
+  const int index = reviewScanOnScreen();
+  confusion_->setMatrix(index >= 0 ? session_->scans()[static_cast<std::size_t>(index)].confusion
+                                   : emptyConfusion(session_->schema()));
+  if (index < 0) confusion_result_->setText(tr("The scan on screen is not part of the review."));
+}
+
+void ReviewDock::selectConfusionCell(int row, int column) {
+  const ConfusionMatrix& shown = confusion_->matrix();
+  if (!session_ || row < 0 || column < 0 || row >= shown.rows() || column >= shown.columns()) {
+    return;
+  }
+  confusion_->markCell(row, column);
+  const QString pair = tr("GT %1 predicted as %2")
+                           .arg(QString::fromStdString(shown.row_names[row]),
+                                QString::fromStdString(shown.column_names[column]));
+  // The scans the matrix covers, and how many of the cell's points each holds.
+  const int on_screen = reviewScanOnScreen();
+  std::vector<int> covered;
+  if (confusionScope() == ConfusionScope::kScanOnScreen) {
+    if (on_screen >= 0) covered.push_back(on_screen);
+  } else {
+    for (std::size_t i = 0; i < session_->scans().size(); ++i) covered.push_back(int(i));
+  }
+  std::vector<std::pair<int, int64_t>> holding;
+  int64_t total = 0;
+  for (int i : covered) {
+    const int64_t n = session_->scans()[static_cast<std::size_t>(i)].confusion.at(row, column);
+    if (n == 0) continue;
+    holding.emplace_back(i, n);
+    total += n;
+  }
+  if (holding.empty()) {
+    confusion_result_->setText(tr("No points: %1.").arg(pair));
+    return;
+  }
+  auto name = [this](int i) {
+    const EvaluationPair& p = session_->scans()[static_cast<std::size_t>(i)].pair;
+    return QString::fromStdString(p.sequence + "/" + p.frame);
+  };
+  QStringList where;
+  for (std::size_t k = 0; k < holding.size() && k < 8; ++k) {
+    where << tr("%1 (%L2)").arg(name(holding[k].first)).arg(holding[k].second);
+  }
+  if (holding.size() > 8) where << tr("%1 more").arg(holding.size() - 8);
+  // The scan on screen when it holds some, else the first scan that does.
+  int target = holding.front().first;
+  for (const auto& [i, n] : holding) {
+    if (i == on_screen) target = i;
+  }
+  confusion_result_->setText(tr("%L1 points, %2, in %3 scan(s): %4. Selected on %5.")
+                                 .arg(total)
+                                 .arg(pair)
+                                 .arg(holding.size())
+                                 .arg(where.join(", "))
+                                 .arg(name(target)));
+  if (target == on_screen) {
+    selectCellOnScreen(target, row, column);
+  } else {
+    pending_cell_ = PendingCell{target, row, column};
+    openScan(target);
+  }
+}
+
+bool ReviewDock::selectCellOnScreen(int review_index, int row, int column) {
+  auto points = session_->confusionCellPoints(static_cast<std::size_t>(review_index), row, column);
+  if (!points) {
+    confusion_result_->setText(QString::fromStdString(points.message()));
+    return false;
+  }
+  const auto count = static_cast<qulonglong>(points->size());
+  window_->selection()->selectPoints(std::move(points.value()));
+  emit confusionCellSelected(review_index, row, column, count);
+  return true;
 }
 
 bool ReviewDock::exportCsv(const QString& path) {

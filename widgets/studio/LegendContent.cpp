@@ -70,6 +70,22 @@ void fillLegend(ColourLegend& legend, ColourMode mode, const ViewedScan& scan,
       legend.showEntries({{toQColor(options.correct_colour), QObject::tr("correct")},
                           {toQColor(options.wrong_colour), QObject::tr("wrong class")}});
       return;
+    case ColourMode::kReview:
+      if (scan.hasReviewErrors()) {
+        const PointErrorCounts& n = scan.review_errors->counts;
+        const ErrorMapColours colours;
+        auto entry = [](const Rgb& c, const QString& text, int64_t count) {
+          return ColourLegend::Entry{toQColor(c), QObject::tr("%1 %L2").arg(text).arg(count)};
+        };
+        entries.push_back(entry(colours.wrong, QObject::tr("wrong"), n.wrong));
+        if (scan.review_errors->with_baseline) {
+          entries.push_back(entry(colours.fixed, QObject::tr("fixed over the baseline"), n.fixed));
+        }
+        entries.push_back(entry(colours.correct, QObject::tr("correct"), n.correct));
+        entries.push_back(entry(colours.ignored, QObject::tr("not evaluated"), n.ignored));
+      }
+      legend.showEntries(std::move(entries));
+      return;
   }
 }
 

@@ -246,6 +246,7 @@ void MainWindow::setColourMode(ColourMode mode) {
   mode_ = mode;
   if (mode_actions_.count(mode)) mode_actions_[mode]->setChecked(true);
   recolour();
+  emit colourModeChosen(mode);
 }
 
 bool MainWindow::isColourModeEnabled(ColourMode mode) const {
@@ -286,6 +287,24 @@ bool MainWindow::attachPrediction(int index, PanopticLabels labels, std::vector<
   catalogue_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
   navigator_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
   selection_->setScan(current_);
+  updateModeActions();
+  recolour();
+  return true;
+}
+
+bool MainWindow::attachReviewErrors(int index, std::shared_ptr<const PointErrorMap> map) {
+  if (!current_ || index != current_index_) return false;
+  if (map && map->points.size() != current_->pointCount()) return false;
+  if (map == current_->review_errors) return true;
+  auto reviewed = std::make_shared<ViewedScan>(*current_);
+  reviewed->review_errors = std::move(map);
+  current_ = reviewed;
+  // Not into the loader's cache: the dock attaches the open review's map whenever a scan shows.
+  // Same points, so the selection stays.
+  std::vector<int32_t> selected = selection_->selectedPoints();
+  selection_->setScan(current_);
+  if (!selected.empty()) selection_->selectPoints(std::move(selected));
+  if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   updateModeActions();
   recolour();
   return true;

@@ -116,6 +116,9 @@ class MainWindow : public QMainWindow {
   const ViewedScanPtr& currentScan() const { return current_; }
   const ScanCatalogue* catalogue() const { return catalogue_ ? &*catalogue_ : nullptr; }
 
+  // The one place the colour mode is set: the views' colours, the legend and the Colour-by
+  // actions (tool bar and menu) follow; colourModeChosen tells the others (the review dock).
+  // An unavailable mode is refused.
   void setColourMode(ColourMode mode);
   ColourMode colourMode() const { return mode_; }
   bool isColourModeEnabled(ColourMode mode) const;
@@ -129,6 +132,10 @@ class MainWindow : public QMainWindow {
   // the document's) and hide the points whose flag in `mask` is 0, on top of the edit filters
   // (empty: none). Reset whenever another scan is shown.
   void setDisplayOverride(std::shared_ptr<const PanopticLabels> labels, std::vector<uint8_t> mask);
+  // The failure review's error map of scan `index` (null: none), which makes the Review colour
+  // mode available; while that mode is on the views show it. False unless `index` is on screen
+  // and the sizes fit.
+  bool attachReviewErrors(int index, std::shared_ptr<const PointErrorMap> map);
 
   void showPane(Pane pane);
   // The window as it looks, the 3D view's GL content included.
@@ -187,6 +194,9 @@ class MainWindow : public QMainWindow {
 
  signals:
   void scanShown(int index);
+  // setColourMode was called (by a Colour-by action or by code); not sent when a scan without
+  // the data of the mode falls back to another.
+  void colourModeChosen(ColourMode mode);
   void exportFinished(bool ok, QString message);
 
  protected:

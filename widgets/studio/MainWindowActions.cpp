@@ -44,6 +44,8 @@ QString modeTitle(ColourMode mode) {
       return QObject::tr("&Confidence");
     case ColourMode::kError:
       return QObject::tr("&Error");
+    case ColourMode::kReview:
+      return QObject::tr("Re&view errors");
   }
   return QString();
 }
@@ -52,6 +54,7 @@ QString modeTitle(ColourMode mode) {
 QString modeRequirement(ColourMode mode) {
   if (mode == ColourMode::kConfidence) return QObject::tr("needs a model");
   if (mode == ColourMode::kError) return QObject::tr("needs labels and a prediction");
+  if (mode == ColourMode::kReview) return QObject::tr("needs a review");
   return QString();
 }
 

@@ -284,7 +284,7 @@ QString MainWindow::keyMapText() const {
       "H: range-image tools include hidden points behind a pixel\n"
       "Ctrl+Z: undo; Ctrl+Shift+Z or Ctrl+Y: redo\n"
       "Ctrl+S: save labels; Ctrl+Shift+S: save to another dataset; Ctrl+E: export\n"
-      "Alt+1..6: colour modes; F5 / F6 / F7: cameras; F8: orbit; F9: problems\n"
+      "Alt+1..7: colour modes; F5 / F6 / F7: cameras; F8: orbit; F9: problems\n"
       "Ctrl+P / Ctrl+Shift+P: predict scan / sequence; P: show prediction; L: low confidence\n"
       "  only; A / Shift+A / Alt+A: accept for unlabelled / all / selected instances;\n"
       "  Ctrl+U: next uncertain scan\n"
