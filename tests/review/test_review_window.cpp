@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDialog>
 #include <QLabel>
 #include <QScrollArea>
 #include <QTabWidget>
@@ -13,6 +14,7 @@
 #include <QTest>
 #include <QToolBar>
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 
@@ -331,13 +333,16 @@ TEST_F(ReviewWindow, ACellClickSelectsExactlyThePointsOfThatPair) {
   }
   ASSERT_GT(most, 0u);
 
-  tabsOf(dock_)->setCurrentIndex(2);
+  // The matrix in its own window, readable: every cell at least 26 px, the whole matrix shown.
   ConfusionHeatMap* map = dock_->confusionMap();
-  auto* scroll = dock_->findChild<QScrollArea*>("ReviewConfusionScroll");
-  ASSERT_NE(scroll, nullptr);
-  WAIT_UNTIL(map->isVisible(), 10000);
+  QDialog* own = dock_->showConfusionWindow();
+  ASSERT_NE(own, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(own));
+  EXPECT_EQ(map->window(), own);
+  const QRect last = map->cellRect(map->matrix().rows() - 1, map->matrix().columns() - 1);
+  EXPECT_GE(last.width(), 25);
+  EXPECT_TRUE(map->visibleRegion().contains(last)) << "the whole matrix is shown";
   const QRect cell = map->cellRect(pick.first, pick.second);
-  scroll->ensureVisible(cell.center().x(), cell.center().y());
   QSignalSpy selected(dock_, &ReviewDock::confusionCellSelected);
   QTest::mouseClick(map, Qt::LeftButton, {}, cell.center());
   WAIT_UNTIL(selected.count() == 1, 10000);
@@ -350,6 +355,11 @@ TEST_F(ReviewWindow, ACellClickSelectsExactlyThePointsOfThatPair) {
   WAIT_UNTIL(window_->cloudView()->selectedPointIds().size() == most, 10000);
   EXPECT_TRUE(dock_->confusionResult()->text().contains("08/000000"))
       << dock_->confusionResult()->text().toStdString();
+  // LPS_README_SCREENSHOTS=DIR keeps pictures of the matrix and the selection for the README.
+  if (const char* shots = std::getenv("LPS_README_SCREENSHOTS")) {
+    own->grab().save(QString(shots) + "/review-confusion.png");
+    window_->screenshot().save(QString(shots) + "/review-confusion-selection.png");
+  }
 
   // A cell with no points on the scan on screen (predicted as unlabelled) opens the first scan
   // that has some and selects them there; the result line names the scans.
@@ -361,7 +371,6 @@ TEST_F(ReviewWindow, ACellClickSelectsExactlyThePointsOfThatPair) {
   ASSERT_GE(row, 0);
   ASSERT_EQ(cells.count({row, ignored}), 0u);
   const QRect other = map->cellRect(row, ignored);
-  scroll->ensureVisible(other.center().x(), other.center().y());
   QTest::mouseClick(map, Qt::LeftButton, {}, other.center());
   WAIT_UNTIL(selected.count() == 2, 30000);
   const int target = selected.last().at(0).toInt();
@@ -379,9 +388,16 @@ TEST_F(ReviewWindow, ACellClickSelectsExactlyThePointsOfThatPair) {
   for (const ReviewedScan& s : session.scans()) holding += s.confusion.at(row, ignored) > 0;
   const QString result = dock_->confusionResult()->text();
   EXPECT_TRUE(result.contains(QString("in %1 scan(s)").arg(holding))) << result.toStdString();
-  EXPECT_TRUE(result.contains(QString::fromStdString("08/" + scan.pair.frame)));
+  EXPECT_TRUE(result.contains(QString("Selected %L1 points on 08/%2")
+                                  .arg(there.at({row, ignored}).size())
+                                  .arg(QString::fromStdString(scan.pair.frame))))
+      << result.toStdString();
   // The scan it opened is shown in the review's colours too.
   EXPECT_EQ(window_->colourMode(), ColourMode::kReview);
+
+  // Closing the window gives the matrix back to the dock's tab.
+  own->close();
+  WAIT_UNTIL(map->window() == window_.get() || map->window() == dock_, 10000);
 }
 
 }  // namespace

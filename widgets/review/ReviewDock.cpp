@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialog>
 #include <QDir>
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -10,6 +11,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -96,46 +98,77 @@ ReviewDock::ReviewDock(MainWindow* window) : QDockWidget(tr("Review"), window), 
 
 QWidget* ReviewDock::makeConfusionTab() {
   auto* tab = new QWidget(tabs_);
-  auto* layout = new QVBoxLayout(tab);
+  confusion_tab_layout_ = new QVBoxLayout(tab);
+  confusion_panel_ = new QWidget(tab);
+  auto* layout = new QVBoxLayout(confusion_panel_);
+  layout->setContentsMargins(0, 0, 0, 0);
   auto* controls = new QHBoxLayout;
-  confusion_normalised_ = new QCheckBox(tr("Shares per GT class (rows sum to 1)"), tab);
+  confusion_normalised_ =
+      new QCheckBox(tr("Shares per GT class (rows sum to 1)"), confusion_panel_);
   confusion_normalised_->setObjectName("ReviewConfusionNormalised");
   confusion_normalised_->setChecked(true);
-  confusion_scope_ = new QComboBox(tab);
+  confusion_scope_ = new QComboBox(confusion_panel_);
   confusion_scope_->setObjectName("ReviewConfusionScope");
   confusion_scope_->addItems({tr("All scans of the review"), tr("Scan on screen")});
-  auto* own_window = new QPushButton(tr("Own window"), tab);
-  own_window->setObjectName("ReviewConfusionOwnWindow");
-  own_window->setToolTip(tr("Float the review dock as a large window of its own"));
   controls->addWidget(confusion_normalised_);
   controls->addWidget(confusion_scope_);
   controls->addStretch(1);
-  controls->addWidget(own_window);
-  confusion_ = new ConfusionHeatMap(tab);
-  auto* scroll = new QScrollArea(tab);
+  confusion_ = new ConfusionHeatMap(confusion_panel_);
+  auto* scroll = new QScrollArea(confusion_panel_);
   scroll->setObjectName("ReviewConfusionScroll");
   scroll->setWidgetResizable(true);
   scroll->setWidget(confusion_);
-  confusion_result_ = new QLabel(tr("Click a cell to select its points."), tab);
+  confusion_result_ = new QLabel(tr("Click a cell to select its points."), confusion_panel_);
   confusion_result_->setObjectName("ReviewConfusionResult");
   confusion_result_->setWordWrap(true);
   confusion_result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // Two lines, whatever the nested layouts make of the wrapped label's height.
+  confusion_result_->setMinimumHeight(2 * confusion_result_->fontMetrics().lineSpacing() + 4);
   layout->addLayout(controls);
   layout->addWidget(scroll, 1);
   layout->addWidget(confusion_result_);
+
+  // The dock is narrow: the matrix gets a window of its own on demand, the same panel moved
+  // there (one state), and back into the tab when that window closes.
+  auto* own_window = new QPushButton(tr("Matrix in its own window"), tab);
+  own_window->setObjectName("ReviewConfusionOwnWindow");
+  connect(own_window, &QPushButton::clicked, this, &ReviewDock::showConfusionWindow);
+  confusion_tab_layout_->addWidget(own_window, 0, Qt::AlignRight);
+  confusion_tab_layout_->addWidget(confusion_panel_, 1);
 
   connect(confusion_normalised_, &QCheckBox::toggled, confusion_, &ConfusionHeatMap::setNormalised);
   connect(confusion_scope_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           &ReviewDock::showConfusion);
   connect(confusion_, &ConfusionHeatMap::cellClicked, this, &ReviewDock::selectConfusionCell);
-  connect(own_window, &QPushButton::clicked, this, [this] {
-    setFloating(true);
-    const QSize wanted = confusion_->sizeHint() + QSize(60, 220);
-    resize(std::max(width(), wanted.width()), std::max(height(), wanted.height()));
-    tabs_->setCurrentWidget(tabs_->widget(2));
-    raise();
-  });
   return tab;
+}
+
+QDialog* ReviewDock::showConfusionWindow() {
+  if (!confusion_window_) {
+    confusion_window_ = new QDialog(this, Qt::Window);
+    confusion_window_->setObjectName("ReviewConfusionWindow");
+    confusion_window_->setWindowTitle(tr("Confusion matrix (rows: ground truth)"));
+    confusion_window_->setSizeGripEnabled(true);
+    new QVBoxLayout(confusion_window_);
+    connect(confusion_window_, &QDialog::finished, this, [this] {
+      confusion_tab_layout_->addWidget(confusion_panel_, 1);
+      confusion_panel_->show();
+    });
+  }
+  if (confusion_panel_->parentWidget() != confusion_window_) {
+    confusion_window_->layout()->addWidget(confusion_panel_);
+    confusion_panel_->show();
+  }
+  // Room for the whole matrix at its preferred cell size, within the screen.
+  QSize wanted = confusion_->sizeHint() + QSize(60, 160);
+  if (const QScreen* screen = window_->screen()) {
+    wanted = wanted.boundedTo(screen->availableGeometry().size() * 0.9);
+  }
+  confusion_window_->resize(wanted);
+  confusion_window_->show();
+  confusion_window_->raise();
+  confusion_window_->activateWindow();
+  return confusion_window_;
 }
 
 ReviewDock::~ReviewDock() {
@@ -154,6 +187,11 @@ ReviewDock* ReviewDock::install(MainWindow* window) {
   map->setChecked(true);
   connect(map, &QAction::toggled, dock, &ReviewDock::setErrorMapShown);
   connect(dock->error_map_, &QCheckBox::toggled, map, &QAction::setChecked);
+  QAction* matrix = menu->addAction(tr("Confusion &matrix window"), dock, [dock] {
+    dock->show();
+    dock->showConfusionWindow();
+  });
+  matrix->setObjectName("ReviewConfusionWindowAction");
   menu->addAction(tr("Export review &CSV..."), dock, [dock] {
     const QString file = QFileDialog::getSaveFileName(
         dock, tr("Export review"), dock->startFolder() + "/review.csv", tr("CSV (*.csv)"));
@@ -481,12 +519,17 @@ void ReviewDock::selectConfusionCell(int row, int column) {
   for (const auto& [i, n] : holding) {
     if (i == on_screen) target = i;
   }
-  confusion_result_->setText(tr("%L1 points, %2, in %3 scan(s): %4. Selected on %5.")
-                                 .arg(total)
+  int64_t on_target = 0;
+  for (const auto& [i, n] : holding) {
+    if (i == target) on_target = n;
+  }
+  confusion_result_->setText(tr("Selected %L1 points on %2. %3: %L4 points in %5 scan(s): %6.")
+                                 .arg(on_target)
+                                 .arg(name(target))
                                  .arg(pair)
+                                 .arg(total)
                                  .arg(holding.size())
-                                 .arg(where.join(", "))
-                                 .arg(name(target)));
+                                 .arg(where.join(", ")));
   if (target == on_screen) {
     selectCellOnScreen(target, row, column);
   } else {

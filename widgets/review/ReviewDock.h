@@ -19,6 +19,8 @@
 class QAction;
 class QCheckBox;
 class QComboBox;
+class QDialog;
+class QVBoxLayout;
 class QLabel;
 class QTableWidget;
 class QTabWidget;
@@ -59,6 +61,9 @@ class ReviewDock : public QDockWidget {
   // views: on the scan on screen when it has some, else the first covered scan that has some
   // (opened first). The result line names how many points lie in which scans.
   void selectConfusionCell(int row, int column);
+  // Moves the matrix (with its switches) into a resizable window of its own, sized to show it
+  // whole; it returns to the tab when that window closes.
+  QDialog* showConfusionWindow();
   QLabel* confusionResult() const { return confusion_result_; }
   QCheckBox* confusionNormalised() const { return confusion_normalised_; }
 
@@ -114,6 +119,9 @@ class ReviewDock : public QDockWidget {
   QCheckBox* confusion_normalised_ = nullptr;
   QComboBox* confusion_scope_ = nullptr;
   QLabel* confusion_result_ = nullptr;
+  QWidget* confusion_panel_ = nullptr;  // switches, matrix and result line: in the tab or window
+  QVBoxLayout* confusion_tab_layout_ = nullptr;
+  QDialog* confusion_window_ = nullptr;
   BorderIoUChart* border_ = nullptr;
 };
 
