@@ -1,10 +1,11 @@
 // The review's confusion matrix (rows GT, columns prediction plus an ignored column) against a
-// hand-worked example, and the points behind a cell.
+// hand-worked example, and the points behind a cell; the Review colour mode.
 
 #include <gtest/gtest.h>
 
 #include "model/metrics/PanopticEvaluator.h"
 #include "model/review/ReviewConfusion.h"
+#include "model/viewing/ColourMode.h"
 #include "tests/support/KittiSchema.h"
 
 namespace lps {
@@ -67,6 +68,28 @@ TEST(ReviewConfusion, HandWorkedScanGivesTheExpectedCellsAndPoints) {
   EXPECT_EQ(sum.at(car, road), 2);
   ConfusionMatrix other;
   EXPECT_FALSE(sum.add(other));
+}
+
+TEST(ColourMode, ReviewModeIsAvailableWithAnErrorMapOfTheScanAndShowsIt) {
+  const LabelSchema& schema = test::kittiSchema();
+  ViewedScan scan;
+  scan.scan.points = {{1, 0, 0, 0.5f}, {2, 0, 0, 1.0f}, {3, 0, 0, 0.f}};
+  scan.labels = PanopticLabels(std::vector<uint32_t>{10, 40, 0});
+  EXPECT_FALSE(colourModeAvailable(ColourMode::kReview, scan));
+  auto map = classifyPointErrors(*scan.labels, PanopticLabels(std::vector<uint32_t>{10, 48, 40}),
+                                 nullptr, schema);
+  ASSERT_TRUE(map);
+  scan.review_errors = std::make_shared<const PointErrorMap>(*map);
+  ASSERT_TRUE(colourModeAvailable(ColourMode::kReview, scan));
+  const ErrorMapColours colours;
+  EXPECT_EQ(colourPoints(ColourMode::kReview, scan, schema),
+            (std::vector<Rgb>{colours.correct, colours.wrong, colours.ignored}));
+  EXPECT_FALSE(colourDependsOnLabels(ColourMode::kReview));
+  // A map of another scan's size does not count.
+  auto other = std::make_shared<PointErrorMap>(*map);
+  other->points.pop_back();
+  scan.review_errors = other;
+  EXPECT_FALSE(colourModeAvailable(ColourMode::kReview, scan));
 }
 
 }  // namespace
