@@ -304,9 +304,11 @@ bool MainWindow::attachReviewErrors(int index, std::shared_ptr<const PointErrorM
   std::vector<int32_t> selected = selection_->selectedPoints();
   selection_->setScan(current_);
   if (!selected.empty()) selection_->selectPoints(std::move(selected));
+  // Only the Review mode's colours depend on the map.
+  const bool was_review = mode_ == ColourMode::kReview;
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   updateModeActions();
-  recolour();
+  if (was_review) recolour();
   return true;
 }
 
