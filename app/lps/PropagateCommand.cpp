@@ -95,14 +95,10 @@ int runPropagate(const PropagateOptions& o) {
     if (!target) return fail(target.error());
     nlohmann::json t = {{"scan", name}, {"points", target->size()}};
 
-    std::optional<Eigen::Matrix4d> from_poses;
-    if (!dataset->sequence(to->entry.sequence)->poses_path.empty()) {
-      auto poses = dataset->lidarPoses(to->entry.sequence);
-      if (!poses) return fail(poses.error());
-      auto m = sourceToTargetFromPoses(*poses, from->index, to->index);
-      if (!m) return fail(m.error());
-      from_poses = *m;
-    }
+    auto in_sequence =
+        sourceToTargetInSequence(*dataset, to->entry.sequence, from->index, to->index);
+    if (!in_sequence) return fail(in_sequence.error());
+    const std::optional<Eigen::Matrix4d> from_poses = *in_sequence;
     Eigen::Matrix4d source_to_target;
     if (from_poses && !o.no_poses) {
       source_to_target = *from_poses;

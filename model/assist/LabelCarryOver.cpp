@@ -92,4 +92,18 @@ Result<Eigen::Matrix4d> sourceToTargetFromPoses(const Poses& lidar_poses, std::s
   return later_to_earlier;
 }
 
+Result<std::optional<Eigen::Matrix4d>> sourceToTargetInSequence(const SemanticKittiDataset& dataset,
+                                                                const std::string& sequence,
+                                                                std::size_t source,
+                                                                std::size_t target) {
+  const SequenceInfo* info = dataset.sequence(sequence);
+  if (!info) return badInput("sequence " + sequence + " is not in dataset " + dataset.root());
+  if (info->poses_path.empty()) return std::optional<Eigen::Matrix4d>();
+  auto poses = dataset.lidarPoses(sequence);
+  if (!poses) return poses.error();
+  auto m = sourceToTargetFromPoses(*poses, source, target);
+  if (!m) return m.error();
+  return std::optional<Eigen::Matrix4d>(*m);
+}
+
 }  // namespace lps

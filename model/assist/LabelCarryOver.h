@@ -8,11 +8,14 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/core/Scan.h"
+#include "model/io/SemanticKittiDataset.h"
 #include "model/io/SensorPoses.h"
 
 namespace lps {
@@ -58,5 +61,11 @@ CarriedLabels carryLabels(const Scan& source, const PanopticLabels& source_label
 // (SemanticKittiDataset::lidarPoses), checked as the aggregation window checks them.
 Result<Eigen::Matrix4d> sourceToTargetFromPoses(const Poses& lidar_poses, std::size_t source,
                                                 std::size_t target);
+// The same for scans `source` and `target` (indices within `sequence`) of a dataset: nullopt
+// when the sequence has no poses.txt (register by ICP then), an error when it cannot be read.
+Result<std::optional<Eigen::Matrix4d>> sourceToTargetInSequence(const SemanticKittiDataset& dataset,
+                                                                const std::string& sequence,
+                                                                std::size_t source,
+                                                                std::size_t target);
 
 }  // namespace lps

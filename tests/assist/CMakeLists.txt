@@ -24,3 +24,11 @@ lps_add_gtest(test_carry_over
 lps_add_gtest(test_click_segment
   SOURCES test_click_segmentation.cpp
   LIBS lps_model LABELS unit)
+
+# "Carry labels from the previous scan" in the window (run under xvfb-run).
+if(TARGET lps_widgets)
+  lps_add_gtest(test_carry_over_gui
+    SOURCES ../widgets/studio_test_main.cpp test_label_carrying_gui.cpp
+    LIBS lps_widgets Qt5::Test LABELS gui data)
+  set_target_properties(test_carry_over_gui PROPERTIES AUTOMOC ON)
+endif()

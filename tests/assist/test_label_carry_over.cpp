@@ -9,6 +9,7 @@
 #include <random>
 
 #include "model/annotation/MovingClasses.h"
+#include "model/assist/CarryOverPlan.h"
 #include "model/assist/CarryOverScore.h"
 #include "model/assist/LabelCarryOver.h"
 #include "model/assist/PointGrid.h"
@@ -221,6 +222,23 @@ TEST(CarryOverScore, HandWorkedExample) {
   // car: hit 3 (points 0-2), truth 4, predicted 4 -> 3 / 5; road: hit 3, truth 4, pred 3 -> 3/4.
   ASSERT_EQ(s->class_iou.size(), 2u);
   EXPECT_DOUBLE_EQ(s->miou, (0.6 + 0.75) / 2);
+}
+
+TEST(CarryOverPlan, KeepsTheAnnotatorsLabelsUnlessToldAndSkipsLockedPoints) {
+  const uint32_t car = PanopticLabels::compose(10, 3);
+  // Point: 0 nothing carried, 1 carried onto unlabelled, 2 carried onto the annotator's class,
+  // 3 carried label equal to the current one, 4 carried onto a locked point.
+  const PanopticLabels carried({0, 40, car, 48, 72});
+  const PanopticLabels current({50, 0, 44, 48, 0});
+  const CarryOverPlan keep = planCarryOver(carried, current, false);
+  EXPECT_EQ(keep.points, (std::vector<uint32_t>{1, 4}));
+  EXPECT_EQ(keep.labels, (std::vector<uint32_t>{40, 72}));
+  EXPECT_EQ(keep.kept_labelled, 1u);
+  const CarryOverPlan replace = planCarryOver(carried, current, true, {1, 1, 1, 1, 0});
+  EXPECT_EQ(replace.points, (std::vector<uint32_t>{1, 2}));
+  EXPECT_EQ(replace.labels, (std::vector<uint32_t>{40, car}));
+  EXPECT_EQ(replace.kept_labelled, 0u);
+  EXPECT_TRUE(planCarryOver(PanopticLabels(2), current, true).points.empty());  // sizes differ
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
+#include "widgets/assist/LabelCarrying.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
@@ -240,6 +241,7 @@ void MainWindow::createMenus() {
   QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
   GroundLabelling::install(this, assist);  // label the scan's ground in one step
   ClusterPicking::install(this, assist);   // one click: an object cluster becomes an instance
+  LabelCarrying::install(this, assist);    // the previous scan's labels onto this one
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);

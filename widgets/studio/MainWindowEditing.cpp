@@ -292,6 +292,7 @@ QString MainWindow::keyMapText() const {
       "  parking where the prediction says so\n"
       "C: cluster tool: the object under the cursor is previewed; click: new instance of the\n"
       "  palette class; Shift+click: add to the active instance\n"
+      "Ctrl+Shift+C: carry the previous scan's labels to this scan's unlabelled points\n"
       "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
       "W: range image fit to width (off: one column per screen pixel, scrolling to the point\n"
       "  picked in 3D); Ctrl+0: reset its zoom\n"
