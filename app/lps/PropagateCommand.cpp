@@ -81,7 +81,7 @@ int runPropagate(const PropagateOptions& o) {
   auto source_labels = SemanticKittiDataset::loadLabels(from->entry, source->size());
   if (!source_labels) return fail(source_labels.error());
   CarryOverOptions carry = o.carry;
-  carry.skip_moving = !o.plain;
+  if (o.plain) carry.plain();
 
   nlohmann::json targets = nlohmann::json::array();
   for (const std::string& name : parseSequenceList(o.to)) {
@@ -152,6 +152,8 @@ int runPropagate(const PropagateOptions& o) {
                               {"max_distance", carry.max_distance},
                               {"range_slope", carry.range_slope},
                               {"skip_moving", carry.skip_moving},
+                              {"vote_neighbours", carry.vote_neighbours},
+                              {"height_scale", carry.height_scale},
                               {"targets", targets}};
     std::cout << j.dump(2) << "\n";
     return kSuccess;
@@ -198,8 +200,15 @@ void addPropagateCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--range-slope", options->carry.range_slope,
                   "Growth of that distance per metre of range")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--vote-neighbours", options->carry.vote_neighbours,
+                  "Source points that vote on a target point's label (1: the nearest decides)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--height-scale", options->carry.height_scale,
+                  "Weight of height differences against horizontal ones in the vote")
+      ->check(CLI::Range(0.1, 20.0));
   cmd->add_flag("--plain", options->plain,
-                "Carry every label, moving objects too (the plain nearest neighbour)");
+                "Carry every label, moving objects too, from the nearest point (the issue's "
+                "baseline)");
   cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: per target scan registration, carried_share, "

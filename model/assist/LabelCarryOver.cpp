@@ -56,6 +56,30 @@ std::vector<uint8_t> blockedPoints(const std::vector<Eigen::Vector3f>& source,
   return blocked;
 }
 
+std::vector<Eigen::Vector3f> stretchedHeights(std::vector<Eigen::Vector3f> points,
+                                              const CarryOverOptions& o) {
+  for (Eigen::Vector3f& p : points) p.z() *= o.height_scale;
+  return points;
+}
+
+// The label with the largest sum of 1 / (d^2 + 1 cm^2) over the voters that may carry theirs
+// (the softening keeps a coincident point from outvoting all others infinitely); `fallback`
+// (the nearest point's) when none may. Ties go to the smaller raw label, deterministically.
+uint32_t votedLabel(const std::vector<std::pair<float, uint32_t>>& voters,
+                    const PanopticLabels& labels, const std::vector<uint8_t>& blocked,
+                    uint32_t fallback) {
+  std::map<uint32_t, double> votes;
+  for (const auto& [d2, j] : voters) {
+    if (!blocked[j]) votes[labels.raw(j)] += 1.0 / (d2 + 1e-4);
+  }
+  uint32_t best = fallback;
+  double best_votes = 0;
+  for (const auto& [label, v] : votes) {
+    if (v > best_votes) best_votes = v, best = label;
+  }
+  return best;
+}
+
 }  // namespace
 
 CarriedLabels carryLabels(const Scan& source, const PanopticLabels& source_labels,
@@ -70,13 +94,23 @@ CarriedLabels carryLabels(const Scan& source, const PanopticLabels& source_label
 
   // Cells about the spacing of near points: the nearest search widens where it needs to.
   const PointGrid grid(moved_source, 0.25f);
+  const std::vector<Eigen::Vector3f> stretched_source = stretchedHeights(moved_source, o);
+  const PointGrid stretched_grid(stretched_source, 0.25f);
+  std::vector<std::pair<float, uint32_t>> voters;
   for (std::size_t i = 0; i < target_points.size(); ++i) {
     const Eigen::Vector3f& p = target_points[i];
     if (!p.allFinite()) continue;
-    const int64_t j = grid.nearest(p, o.max_distance + o.range_slope * p.norm());
+    const float reach = o.max_distance + o.range_slope * p.norm();
+    const int64_t j = grid.nearest(p, reach);
     if (j < 0 || blocked[j]) continue;
-    out.labels.set(i, source_labels.raw(j));
-    if (source_labels.raw(j) != 0) ++out.carried_points;
+    uint32_t label = source_labels.raw(j);
+    if (o.vote_neighbours > 1) {
+      const Eigen::Vector3f q(p.x(), p.y(), p.z() * o.height_scale);
+      stretched_grid.nearestK(q, static_cast<std::size_t>(o.vote_neighbours), reach, voters);
+      label = votedLabel(voters, source_labels, blocked, label);
+    }
+    out.labels.set(i, label);
+    if (label != 0) ++out.carried_points;
   }
   return out;
 }

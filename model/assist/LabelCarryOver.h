@@ -1,10 +1,13 @@
 #pragma once
 // Labels of one scan carried to the next: with the source mapped into the target's frame (poses
-// or ScanIcp), each target point takes the label of its nearest source point closer than a
-// distance threshold and stays unlabelled otherwise. Moving objects are not carried: neither
-// the moving-* classes nor instances whose points find no target points after registration
-// (they moved). A target point whose nearest source point is such a point stays unlabelled
-// rather than taking the label of whatever lies behind it.
+// or ScanIcp), a target point whose nearest source point is closer than a distance threshold
+// takes the label that wins a vote of its k nearest source points, each weighted by the inverse
+// of its squared distance with height differences stretched (surfaces of different classes meet
+// at height steps: curbs, the foot of a wall; the gaps between one scan's rings are horizontal),
+// and stays unlabelled otherwise. With k = 1 and no stretch this is the plain nearest neighbour.
+// Moving objects are not carried: neither the moving-* classes nor instances whose points find no
+// target points after registration (they moved). A target point whose nearest source point is such
+// a point stays unlabelled rather than taking the label of whatever lies behind it.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -28,7 +31,26 @@ struct CarryOverOptions {
   // point within `instance_match_distance` after registration.
   float instance_match_distance = 0.3f;
   float instance_match_share = 0.5f;
-  bool skip_moving = true;  // false: every label is carried (the plain nearest neighbour)
+  bool skip_moving = true;  // false: every label is carried
+  // The vote: source points asked (1: the nearest decides), and how much a metre of height
+  // difference counts against a metre across.
+  int vote_neighbours = 15;
+  float height_scale = 3.0f;
+  CarryOverOptions& voteNeighbours(int v) {
+    vote_neighbours = v;
+    return *this;
+  }
+  CarryOverOptions& heightScale(float v) {
+    height_scale = v;
+    return *this;
+  }
+  // The baseline: every label, from the nearest point, no stretch.
+  CarryOverOptions& plain() {
+    skip_moving = false;
+    vote_neighbours = 1;
+    height_scale = 1.0f;
+    return *this;
+  }
   CarryOverOptions& maxDistance(float v) {
     max_distance = v;
     return *this;

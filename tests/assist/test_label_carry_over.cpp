@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
+#include <map>
 #include <random>
 
 #include "model/annotation/MovingClasses.h"
@@ -137,7 +139,8 @@ TEST(LabelCarryOver, NearestLabelMatchesBruteForce) {
   labels.set(7, 0);  // an unlabelled source point carries nothing
   const Eigen::Matrix4d m = rigid(10.0, 0.0, {0.4, -0.3, 0.0});
   for (float slope : {0.f, 0.05f}) {
-    const CarryOverOptions o = CarryOverOptions{}.maxDistance(0.4f).rangeSlope(slope);
+    const CarryOverOptions o =
+        CarryOverOptions{}.maxDistance(0.4f).rangeSlope(slope).voteNeighbours(1);
     const CarriedLabels carried = carryLabels(source, labels, target, m, o);
     const PanopticLabels expected = bruteForceCarry(source, labels, target, m, 0.4f, slope,
                                                     std::vector<uint8_t>(source.size(), 0));
@@ -147,6 +150,73 @@ TEST(LabelCarryOver, NearestLabelMatchesBruteForce) {
     EXPECT_EQ(carried.carried_points, nonzero);
     EXPECT_GT(nonzero, 100u);
   }
+}
+
+// The vote by brute force: where the nearest source point is within reach, the label with the
+// largest sum of 1 / (d^2 + 1e-4) over the k nearest source points within reach, distances with
+// heights stretched by `height_scale`.
+PanopticLabels bruteForceVote(const Scan& source, const PanopticLabels& labels, const Scan& target,
+                              const Eigen::Matrix4d& m, float reach, int k, float height_scale) {
+  const std::vector<Eigen::Vector3f> s = transformedPositions(source, m);
+  const std::vector<Eigen::Vector3f> t = scanPositions(target);
+  const Eigen::Vector3f stretch(1, 1, height_scale);
+  PanopticLabels out(target.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    std::vector<std::pair<float, std::size_t>> plain, stretched;
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      plain.push_back({(s[j] - t[i]).squaredNorm(), j});
+      stretched.push_back({(s[j] - t[i]).cwiseProduct(stretch).squaredNorm(), j});
+    }
+    std::sort(plain.begin(), plain.end());
+    if (plain[0].first >= reach * reach) continue;
+    std::sort(stretched.begin(), stretched.end());
+    std::map<uint32_t, double> votes;
+    for (int n = 0; n < k && stretched[n].first < reach * reach; ++n) {
+      votes[labels.raw(stretched[n].second)] += 1.0 / (stretched[n].first + 1e-4);
+    }
+    uint32_t best = labels.raw(plain[0].second);
+    double most = 0;
+    for (const auto& [label, v] : votes) {
+      if (v > most) most = v, best = label;
+    }
+    out.set(i, best);
+  }
+  return out;
+}
+
+TEST(LabelCarryOver, VoteMatchesBruteForce) {
+  // Road, sidewalk 0.15 m higher beyond y = 0, and a wall: the rows of the two scans lie apart.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> jitter(-0.05f, 0.05f);
+  Scan source, target;
+  std::vector<uint32_t> values;
+  for (float x = -6; x < 6; x += 0.3f) {
+    for (float y = -4; y < 4; y += 0.5f) {
+      const bool sidewalk = y > 0;
+      source.points.push_back({x + jitter(rng), y, sidewalk ? -1.58f : -1.73f, 0.f});
+      values.push_back(sidewalk ? 48 : 40);
+      target.points.push_back({x + 0.11f, y + 0.23f, (y + 0.23f > 0 ? -1.58f : -1.73f), 0.f});
+    }
+    for (float z = -1.5f; z < 1; z += 0.4f) {
+      source.points.push_back({x, 4.2f, z, 0.f});
+      values.push_back(50);
+      target.points.push_back({x + 0.13f, 4.25f, z + 0.2f, 0.f});
+    }
+  }
+  const PanopticLabels labels(values);
+  const Eigen::Matrix4d m = rigid(2.0, 0.0, {0.2, -0.1, 0.0});
+  for (const auto& [k, scale] : {std::pair<int, float>{15, 3.f}, {5, 1.f}, {8, 6.f}}) {
+    const CarryOverOptions o =
+        CarryOverOptions{}.rangeSlope(0).maxDistance(0.8f).voteNeighbours(k).heightScale(scale);
+    const CarriedLabels carried = carryLabels(source, labels, target, m, o);
+    EXPECT_EQ(carried.labels, bruteForceVote(source, labels, target, m, 0.8f, k, scale))
+        << "k " << k << ", height scale " << scale;
+  }
+  // The case is one where the vote and the nearest point disagree somewhere.
+  const CarryOverOptions nearest = CarryOverOptions{}.rangeSlope(0).maxDistance(0.8f);
+  EXPECT_NE(
+      carryLabels(source, labels, target, m, nearest).labels,
+      carryLabels(source, labels, target, m, CarryOverOptions(nearest).voteNeighbours(1)).labels);
 }
 
 TEST(LabelCarryOver, MovingObjectsAreNotCarried) {

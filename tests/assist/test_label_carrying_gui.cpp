@@ -1,6 +1,6 @@
 // "Carry labels from the previous scan" in the lps-studio window (run under xvfb-run): on a
 // hand-made two-scan sequence with a known motion, Ctrl+Shift+C gives the unlabelled points of
-// the second scan exactly the labels of a brute-force nearest neighbour after that motion (by
+// the second scan exactly the labels of a brute-force neighbour vote after that motion (by
 // poses.txt, and close to it by ICP without it), leaves the annotator's own labels and moving
 // objects alone, and is one undo step; on the real run, frames 0 -> 1 agree with the ground
 // truth as `lps propagate` does.
@@ -11,9 +11,11 @@
 #include <QApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "model/annotation/MovingClasses.h"
 #include "model/assist/LabelCarryOver.h"
@@ -117,26 +119,41 @@ struct HandMadeSequence {
     }
   }
 
-  // Independently: each target point's brute-force nearest source point in world coordinates,
-  // within the carry-over's reach (1 m + 0.02 m per metre of the point's range), its label
-  // unless that is a moving class; the annotator's labels stay.
+  // Independently, by brute force in world coordinates: a target point within reach of a source
+  // point (1 m + 0.02 m per metre of its range) takes the label with the largest sum of
+  // 1 / (d^2 + 1e-4) over its 15 nearest source points within reach, heights counting 3 times
+  // (the carry-over's defaults), moving-car points not voting; nothing when the nearest is a
+  // moving car. The annotator's labels stay.
   std::vector<uint32_t> expected() const {
     std::vector<uint32_t> out(target.world.size());
+    const Eigen::Vector3d stretch(1, 1, 3);
     for (std::size_t i = 0; i < target.world.size(); ++i) {
       if (annotated.raw(i) != 0) {
         out[i] = annotated.raw(i);
         continue;
       }
-      const double range = (motion.inverse() * target.world[i]).norm();
-      std::size_t best = 0;
-      double best_d = 1e9;
+      const double reach = 1.0 + 0.02 * (motion.inverse() * target.world[i]).norm();
+      std::vector<std::pair<double, std::size_t>> plain, stretched;
       for (std::size_t j = 0; j < source.world.size(); ++j) {
-        const double d = (source.world[j] - target.world[i]).norm();
-        if (d < best_d) best_d = d, best = j;
+        const Eigen::Vector3d d = source.world[j] - target.world[i];
+        plain.push_back({d.norm(), j});
+        stretched.push_back({d.cwiseProduct(stretch).squaredNorm(), j});
       }
-      const uint32_t label = source.labels[best];
-      const bool carried = best_d < 1.0 + 0.02 * range && !isMovingClass(label & 0xffff);
-      out[i] = carried ? label : 0;
+      const auto nearest = *std::min_element(plain.begin(), plain.end());
+      const auto moving = [&](std::size_t j) { return isMovingClass(source.labels[j] & 0xffff); };
+      if (nearest.first >= reach || moving(nearest.second)) continue;
+      std::partial_sort(stretched.begin(), stretched.begin() + 15, stretched.end());
+      std::map<uint32_t, double> votes;
+      for (int n = 0; n < 15 && stretched[n].first < reach * reach; ++n) {
+        if (!moving(stretched[n].second)) {
+          votes[source.labels[stretched[n].second]] += 1.0 / (stretched[n].first + 1e-4);
+        }
+      }
+      out[i] = source.labels[nearest.second];
+      double most = 0;
+      for (const auto& [label, v] : votes) {
+        if (v > most) most = v, out[i] = label;
+      }
     }
     return out;
   }
@@ -166,7 +183,7 @@ bool carryByKey(MainWindow& window) {
   return finished.first().at(0).toBool();
 }
 
-TEST(LabelCarryingWindow, CtrlShiftCCarriesTheBruteForceNearestLabelsByPosesInOneUndoStep) {
+TEST(LabelCarryingWindow, CtrlShiftCCarriesTheBruteForceVoteByPosesInOneUndoStep) {
   LPS_REQUIRE_DISPLAY();
   HandMadeSequence sequence(true);
   auto window = openSecondScan(sequence.dir.path());
@@ -255,7 +272,7 @@ TEST(LabelCarryingWindow, RealRunFrameZeroToOneAgreesWithTheGroundTruth) {
   std::size_t same = 0;
   for (std::size_t i = 0; i < doc->size(); ++i) same += doc->labels().raw(i) == truth->raw(i);
   const double accuracy = double(same) / doc->size();
-  EXPECT_GT(accuracy, 0.97);
+  EXPECT_GT(accuracy, 0.975);  // `lps propagate`: 98.06%
   EXPECT_TRUE(window->studioStatusBar()->currentMessage().contains("(poses)"));
 
   auto dataset = SemanticKittiDataset::open(run);
