@@ -124,14 +124,12 @@ struct HandMadeSequence {
   // 1 / (d^2 + 1e-4) over its 15 nearest source points within reach, heights counting 3 times
   // (the carry-over's defaults), moving-car points not voting; nothing when the nearest is a
   // moving car. The annotator's labels stay.
-  std::vector<uint32_t> expected() const {
-    std::vector<uint32_t> out(target.world.size());
+  // `replacing`: the annotator's labels are replaced where something is carried.
+  std::vector<uint32_t> expected(bool replacing = false) const {
+    std::vector<uint32_t> out = annotated.values();
     const Eigen::Vector3d stretch(1, 1, 3);
     for (std::size_t i = 0; i < target.world.size(); ++i) {
-      if (annotated.raw(i) != 0) {
-        out[i] = annotated.raw(i);
-        continue;
-      }
+      if (annotated.raw(i) != 0 && !replacing) continue;
       const double reach = 1.0 + 0.02 * (motion.inverse() * target.world[i]).norm();
       std::vector<std::pair<double, std::size_t>> plain, stretched;
       for (std::size_t j = 0; j < source.world.size(); ++j) {
@@ -141,7 +139,7 @@ struct HandMadeSequence {
       }
       const auto nearest = *std::min_element(plain.begin(), plain.end());
       const auto moving = [&](std::size_t j) { return isMovingClass(source.labels[j] & 0xffff); };
-      if (nearest.first >= reach || moving(nearest.second)) continue;
+      if (nearest.first >= reach || moving(nearest.second)) continue;  // left as it was
       std::partial_sort(stretched.begin(), stretched.begin() + 15, stretched.end());
       std::map<uint32_t, double> votes;
       for (int n = 0; n < 15 && stretched[n].first < reach * reach; ++n) {
@@ -211,6 +209,29 @@ TEST(LabelCarryingWindow, CtrlShiftCCarriesTheBruteForceVoteByPosesInOneUndoStep
   QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(doc->labels(), sequence.annotated);  // exactly as before
   EXPECT_FALSE(doc->canUndo());                  // one step
+}
+
+TEST(LabelCarryingWindow, TheReplacingActionOverwritesTheAnnotatorsLabels) {
+  LPS_REQUIRE_DISPLAY();
+  HandMadeSequence sequence(true);
+  auto window = openSecondScan(sequence.dir.path());
+  AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  LabelCarrying* tool = LabelCarrying::of(window.get());
+  ASSERT_NE(tool, nullptr);
+  QSignalSpy finished(tool, &LabelCarrying::finished);
+  tool->replaceAction()->trigger();
+  QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+  ASSERT_TRUE(finished.first().at(0).toBool());
+  const std::vector<uint32_t> expected = sequence.expected(true);
+  std::size_t replaced = 0;
+  for (std::size_t i = 0; i < doc->size(); ++i) {
+    ASSERT_EQ(doc->labels().raw(i), expected[i]) << "point " << i;
+    replaced += sequence.annotated.raw(i) != 0 && expected[i] != sequence.annotated.raw(i);
+  }
+  EXPECT_GT(replaced, 100u);
+  ASSERT_TRUE(doc->undo());
+  EXPECT_EQ(doc->labels(), sequence.annotated);
 }
 
 TEST(LabelCarryingWindow, WithoutPosesItRegistersByIcp) {
