@@ -81,7 +81,7 @@ int runPropagate(const PropagateOptions& o) {
   auto source_labels = SemanticKittiDataset::loadLabels(from->entry, source->size());
   if (!source_labels) return fail(source_labels.error());
   CarryOverOptions carry = o.carry;
-  carry.skip_moving = !o.plain;
+  if (o.plain) carry.plain();
 
   nlohmann::json targets = nlohmann::json::array();
   for (const std::string& name : parseSequenceList(o.to)) {
@@ -95,14 +95,10 @@ int runPropagate(const PropagateOptions& o) {
     if (!target) return fail(target.error());
     nlohmann::json t = {{"scan", name}, {"points", target->size()}};
 
-    std::optional<Eigen::Matrix4d> from_poses;
-    if (!dataset->sequence(to->entry.sequence)->poses_path.empty()) {
-      auto poses = dataset->lidarPoses(to->entry.sequence);
-      if (!poses) return fail(poses.error());
-      auto m = sourceToTargetFromPoses(*poses, from->index, to->index);
-      if (!m) return fail(m.error());
-      from_poses = *m;
-    }
+    auto in_sequence =
+        sourceToTargetInSequence(*dataset, to->entry.sequence, from->index, to->index);
+    if (!in_sequence) return fail(in_sequence.error());
+    const std::optional<Eigen::Matrix4d> from_poses = *in_sequence;
     Eigen::Matrix4d source_to_target;
     if (from_poses && !o.no_poses) {
       source_to_target = *from_poses;
@@ -156,6 +152,8 @@ int runPropagate(const PropagateOptions& o) {
                               {"max_distance", carry.max_distance},
                               {"range_slope", carry.range_slope},
                               {"skip_moving", carry.skip_moving},
+                              {"vote_neighbours", carry.vote_neighbours},
+                              {"height_scale", carry.height_scale},
                               {"targets", targets}};
     std::cout << j.dump(2) << "\n";
     return kSuccess;
@@ -202,8 +200,15 @@ void addPropagateCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--range-slope", options->carry.range_slope,
                   "Growth of that distance per metre of range")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--vote-neighbours", options->carry.vote_neighbours,
+                  "Source points that vote on a target point's label (1: the nearest decides)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--height-scale", options->carry.height_scale,
+                  "Weight of height differences against horizontal ones in the vote")
+      ->check(CLI::Range(0.1, 20.0));
   cmd->add_flag("--plain", options->plain,
-                "Carry every label, moving objects too (the plain nearest neighbour)");
+                "Carry every label, moving objects too, from the nearest point (the issue's "
+                "baseline)");
   cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: per target scan registration, carried_share, "

@@ -13,6 +13,7 @@
 #include "widgets/assist/ClickSegmenting.h"
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/assist/GroundLabelling.h"
+#include "widgets/assist/LabelCarrying.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
@@ -245,6 +246,7 @@ void MainWindow::createMenus() {
   GroundLabelling::install(this, assist);  // label the scan's ground in one step
   ClusterPicking::install(this, assist);   // one click: an object cluster becomes an instance
   ClickSegmenting::install(this, assist);  // positive / negative clicks select an object
+  LabelCarrying::install(this, assist);    // the previous scan's labels onto this one
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(shortcuts_);

@@ -295,6 +295,7 @@ QString MainWindow::keyMapText() const {
       "K: click-to-segment: click adds the object there, Ctrl+click removes; Enter: the\n"
       "  selection as a new instance of the palette class; Shift+Enter: add it to the active\n"
       "  instance; Esc: discard the clicks\n"
+      "Ctrl+Shift+C: carry the previous scan's labels to this scan's unlabelled points\n"
       "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
       "W: range image fit to width (off: one column per screen pixel, scrolling to the point\n"
       "  picked in 3D); Ctrl+0: reset its zoom\n"
