@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <QToolBar>
 #include <QToolButton>
 #include <algorithm>
 #include <cstdlib>
@@ -25,10 +26,13 @@
 #include "tests/support/TinyArchitecture.h"
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/editing/InstancePanelDock.h"
+#include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/prelabel/PredictionProgress.h"
 #include "widgets/prelabel/PredictionRun.h"
 #include "widgets/prelabel/Prelabelling.h"
+#include "widgets/rangeview/RangeImageView.h"
 #include "widgets/studio/ErrorReporter.h"
+#include "widgets/studio/StudioStatusBar.h"
 
 namespace lps {
 namespace {
@@ -147,6 +151,63 @@ TEST_F(PrelabelWindow, PredictingTheScanFillsTheLayerAsThePredictorDoes) {
   EXPECT_TRUE(window_->isColourModeEnabled(ColourMode::kError));
   // Predicting does not touch the labels being edited.
   EXPECT_FALSE(document().isDirty());
+}
+
+// Issue 19, items 9 and 10: what a real prediction run changes outside the layer. The tool bar's
+// colour modes drop "(needs ...)", every predicted scan of the sequence is marked predicted in
+// the navigator beside its other marks (before: only the scan on screen, and "predicted"
+// replaced "labelled"), and in confidence mode the status bar names the hovered point's
+// predicted class and confidence.
+TEST_F(PrelabelWindow, APredictionRunUpdatesToolBarNavigatorAndStatusBar) {
+  auto* bar = window_->findChild<QToolBar*>("MainToolBar");
+  ASSERT_NE(bar, nullptr);
+  auto button = [&](ColourMode mode) {
+    for (QAction* a : bar->actions()) {
+      if (a->data().toString() != QString::fromStdString(colourModeName(mode))) continue;
+      auto* b = qobject_cast<QToolButton*>(bar->widgetForAction(a));
+      if (b) return b->text();
+    }
+    return QString("no button");
+  };
+  EXPECT_EQ(button(ColourMode::kConfidence), "Confidence (needs a model)");
+  EXPECT_EQ(button(ColourMode::kError), "Error (needs labels and a prediction)");
+  ScanNavigatorDock* navigator = window_->navigator();
+  const QString labelled =
+      window_->catalogue()->entry(0).has_labels ? "labelled" : "unlabelled";
+  EXPECT_EQ(navigator->statusText(3).toStdString(), labelled.toStdString());
+
+  QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
+  ASSERT_TRUE(prelabel_->predictSequence());
+  ASSERT_TRUE(finished.wait(120000));
+  ASSERT_EQ(prelabel_->layer().size(), static_cast<std::size_t>(kScans));
+  EXPECT_EQ(button(ColourMode::kConfidence), "Confidence");
+  EXPECT_EQ(button(ColourMode::kError), "Error");
+  for (int k = 0; k < kScans; ++k) {
+    EXPECT_EQ(navigator->statusText(k).toStdString(), (labelled + ", predicted").toStdString())
+        << "scan " << k;
+  }
+
+  // Hover the closest point of an occupied pixel in confidence mode.
+  const RangeImage& image = window_->currentScan()->image;
+  int pixel = image.pixelIndex(image.height() / 2, image.width() / 2);
+  while (image.pointCountAt(pixel) == 0) ++pixel;
+  const auto point = static_cast<std::size_t>(image.closestPoint(pixel));
+  ScanPredictionPtr layer = prelabel_->layer().find(0);
+  ASSERT_NE(layer, nullptr);
+  window_->setColourMode(ColourMode::kConfidence);
+  RangeImageView* view = window_->rangeView();
+  QMouseEvent move(QEvent::MouseMove, view->pixelCentre(pixel), Qt::NoButton, Qt::NoButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(view, &move);
+  const uint32_t predicted = layer->labels.semantic(point);
+  const QString expected =
+      QString("predicted %1 (%2), confidence %3")
+          .arg(QString::fromStdString(window_->schema().rawName(predicted)))
+          .arg(predicted)
+          .arg(double(layer->confidence[point]), 0, 'f', 3);
+  const QString text = window_->studioStatusBar()->cursorText();
+  EXPECT_TRUE(text.contains(QString("point %1,").arg(point)) && text.contains(expected))
+      << text.toStdString() << " lacks " << expected.toStdString();
 }
 
 TEST_F(PrelabelWindow, AcceptingForUnlabelledPointsChangesExactlyThoseAndUndoes) {
