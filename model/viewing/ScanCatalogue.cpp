@@ -6,24 +6,6 @@ namespace fs = std::filesystem;
 
 namespace lps {
 
-std::string scanStatusName(ScanStatus status) {
-  switch (status) {
-    case ScanStatus::kUnlabelled:
-      return "unlabelled";
-    case ScanStatus::kLabelled:
-      return "labelled";
-    case ScanStatus::kPredicted:
-      return "predicted";
-    case ScanStatus::kEdited:
-      return "edited";
-    case ScanStatus::kSaved:
-      return "saved";
-    case ScanStatus::kReviewed:
-      return "reviewed";
-  }
-  return "unlabelled";
-}
-
 Result<ScanCatalogue> ScanCatalogue::open(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return openDataset(path);
@@ -39,7 +21,7 @@ Result<ScanCatalogue> ScanCatalogue::openDataset(const std::string& root) {
   catalogue.is_dataset_ = true;
   catalogue.entries_ = dataset->allScans();
   for (const ScanEntry& e : catalogue.entries_) {
-    catalogue.statuses_.push_back(e.has_labels ? ScanStatus::kLabelled : ScanStatus::kUnlabelled);
+    catalogue.states_.push_back(ScanState{e.has_labels});
   }
   return catalogue;
 }
@@ -84,7 +66,7 @@ Result<ScanCatalogue> ScanCatalogue::openSingleScan(const std::string& scan_path
   ScanCatalogue catalogue;
   catalogue.path_ = scan_path;
   catalogue.entries_.push_back(entry);
-  catalogue.statuses_.push_back(entry.has_labels ? ScanStatus::kLabelled : ScanStatus::kUnlabelled);
+  catalogue.states_.push_back(ScanState{entry.has_labels});
   return catalogue;
 }
 

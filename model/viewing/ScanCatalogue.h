@@ -1,6 +1,6 @@
 #pragma once
-// The scans a viewer session can step through, with a status per scan: a whole SemanticKITTI
-// dataset or one scan file opened on its own.
+// The scans a viewer session can step through, with the state of each (ScanState): a whole
+// SemanticKITTI dataset or one scan file opened on its own.
 
 #include <cstddef>
 #include <string>
@@ -8,13 +8,9 @@
 
 #include "model/core/Result.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "model/viewing/ScanState.h"
 
 namespace lps {
-
-// Where a scan stands in the annotation workflow. Files on disk tell only the first two; the
-// editing and model workflows move scans through the others.
-enum class ScanStatus { kUnlabelled, kLabelled, kPredicted, kEdited, kSaved, kReviewed };
-std::string scanStatusName(ScanStatus status);
 
 class ScanCatalogue {
  public:
@@ -30,8 +26,8 @@ class ScanCatalogue {
   bool empty() const { return entries_.empty(); }
   const ScanEntry& entry(std::size_t index) const { return entries_[index]; }
   const std::vector<ScanEntry>& entries() const { return entries_; }
-  ScanStatus status(std::size_t index) const { return statuses_[index]; }
-  void setStatus(std::size_t index, ScanStatus status) { statuses_[index] = status; }
+  const ScanState& state(std::size_t index) const { return states_[index]; }
+  void setState(std::size_t index, const ScanState& state) { states_[index] = state; }
   std::vector<std::string> sequenceNames() const;
   // "00/000001" style name of a scan.
   std::string displayName(std::size_t index) const;
@@ -42,7 +38,7 @@ class ScanCatalogue {
   std::string path_;
   bool is_dataset_ = false;
   std::vector<ScanEntry> entries_;
-  std::vector<ScanStatus> statuses_;
+  std::vector<ScanState> states_;
 };
 
 }  // namespace lps

@@ -172,8 +172,7 @@ TEST_F(PrelabelWindow, APredictionRunUpdatesToolBarNavigatorAndStatusBar) {
   EXPECT_EQ(button(ColourMode::kConfidence), "Confidence (needs a model)");
   EXPECT_EQ(button(ColourMode::kError), "Error (needs labels and a prediction)");
   ScanNavigatorDock* navigator = window_->navigator();
-  const QString labelled =
-      window_->catalogue()->entry(0).has_labels ? "labelled" : "unlabelled";
+  const QString labelled = window_->catalogue()->entry(0).has_labels ? "labelled" : "unlabelled";
   EXPECT_EQ(navigator->statusText(3).toStdString(), labelled.toStdString());
 
   QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
@@ -200,11 +199,10 @@ TEST_F(PrelabelWindow, APredictionRunUpdatesToolBarNavigatorAndStatusBar) {
                    Qt::NoModifier);
   QApplication::sendEvent(view, &move);
   const uint32_t predicted = layer->labels.semantic(point);
-  const QString expected =
-      QString("predicted %1 (%2), confidence %3")
-          .arg(QString::fromStdString(window_->schema().rawName(predicted)))
-          .arg(predicted)
-          .arg(double(layer->confidence[point]), 0, 'f', 3);
+  const QString expected = QString("predicted %1 (%2), confidence %3")
+                               .arg(QString::fromStdString(window_->schema().rawName(predicted)))
+                               .arg(predicted)
+                               .arg(double(layer->confidence[point]), 0, 'f', 3);
   const QString text = window_->studioStatusBar()->cursorText();
   EXPECT_TRUE(text.contains(QString("point %1,").arg(point)) && text.contains(expected))
       << text.toStdString() << " lacks " << expected.toStdString();

@@ -1,5 +1,6 @@
 // The plain-C++ pieces behind the editing tools: screen selections with the depth test, the
-// edit filters, and the per-edit colour patch against a full recolouring.
+// edit filters and why they hide a point, a scan's marks in words, and the per-edit colour patch
+// against a full recolouring.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,8 @@
 #include "model/io/ResourcePaths.h"
 #include "model/projection/ScanProjector.h"
 #include "model/viewing/ColourPatch.h"
+#include "model/viewing/HiddenReason.h"
+#include "model/viewing/ScanState.h"
 #include "model/viewing/ScreenSelection.h"
 
 namespace lps {
@@ -106,6 +109,67 @@ TEST(EditFilters, HeightRangeAndUnlabelledHidePoints) {
   classes.setClassVisible(10, false);
   EXPECT_EQ(editablePoints(scan, &labels, classes, EditFilters()),
             (std::vector<uint8_t>{1, 0, 1, 1}));
+}
+
+TEST(EditFilters, TheHiddenReasonNamesTheFirstSwitchThatHidesAPoint) {
+  // Worked by hand: a road point 1 m below the sensor at 5 m, ground classes {40}.
+  const LidarPoint road{5, 0, -1, 0};
+  ClassVisibility classes(std::set<uint32_t>{40});
+  const EditFilters none;
+  EXPECT_EQ(hiddenReason(road, 40, true, classes, none), HiddenReason::kShown);
+  EXPECT_EQ(hiddenReason(road, 40, true, classes, EditFilters().maxRangeM(4)),
+            HiddenReason::kEditFilters);
+  EXPECT_EQ(hiddenReason(road, 40, true, classes,
+                         EditFilters().hideBelowHeight(true).groundHeightM(-0.5f)),
+            HiddenReason::kEditFilters);
+  EXPECT_EQ(hiddenReason(road, 40, true, classes, EditFilters().onlyUnlabelled(true)),
+            HiddenReason::kEditFilters);
+  EXPECT_EQ(hiddenReason(road, 0, true, classes, EditFilters().onlyUnlabelled(true)),
+            HiddenReason::kShown);
+  classes.setGroundHidden(true);
+  EXPECT_EQ(hiddenReason(road, 40, true, classes, none), HiddenReason::kGroundHidden);
+  classes.setClassVisible(40, false);  // the class switch is named before the ground switch
+  EXPECT_EQ(hiddenReason(road, 40 | (3u << 16), true, classes, none),
+            HiddenReason::kClassSwitchedOff);
+  EXPECT_EQ(hiddenReason(road, 40, false, classes, none), HiddenReason::kShown) << "no labels";
+
+  // Shown exactly when isEditable says so, over every switch and label of a small grid.
+  const std::vector<LidarPoint> points = {{5, 0, -1, 0}, {30, 0, 0.5f, 0}, {1, 1, -2, 0}};
+  std::size_t compared = 0;
+  for (const LidarPoint& p : points) {
+    for (uint32_t label : {0u, 10u, 40u, 48u | (2u << 16)}) {
+      for (int mask = 0; mask < 32; ++mask) {
+        ClassVisibility c(std::set<uint32_t>{40, 48});
+        c.setClassVisible(10, !(mask & 1));
+        c.setGroundHidden(mask & 2);
+        const EditFilters f = EditFilters()
+                                  .maxRangeM(mask & 4 ? 10.f : 0.f)
+                                  .hideBelowHeight(mask & 8)
+                                  .onlyUnlabelled(mask & 16);
+        for (bool have : {false, true}) {
+          EXPECT_EQ(hiddenReason(p, label, have, c, f) == HiddenReason::kShown,
+                    isEditable(p, label, have, c, f));
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3u * 4u * 32u * 2u);
+}
+
+TEST(ScanState, MarksInWordsInTheirFixedOrder) {
+  EXPECT_EQ(scanStateWords(ScanState{}), "unlabelled");
+  ScanState state{true};
+  EXPECT_EQ(scanStateWords(state), "labelled");
+  state.predicted = state.edited = true;
+  EXPECT_EQ(scanStateWords(state), "labelled, predicted, edited (unsaved)");
+  state.noteSaved();
+  EXPECT_EQ(scanStateWords(state), "labelled, predicted, saved");
+  ScanState fresh;
+  fresh.edited = true;
+  EXPECT_EQ(scanStateWords(fresh), "unlabelled, edited (unsaved)");
+  fresh.noteSaved();
+  EXPECT_EQ(fresh, (ScanState{true, false, false, true}));
 }
 
 TEST(ColourPatch, EqualsAFullRecolouringAfterRandomEdits) {

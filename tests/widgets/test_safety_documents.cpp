@@ -85,7 +85,7 @@ TEST(StudioDocuments, OneDocumentPerScanIsSharedByTheMainAndTheAggregationWindow
   EXPECT_TRUE(editing->isDirty());
   for (std::size_t s = 0; s < 3; ++s) {
     const bool touched = aggregate->annotation()->document(s).isDirty();
-    EXPECT_EQ(window->catalogue()->status(s) == ScanStatus::kEdited, touched) << "scan " << s;
+    EXPECT_EQ(window->catalogue()->state(s).edited, touched) << "scan " << s;
   }
 
   // A main-window edit on top, saved from the main window: the file holds both edits.

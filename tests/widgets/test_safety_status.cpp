@@ -105,8 +105,8 @@ TEST(StudioStatusBarInfo, AFillAndAnUndoUnderTheStillMouseShowAtOnce) {
 
   QTest::keyClick(window.get(), Qt::Key_4);  // region fill
   hover(*window, target.pixel);
-  ASSERT_TRUE(status->cursorText().contains(QString("point %1, %2").arg(target.point).arg(
-      className(*window, before))))
+  ASSERT_TRUE(status->cursorText().contains(
+      QString("point %1, %2").arg(target.point).arg(className(*window, before))))
       << status->cursorText().toStdString();
   window->palette()->setCurrentClass(81);
   // A click where the mouse is: press and release, no move.
@@ -115,7 +115,8 @@ TEST(StudioStatusBarInfo, AFillAndAnUndoUnderTheStillMouseShowAtOnce) {
   test::sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
   test::sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
   ASSERT_EQ(doc->labels().semantic(target.point), 81u) << "the fill reached the hovered point";
-  EXPECT_TRUE(status->cursorText().contains(QString("point %1, traffic-sign (81)").arg(target.point)))
+  EXPECT_TRUE(
+      status->cursorText().contains(QString("point %1, traffic-sign (81)").arg(target.point)))
       << status->cursorText().toStdString();
 
   // With a prediction preview over the labels (pre-labelling's "show prediction"), an undo under

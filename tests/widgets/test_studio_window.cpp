@@ -184,7 +184,7 @@ TEST_F(StudioWindowTest, AttachedPredictionEnablesErrorColours) {
   ASSERT_TRUE(writeLabelFile(dir.file("pred.label"), prediction));
   ASSERT_TRUE(window_->attachPrediction(QString::fromStdString(dir.file("pred.label"))));
   EXPECT_TRUE(window_->isColourModeEnabled(ColourMode::kError));
-  EXPECT_EQ(window_->navigator()->statusText(0), "predicted");
+  EXPECT_EQ(window_->navigator()->statusText(0), "labelled, predicted");
   window_->setColourMode(ColourMode::kError);
   const ColouringOptions options;
   const QImage& image = window_->rangeView()->image();

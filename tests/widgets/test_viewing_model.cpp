@@ -75,7 +75,7 @@ TEST(ScanCatalogue, SingleScanFindsLabelsInTheSiblingLabelsFolder) {
   EXPECT_FALSE(catalogue->isDataset());
   EXPECT_EQ(catalogue->entry(0).frame, "000007");
   EXPECT_EQ(catalogue->entry(0).label_path, dir.file("seq/labels/000007.label"));
-  EXPECT_EQ(catalogue->status(0), ScanStatus::kLabelled);
+  EXPECT_EQ(catalogue->state(0), ScanState{true});
 
   Result<ViewedScanPtr> viewed = loadViewedScan(catalogue->entry(0));
   ASSERT_TRUE(viewed.isOk()) << viewed.message();
@@ -88,7 +88,7 @@ TEST(ScanCatalogue, ScanWithoutLabelsIsUnlabelledAndMissingPathIsAnError) {
   test::writeKittiBin(dir.file("a.bin"), {{1, 2, 3, 0.f}});
   Result<ScanCatalogue> catalogue = ScanCatalogue::open(dir.file("a.bin"));
   ASSERT_TRUE(catalogue.isOk());
-  EXPECT_EQ(catalogue->status(0), ScanStatus::kUnlabelled);
+  EXPECT_EQ(catalogue->state(0), ScanState{});
   Result<ScanCatalogue> missing = ScanCatalogue::open(dir.file("nope.bin"));
   ASSERT_FALSE(missing.isOk());
   EXPECT_NE(missing.message().find("nope.bin"), std::string::npos);
@@ -101,7 +101,7 @@ TEST(ScanCatalogue, OpensTheRealDatasetWithStatuses) {
   ASSERT_EQ(catalogue->size(), 3u);
   EXPECT_EQ(catalogue->displayName(2), "00/000002");
   EXPECT_EQ(catalogue->find("00", "000001"), 1u);
-  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(catalogue->status(i), ScanStatus::kLabelled);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(catalogue->state(i), ScanState{true});
 }
 
 TEST(LoadViewedScan, TruncatedScanFailsWithTheFileNamed) {

@@ -1,6 +1,8 @@
 #include "widgets/navigator/ScanNavigatorDock.h"
 
 #include <QComboBox>
+#include <QFontDatabase>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -10,6 +12,7 @@
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <map>
 
 #include "model/workflow/ReviewState.h"
@@ -18,8 +21,28 @@ namespace lps {
 
 namespace {
 constexpr int kIndexRole = Qt::UserRole + 1;
+constexpr int kStatusColumn = 1;
 constexpr int kReviewColumn = 2;
 constexpr int kAssigneeColumn = 3;
+const QColor kUnsavedColour(200, 90, 0);  // a scan with unsaved edits stands out in the list
+
+// One letter per mark in a fixed place, a dot where it is absent: "LP·S".
+QString stateMarks(const ScanState& state) {
+  const QChar absent(0x00B7);
+  QString marks;
+  marks += state.labelled ? QChar('L') : absent;
+  marks += state.predicted ? QChar('P') : absent;
+  marks += state.edited ? QChar('E') : absent;
+  marks += state.saved ? QChar('S') : absent;
+  return marks;
+}
+
+void showState(QTreeWidgetItem* item, const ScanState& state) {
+  item->setText(kStatusColumn, stateMarks(state));
+  item->setToolTip(kStatusColumn, QString::fromStdString(scanStateWords(state)));
+  item->setData(kStatusColumn, Qt::AccessibleTextRole, item->toolTip(kStatusColumn));
+  item->setForeground(kStatusColumn, state.edited ? QBrush(kUnsavedColour) : QBrush());
+}
 }  // namespace
 
 ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"), parent) {
@@ -33,6 +56,15 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
   // The scan name keeps room for its six digits under the sequence's indentation; with four
   // columns in a narrow dock a stretched first column was squeezed to nothing.
   tree_->setColumnWidth(0, 2 * tree_->indentation() + fontMetrics().horizontalAdvance("00000000"));
+  // The marks column holds its four letters in a fixed-pitch font, so that they line up.
+  marks_font_ = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+  marks_font_.setPointSizeF(tree_->font().pointSizeF());
+  const int marks_width = std::max(QFontMetrics(marks_font_).horizontalAdvance("LPES"),
+                                   fontMetrics().horizontalAdvance(tr("Status")));
+  tree_->setColumnWidth(kStatusColumn, marks_width + fontMetrics().height());
+  tree_->headerItem()->setToolTip(kStatusColumn,
+                                  tr("L labelled, P predicted, E edited (not saved yet), "
+                                     "S saved in this session; a dot: not so"));
   tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
   layout->addWidget(tree_);
 
@@ -96,10 +128,10 @@ void ScanNavigatorDock::setCatalogue(const ScanCatalogue& catalogue) {
       parent = new QTreeWidgetItem(tree_, {sequence_name});
       parent->setExpanded(true);
     }
-    auto* item =
-        new QTreeWidgetItem(parent, {QString::fromStdString(e.frame),
-                                     QString::fromStdString(scanStatusName(catalogue.status(i)))});
+    auto* item = new QTreeWidgetItem(parent, {QString::fromStdString(e.frame)});
     item->setData(0, kIndexRole, static_cast<int>(i));
+    item->setFont(kStatusColumn, marks_font_);
+    showState(item, catalogue.state(i));
     items_.push_back(item);
   }
   const QSignalBlocker block(jump_);
@@ -116,13 +148,12 @@ void ScanNavigatorDock::setCurrent(std::size_t index) {
   jump_->setValue(current_);
 }
 
-void ScanNavigatorDock::setStatus(std::size_t index, ScanStatus status) {
-  if (index < items_.size())
-    items_[index]->setText(1, QString::fromStdString(scanStatusName(status)));
+void ScanNavigatorDock::setState(std::size_t index, const ScanState& state) {
+  if (index < items_.size()) showState(items_[index], state);
 }
 
 QString ScanNavigatorDock::statusText(std::size_t index) const {
-  return index < items_.size() ? items_[index]->text(1) : QString();
+  return index < items_.size() ? items_[index]->toolTip(kStatusColumn) : QString();
 }
 
 void ScanNavigatorDock::setReview(std::size_t index, const QString& state,

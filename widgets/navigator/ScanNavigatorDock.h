@@ -1,9 +1,11 @@
 #pragma once
-// Dock listing the sequences and scans of the open catalogue with each scan's status, with
+// Dock listing the sequences and scans of the open catalogue with each scan's marks (labelled,
+// predicted, edited and not saved, saved: ScanState) side by side in one compact column, with
 // previous/next buttons and a jump-to-index box. It only reports what the user asks for; the
 // window decides what is shown.
 
 #include <QDockWidget>
+#include <QFont>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -27,9 +29,10 @@ class ScanNavigatorDock : public QDockWidget {
 
   void setCatalogue(const ScanCatalogue& catalogue);
   void setCurrent(std::size_t index);
-  void setStatus(std::size_t index, ScanStatus status);
+  void setState(std::size_t index, const ScanState& state);
   int current() const { return current_; }
   int scanCount() const { return static_cast<int>(items_.size()); }
+  // The scan's marks in words (the status cell's tooltip): "labelled, predicted".
   QString statusText(std::size_t index) const;
   // The project database's columns: review state and assignee of a scan, and per sequence
   // "approved A of N" on its row.
@@ -53,6 +56,7 @@ class ScanNavigatorDock : public QDockWidget {
   QComboBox* state_filter_;
   QLineEdit* assignee_filter_;
   QLabel* position_;
+  QFont marks_font_;  // fixed pitch: the marks line up from row to row
   std::vector<QTreeWidgetItem*> items_;
   std::map<std::string, QTreeWidgetItem*> sequence_items_;
   int current_ = -1;

@@ -188,6 +188,7 @@ bool Prelabelling::startRun(std::vector<int> indices, const QString& what) {
 void Prelabelling::onScanPredicted(int index, ScanPredictionPtr prediction) {
   if (index < 0 || !prediction) return;
   layer_.set(static_cast<std::size_t>(index), prediction);
+  window_->markPredicted(index);  // the navigator marks every predicted scan, shown or not
   if (index == window_->currentIndex()) applyToCurrentScan();
   emit scanPredicted(index);
 }

@@ -18,6 +18,16 @@ void ViewSelectionModel::setScan(ViewedScanPtr scan) {
   emit selectionChanged();
 }
 
+void ViewSelectionModel::updateScan(ViewedScanPtr scan) {
+  if (!scan_ || !scan || scan->pointCount() != scan_->pointCount() ||
+      scan->image.pixelCount() != scan_->image.pixelCount()) {
+    setScan(std::move(scan));
+    return;
+  }
+  scan_ = std::move(scan);
+  emit hoverChanged();
+}
+
 void ViewSelectionModel::hoverPixel(int pixel) {
   if (!scan_ || pixel < 0 || pixel >= scan_->image.pixelCount()) pixel = -1;
   if (pixel == hovered_pixel_) return;

@@ -18,6 +18,10 @@ class ViewSelectionModel : public QObject {
 
   // A new scan clears hover and selection.
   void setScan(ViewedScanPtr scan);
+  // The same scan with other data (labels, a prediction): hover and selection stay, and
+  // hoverChanged tells the views to describe the hovered point again. Another number of points
+  // is another scan: as setScan.
+  void updateScan(ViewedScanPtr scan);
   const ViewedScanPtr& scan() const { return scan_; }
 
   // -1 clears. All points of the pixel are hovered, the hidden ones too.

@@ -11,6 +11,7 @@
 #include "model/io/LabelFile.h"
 #include "model/viewing/ClassVisibility.h"
 #include "model/viewing/EditFilters.h"
+#include "model/viewing/HiddenReason.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
@@ -170,6 +171,7 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
   display_mask_.clear();
   current_ = std::move(scan);
   current_index_ = index;
+  selection_->setScan(current_);  // before openDocument may give the scan its empty labels
   if (options_.use_settings) QSettings().setValue("lastScan", index);
   QStringList warnings;
   for (const std::string& warning : current_->warnings) warnings << QString::fromStdString(warning);
@@ -196,7 +198,6 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
   }
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   updateModeActions();
-  selection_->setScan(current_);
   recolour();
   navigator_->setCurrent(static_cast<std::size_t>(index));
   status_->setScan(QString::fromStdString(catalogue_->displayName(index)),
@@ -239,6 +240,7 @@ void MainWindow::recolour() {
   cloud_view_->setPointColours(point_colours_);
   cloud_view_->setVisiblePoints(editable_);
   cloud_view_->requestRender();
+  updateCursorInfo();  // the hovered point's colour, labels or visibility may have changed
 }
 
 void MainWindow::setColourMode(ColourMode mode) {
@@ -281,14 +283,32 @@ bool MainWindow::attachPrediction(int index, PanopticLabels labels, std::vector<
   auto with_prediction = std::make_shared<ViewedScan>(*current_);
   with_prediction->prediction = std::move(labels);
   with_prediction->confidence = std::move(confidence);
-  current_ = with_prediction;
-  loader_->replace(current_index_, current_);
-  catalogue_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
-  navigator_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kPredicted);
-  selection_->setScan(current_);
-  updateModeActions();
+  replaceCurrentScan(with_prediction);
+  markPredicted(current_index_);
   recolour();
   return true;
+}
+
+void MainWindow::markPredicted(int index) {
+  changeScanState(index, [](ScanState& state) { state.predicted = true; });
+}
+
+void MainWindow::replaceCurrentScan(ViewedScanPtr scan) {
+  current_ = std::move(scan);
+  if (current_index_ >= 0) loader_->replace(current_index_, current_);
+  selection_->updateScan(current_);
+  updateModeActions();
+}
+
+void MainWindow::changeScanState(int index, const std::function<void(ScanState&)>& change) {
+  if (!catalogue_ || index < 0 || index >= static_cast<int>(catalogue_->size())) return;
+  const auto i = static_cast<std::size_t>(index);
+  ScanState state = catalogue_->state(i);
+  change(state);
+  // An aggregation stroke reports every scan it touched: the list is redrawn only on a change.
+  if (state == catalogue_->state(i)) return;
+  catalogue_->setState(i, state);
+  navigator_->setState(i, state);
 }
 
 void MainWindow::setDisplayOverride(std::shared_ptr<const PanopticLabels> labels,
@@ -299,27 +319,59 @@ void MainWindow::setDisplayOverride(std::shared_ptr<const PanopticLabels> labels
 }
 
 QString MainWindow::describePoint(int32_t i) const {
+  if (i < 0 || static_cast<std::size_t>(i) >= current_->pointCount()) return QString();
   const LidarPoint& p = current_->scan.points[i];
+  auto class_name = [this](uint32_t raw) {
+    return tr("%1 (%2)").arg(QString::fromStdString(schema_.rawName(raw))).arg(raw);
+  };
   QString label = tr("no labels");
   // While editing, the document's labels are the ones on screen (as in recolour).
   const AnnotationDocument* doc = editing_->document();
   if (const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels()) {
-    label = tr("%1 (%2), instance %3")
-                .arg(QString::fromStdString(schema_.rawName(labels->semantic(i))))
-                .arg(labels->semantic(i))
-                .arg(labels->instance(i));
+    label = tr("%1, instance %2").arg(class_name(labels->semantic(i))).arg(labels->instance(i));
   }
-  return tr("point %1, %2, range %3 m, intensity %4")
-      .arg(i)
-      .arg(label)
-      .arg(double(p.range()), 0, 'f', 2)
-      .arg(double(p.intensity), 0, 'f', 2);
+  QString text = tr("point %1, %2, range %3 m, intensity %4")
+                     .arg(i)
+                     .arg(label)
+                     .arg(double(p.range()), 0, 'f', 2)
+                     .arg(double(p.intensity), 0, 'f', 2);
+  // The modes that show the model's output name what the model said about the point.
+  if ((mode_ == ColourMode::kConfidence || mode_ == ColourMode::kError) &&
+      current_->hasPrediction()) {
+    text += tr(", predicted %1").arg(class_name(current_->prediction->semantic(i)));
+    if (current_->hasConfidence()) {
+      text += tr(", confidence %1").arg(double(current_->confidence[i]), 0, 'f', 3);
+    }
+  }
+  const QString hidden = hiddenText(i);
+  return hidden.isEmpty() ? text : tr("%1; %2").arg(text, hidden);
+}
+
+QString MainWindow::hiddenText(int32_t i) const {
+  const auto point = static_cast<std::size_t>(i);
+  if (point >= editable_.size() || editable_[point]) return QString();
+  const AnnotationDocument* doc = editing_->document();
+  const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels();
+  const bool have = labels && labels->size() == current_->pointCount();
+  switch (hiddenReason(current_->scan.points[point], have ? labels->raw(point) : 0u, have,
+                       class_panel_->visibility(), edit_filters_->filters())) {
+    case HiddenReason::kClassSwitchedOff:
+      return tr("hidden: class switched off in the class panel");
+    case HiddenReason::kGroundHidden:
+      return tr("hidden: ground hidden in the class panel");
+    case HiddenReason::kEditFilters:
+      return tr("hidden by the edit filters");
+    case HiddenReason::kShown:
+      break;
+  }
+  // Neither: pre-labelling's low-confidence filter (setDisplayOverride's mask) hides it.
+  return tr("hidden by the low-confidence filter (pre-labelling)");
 }
 
 void MainWindow::updateCursorInfo() {
   const int pixel = selection_->hoveredPixel();
   if (!current_ || pixel < 0) {
-    status_->setCursorInfo(QString());
+    status_->setCursorInfo(selectionText());  // nothing hovered: the selection, if any
     return;
   }
   const RangeImage& image = current_->image;
@@ -342,16 +394,18 @@ void MainWindow::updateSelectionMarks() {
   }
   cloud_view_->setSelectedPoints(selection_->selectedPoints());
   cloud_view_->requestRender();
+  const QString text = selectionText();
+  if (!text.isEmpty()) status_->setCursorInfo(text);
+}
+
+QString MainWindow::selectionText() const {
   const auto& points = selection_->selectedPoints();
-  if (points.empty() || !current_) return;
-  if (points.size() == 1) {
-    status_->setCursorInfo(tr("selected %1").arg(describePoint(points.front())));
-  } else {
-    status_->setCursorInfo(tr("selected %1 points at %2 pixel(s), first %3")
-                               .arg(points.size())
-                               .arg(selection_->selectedPixels().size())
-                               .arg(describePoint(points.front())));
-  }
+  if (points.empty() || !current_) return QString();
+  if (points.size() == 1) return tr("selected %1").arg(describePoint(points.front()));
+  return tr("selected %1 points at %2 pixel(s), first %3")
+      .arg(points.size())
+      .arg(selection_->selectedPixels().size())
+      .arg(describePoint(points.front()));
 }
 
 void MainWindow::showPane(Pane pane) {

@@ -9,6 +9,7 @@
 #include <QStringList>
 #include <QTimer>
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -125,6 +126,8 @@ class MainWindow : public QMainWindow {
   // that the error and confidence modes use it (`confidence` may be empty). False unless `index`
   // is on screen and the sizes fit.
   bool attachPrediction(int index, PanopticLabels labels, std::vector<float> confidence);
+  // Scan `index` was predicted (shown or not): the navigator marks it.
+  void markPredicted(int index);
   // Pre-labelling display: colour the label modes by `labels` instead of the document's (null:
   // the document's) and hide the points whose flag in `mask` is 0, on top of the edit filters
   // (empty: none). Reset whenever another scan is shown.
@@ -204,7 +207,14 @@ class MainWindow : public QMainWindow {
   void onLoadFailed(int index, const QString& file, const QString& message);
   void recolour();
   void updateModeActions();
+  // The scan on screen with other data (labels, a prediction): into the cache, the selection
+  // (hover and selection stay) and the colour-mode actions.
+  void replaceCurrentScan(ViewedScanPtr scan);
+  // One scan's marks in the catalogue and the navigator (the navigator only when they change).
+  void changeScanState(int index, const std::function<void(ScanState&)>& change);
   QString describePoint(int32_t point) const;
+  QString hiddenText(int32_t point) const;  // why the point is not drawn; empty when it is
+  QString selectionText() const;            // the selected points; empty without any
   void updateCursorInfo();
   void updateSelectionMarks();
   void restoreSettings();

@@ -461,8 +461,7 @@ void MainWindow::openDocument() {
     // Nothing labelled yet: the views colour by the (empty) labels being made.
     auto unlabelled = std::make_shared<ViewedScan>(*current_);
     unlabelled->labels = PanopticLabels(std::vector<uint32_t>(current_->pointCount(), 0u));
-    current_ = unlabelled;
-    loader_->replace(current_index_, current_);
+    replaceCurrentScan(unlabelled);
   }
   editing_->open(current_, current_->entry.label_path);
   if (const AnnotationDocument* doc = editing_->document(); doc && !doc->provenanceNote().empty()) {
@@ -486,7 +485,12 @@ bool MainWindow::resolveUnsavedChanges() {
   }
   if (answer == "save") return saveLabels();
   if (answer == "discard") {
+    const std::string label_path = editing_->document()->labelPath();
     editing_->close(true);
+    // The edits are gone unless another window (aggregation) still holds the document.
+    if (!registry_->find(label_path)) {
+      changeScanState(indexOfLabelFile(label_path), [](ScanState& state) { state.edited = false; });
+    }
     return true;
   }
   return false;
@@ -546,13 +550,10 @@ bool MainWindow::saveLabels() {
   // The cache must show the saved labels when the user comes back to this scan.
   auto saved = std::make_shared<ViewedScan>(*current_);
   saved->labels = doc->labels();
-  current_ = saved;
+  replaceCurrentScan(saved);
   if (current_index_ >= 0) {
-    loader_->replace(current_index_, current_);
     edited_scans_[current_index_] = doc->labelPath();
-    if (catalogue_)
-      catalogue_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kSaved);
-    navigator_->setStatus(static_cast<std::size_t>(current_index_), ScanStatus::kSaved);
+    changeScanState(current_index_, [](ScanState& state) { state.noteSaved(); });
   }
   status_->setWarning(tr("saved %1").arg(QString::fromStdString(doc->labelPath())));
   return true;
@@ -640,12 +641,17 @@ int MainWindow::indexOfLabelFile(const std::string& label_path) const {
 
 void MainWindow::onSharedDocumentChanged(const std::string& label_path,
                                          const DocumentChange& change) {
-  if (change.kind == DocumentChange::Kind::kSaved || !change.dirty || !catalogue_) return;
-  const int index = indexOfLabelFile(label_path);
-  if (index < 0 || catalogue_->status(static_cast<std::size_t>(index)) == ScanStatus::kEdited)
-    return;
-  catalogue_->setStatus(static_cast<std::size_t>(index), ScanStatus::kEdited);
-  navigator_->setStatus(static_cast<std::size_t>(index), ScanStatus::kEdited);
+  if (!catalogue_) return;
+  // Every window's edits, undos, recoveries and saves of a scan pass here: "edited" follows
+  // whether the document holds edits no save has written (an undo back to the saved labels
+  // clears it).
+  changeScanState(indexOfLabelFile(label_path), [&change](ScanState& state) {
+    if (change.kind == DocumentChange::Kind::kSaved) {
+      state.noteSaved();
+    } else {
+      state.edited = change.dirty;
+    }
+  });
 }
 
 void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
@@ -655,8 +661,7 @@ void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
     if (index < 0) continue;
     const auto i = static_cast<std::size_t>(index);
     edited_scans_[index] = catalogue_->entries()[i].label_path;
-    catalogue_->setStatus(i, ScanStatus::kSaved);
-    navigator_->setStatus(i, ScanStatus::kSaved);
+    changeScanState(index, [](ScanState& state) { state.noteSaved(); });
     const AnnotationDocument* doc = editing_->document();
     if (index == current_index_ && doc &&
         AnnotationRegistry::keyOf(doc->labelPath()) ==
@@ -664,8 +669,7 @@ void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
       // The scan on screen is the document that was saved: only the cache needs its labels.
       auto fresh = std::make_shared<ViewedScan>(*current_);
       fresh->labels = doc->labels();
-      current_ = fresh;
-      loader_->replace(index, current_);
+      replaceCurrentScan(fresh);
       continue;
     }
     // A cached copy (or a document of another file) follows the file unless it has edits of
@@ -687,10 +691,13 @@ void MainWindow::reloadLabelsFromDisk(int index) {
   }
   fresh->labels = std::move(*read);
   loader_->replace(index, fresh);
+  changeScanState(index, [](ScanState& state) { state.labelled = true; });
   if (index != current_index_) return;
   editing_->close(true);
   current_ = fresh;
   openDocument();
+  const bool dirty = editing_->isDirty();  // another window may hold edits of this file
+  changeScanState(index, [dirty](ScanState& state) { state.edited = dirty; });
   recolour();
 }
 
