@@ -87,6 +87,22 @@ TEST(NavigatorStates, AnUnlabelledScanBecomesLabelledWhenSaved) {
   EXPECT_EQ(shown(navigator, 0), "L··S | labelled, saved");
 }
 
+TEST(NavigatorStates, DiscardedEditsLeaveNoMark) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  test::copyLabelledScans(dir, 2);
+  auto window = test::openStudio(dir.path(), StudioOptions().unsavedAnswer("discard"));
+  ScanNavigatorDock* navigator = window->navigator();
+  window->palette()->setCurrentClass(81);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
+  EXPECT_EQ(shown(navigator, 0), "L·E· | labelled, edited (unsaved)");
+  QSignalSpy shown_spy(window.get(), &MainWindow::scanShown);
+  window->showScan(1);  // the unsaved edits are discarded
+  ASSERT_TRUE(test::waitForScan(*window, shown_spy, 1));
+  EXPECT_EQ(shown(navigator, 0), "L··· | labelled");
+}
+
 TEST(NavigatorStates, ARecoveredJournalShowsAsUnsavedEdits) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
