@@ -210,6 +210,7 @@ TEST(StudioStatusBarInfo, ToolTextFollowsTheWheelAndTheMenu) {
   test::copyLabelledScans(dir, 1);
   auto window = test::openStudio(dir.path(), StudioOptions());
   StudioStatusBar* status = window->studioStatusBar();
+  EXPECT_EQ(status->toolText(), "tool: navigate") << "named before any tool was chosen";
   QTest::keyClick(window.get(), Qt::Key_1);
   const float radius = window->brushRadius();
   EXPECT_EQ(status->toolText(), QString("tool: brush, radius %1 px").arg(double(radius)));

@@ -91,6 +91,7 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
   splitter_->setSizes({64 * rangeView()->rowStretch() + 40, 700});
   if (options_.use_settings) restoreSettings();
   updateModeActions();
+  updateToolInfo();  // the tool is named from the start, not only once it changes
 }
 
 MainWindow::~MainWindow() = default;
