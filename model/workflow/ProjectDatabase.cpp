@@ -171,7 +171,8 @@ Result<int64_t> ProjectDatabase::insertComment(const ScanComment& c) {
 Status ProjectDatabase::setState(const std::string& scan, ReviewState state,
                                  const std::string& user, ProjectRole role,
                                  const std::string& comment,
-                                 const std::vector<uint32_t>& comment_points) {
+                                 const std::vector<uint32_t>& comment_points,
+                                 const std::optional<CameraPose>& comment_camera) {
   const std::string what = "cannot set the state of " + scan;
   auto transaction = SqliteTransaction::begin(connection_, what);
   if (!transaction) return transaction.error();
@@ -203,6 +204,7 @@ Status ProjectDatabase::setState(const std::string& scan, ReviewState state,
     c.author = user;
     c.text = comment;
     c.points = comment_points;
+    c.camera = comment_camera;
     if (auto id = insertComment(c); !id) return id.error();
   }
   return (*transaction)->commit();

@@ -86,11 +86,12 @@ class ProjectDatabase {
   Result<std::vector<ScanReview>> reviews() const;
 
   // Moves the scan to `state` (checkTransition; approve/reject also need the assigned reviewer,
-  // when there is one), with an optional comment and its point selection, as one transaction
-  // with its event.
+  // when there is one), with an optional comment and its point selection and camera, as one
+  // transaction with its event.
   Status setState(const std::string& scan, ReviewState state, const std::string& user,
                   ProjectRole role, const std::string& comment = "",
-                  const std::vector<uint32_t>& comment_points = {});
+                  const std::vector<uint32_t>& comment_points = {},
+                  const std::optional<CameraPose>& comment_camera = std::nullopt);
   Status setAssignee(const std::string& scan, const std::optional<std::string>& assignee,
                      const std::string& user);
   Status setReviewer(const std::string& scan, const std::optional<std::string>& reviewer,

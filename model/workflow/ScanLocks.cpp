@@ -44,13 +44,18 @@ Result<ScanLockAttempt> acquireScanLock(ProjectDatabase& db, const std::string& 
     const ScanLock& held = **existing;
     if (sameOwner(held.owner, me)) {
       acquired_ms = held.acquired_ms;
-    } else if (now - held.heartbeat_ms <= stale_after_ms) {
-      attempt.holder = held;
-      return attempt;  // the transaction rolls back: nothing was written
     } else {
+      const bool ended = held.owner.host == me.host && !processIsRunning(held.owner.pid);
+      if (!ended && now - held.heartbeat_ms <= stale_after_ms) {
+        attempt.holder = held;
+        return attempt;  // the transaction rolls back: nothing was written
+      }
       attempt.taken_over = held;
-      const std::string detail = "from " + describeLockOwner(held.owner) + ", silent for " +
-                                 std::to_string((now - held.heartbeat_ms) / 1000) + " s";
+      attempt.takeover_reason =
+          ended ? "its process has ended"
+                : "silent for " + std::to_string((now - held.heartbeat_ms) / 1000) + " s";
+      const std::string detail =
+          "from " + describeLockOwner(held.owner) + ", " + attempt.takeover_reason;
       if (auto s = db.recordEvent(scan, me.user, "lock_taken_over", detail); !s) return s.error();
     }
   }

@@ -2,7 +2,8 @@
 // Scan locks in the project database: the process editing a scan holds a lock row (user, host,
 // pid, heartbeat); a second process sees who holds it and opens the scan read-only. The holder
 // refreshes the heartbeat while it edits; a lock whose heartbeat is older than the stale timeout
-// (its owner died or lost the drive) is taken over, and the takeover is recorded in the history.
+// (its owner died or lost the drive) is taken over, and so is, at once, a lock held by a process
+// of this host that no longer runs; the takeover is recorded in the history.
 
 #include <cstdint>
 #include <optional>
@@ -25,6 +26,7 @@ struct ScanLockAttempt {
   bool acquired = false;
   std::optional<ScanLock> holder;      // refused: who holds the scan
   std::optional<ScanLock> taken_over;  // acquired by replacing this stale lock
+  std::string takeover_reason;         // "its process has ended", "silent for 61 s"
 };
 
 // A heartbeat older than this marks a lock as stale (the holder beats every 10 s).
@@ -34,7 +36,9 @@ constexpr int64_t kDefaultHeartbeatMs = 10000;
 // "alice on host-a (pid 1234)".
 std::string describeLockOwner(const UserIdentity& owner);
 
-// Takes the lock, refreshes it when `me` holds it already, or takes over a stale one.
+// Takes the lock, refreshes it when `me` holds it already, or takes over a stale one: silent
+// for longer than `stale_after_ms`, or held by a process of `me.host` that has ended (a pid that
+// was reused since counts as running: the timeout still applies then).
 Result<ScanLockAttempt> acquireScanLock(ProjectDatabase& db, const std::string& scan,
                                         const UserIdentity& me,
                                         int64_t stale_after_ms = kDefaultStaleLockMs);

@@ -1,8 +1,10 @@
 #include "model/workflow/UserIdentity.h"
 
 #include <pwd.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 
 namespace lps {
@@ -23,6 +25,12 @@ UserIdentity currentIdentity(const std::string& user) {
   id.host = gethostname(host, sizeof(host) - 1) == 0 ? host : "unknown";
   id.pid = static_cast<int64_t>(getpid());
   return id;
+}
+
+bool processIsRunning(int64_t pid) {
+  if (pid <= 0) return true;  // unknown: never taken for ended (and kill(0) means the group)
+  // Signal 0 checks for the process without sending anything; EPERM: it runs as another user.
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
 }
 
 }  // namespace lps

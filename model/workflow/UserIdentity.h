@@ -17,5 +17,8 @@ struct UserIdentity {
 std::string systemUserName();
 // This process: systemUserName(), gethostname(), getpid(). `user` overrides the name when given.
 UserIdentity currentIdentity(const std::string& user = "");
+// Whether a process `pid` of this host exists (another user's counts too); an
+// unknown pid (<= 0) counts as running.
+bool processIsRunning(int64_t pid);
 
 }  // namespace lps

@@ -1,6 +1,7 @@
 // The project database across real processes (tests/workflow/workflow_probe): a writer killed
 // with SIGKILL leaves a consistent file, and scan locks between two processes, including the
-// takeover of a dead holder's stale lock. Time for staleness is moved with an injected clock.
+// takeover of a dead holder's stale lock (at once on this host, after the timeout from another
+// host). Time for staleness is moved with an injected clock.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -113,12 +114,13 @@ TEST(DatabaseProcesses, SecondProcessIsRefusedWhileTheFirstHoldsTheLock) {
   EXPECT_EQ(alice.wait(), 0);
 }
 
-TEST(DatabaseProcesses, LockOfAKilledHolderIsTakenOverOnlyAfterTheStaleTimeout) {
+TEST(DatabaseProcesses, LockOfAKilledHolderOnAnotherHostIsTakenOverOnlyAfterTheStaleTimeout) {
   test::TempDir dir;
   const std::string path = dir.file("p.sqlite");
   auto now = std::make_shared<int64_t>(systemMillis());
   ProjectDatabase db = openOrDie(path, ProjectDatabaseOptions().withClock([now] { return *now; }));
-  test::ChildProcess alice({probe(), "hold", path, "00/000005", "alice"});
+  // Its lock names another host: whether its pid runs there cannot be seen from here.
+  test::ChildProcess alice({probe(), "hold", path, "00/000005", "alice", "host-elsewhere"});
   ASSERT_EQ(alice.readLine(), "acquired");
   const pid_t alice_pid = alice.pid();
   alice.kill(SIGKILL);
@@ -148,6 +150,38 @@ TEST(DatabaseProcesses, LockOfAKilledHolderIsTakenOverOnlyAfterTheStaleTimeout) 
   EXPECT_NE(events->front().detail.find("from alice on "), std::string::npos);
   EXPECT_NE(events->front().detail.find("silent for 60 s"), std::string::npos)
       << events->front().detail;
+  EXPECT_EQ((*scanLockHolder(db, "00/000005"))->owner.user, "bob");
+}
+
+TEST(DatabaseProcesses, LockOfAKilledHolderOnThisHostIsTakenOverAtOnce) {
+  test::TempDir dir;
+  const std::string path = dir.file("p.sqlite");
+  auto now = std::make_shared<int64_t>(systemMillis());
+  ProjectDatabase db = openOrDie(path, ProjectDatabaseOptions().withClock([now] { return *now; }));
+  test::ChildProcess alice({probe(), "hold", path, "00/000005", "alice"});
+  ASSERT_EQ(alice.readLine(), "acquired");
+  const UserIdentity bob = currentIdentity("bob");
+  // While alice's process runs, her fresh lock holds.
+  auto attempt = acquireScanLock(db, "00/000005", bob);
+  ASSERT_TRUE(attempt.isOk()) << attempt.message();
+  EXPECT_FALSE(attempt->acquired);
+  const pid_t alice_pid = alice.pid();
+  alice.kill(SIGKILL);
+  EXPECT_EQ(alice.wait(), 128 + SIGKILL);  // reaped: the pid is gone, not a zombie
+  EXPECT_FALSE(processIsRunning(alice_pid));
+
+  // Same clock reading (no time has passed for the timeout): taken over because the pid ended.
+  attempt = acquireScanLock(db, "00/000005", bob);
+  ASSERT_TRUE(attempt.isOk()) << attempt.message();
+  EXPECT_TRUE(attempt->acquired);
+  ASSERT_TRUE(attempt->taken_over);
+  EXPECT_EQ(attempt->taken_over->owner.pid, alice_pid);
+  EXPECT_EQ(attempt->takeover_reason, "its process has ended");
+  auto events = db.events("00/000005");
+  ASSERT_EQ(events->size(), 1u);
+  EXPECT_EQ(events->front().action, "lock_taken_over");
+  EXPECT_EQ(events->front().detail, "from alice on " + bob.host + " (pid " +
+                                        std::to_string(alice_pid) + "), its process has ended");
   EXPECT_EQ((*scanLockHolder(db, "00/000005"))->owner.user, "bob");
 }
 

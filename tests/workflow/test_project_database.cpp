@@ -84,7 +84,7 @@ TEST(ProjectDatabase, StatesAssigneesCommentsTimeAndHistoryRoundTrip) {
                             "see the selection"));
     ASSERT_TRUE(db.setState("00/000002", ReviewState::kLabelled, "bob", ProjectRole::kAnnotator));
     ASSERT_TRUE(db.setState("00/000002", ReviewState::kRejected, "rita", ProjectRole::kReviewer, "",
-                            {5, 6}));
+                            {5, 6}, CameraPose{{4.0, 5.0, 6.0}, {0.0, 0.0, 0.5}, {0.0, 0.0, 1.0}}));
   }
   // A second connection (as another process would) reads what the first committed.
   ProjectDatabase db = openOrDie(path);
@@ -102,6 +102,12 @@ TEST(ProjectDatabase, StatesAssigneesCommentsTimeAndHistoryRoundTrip) {
   ASSERT_EQ(db.comments("00/000002")->size(), 1u);
   EXPECT_EQ(db.comments("00/000002")->front().points, (std::vector<uint32_t>{5, 6}));
   EXPECT_EQ(db.comments("00/000002")->front().text, "");
+  // The rejection's camera travels with its comment in the same transaction.
+  ASSERT_TRUE(db.comments("00/000002")->front().camera);
+  EXPECT_EQ(db.comments("00/000002")->front().camera->position,
+            (std::array<double, 3>{4.0, 5.0, 6.0}));
+  EXPECT_EQ(db.comments("00/000002")->front().camera->view_up,
+            (std::array<double, 3>{0.0, 0.0, 1.0}));
   EXPECT_FALSE((*all)[1].assignee);
 
   auto comments = db.comments("00/000001");

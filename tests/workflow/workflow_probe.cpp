@@ -1,6 +1,8 @@
 // A second process for the project database tests (tests/workflow/ChildProcess.h drives it):
-//   workflow_probe hold DB SCAN USER   lock SCAN, say "acquired" or "refused <holder>", then obey
-//                                      stdin lines "heartbeat" and "release" until EOF
+//   workflow_probe hold DB SCAN USER [HOST]
+//                                      lock SCAN, say "acquired" or "refused <holder>", then obey
+//                                      stdin lines "heartbeat" and "release" until EOF; HOST
+//                                      names the lock's host instead of this one
 //   workflow_probe open-write DB N     one transaction of N comments, say "writing" before the
 //                                      commit and wait there (to be killed)
 //   workflow_probe churn DB SCAN       commit 1 s of editing time per transaction, forever,
@@ -22,8 +24,10 @@ int fail(const lps::Error& error) {
   return 1;
 }
 
-int hold(lps::ProjectDatabase& db, const std::string& scan, const std::string& user) {
-  const lps::UserIdentity me = lps::currentIdentity(user);
+int hold(lps::ProjectDatabase& db, const std::string& scan, const std::string& user,
+         const std::string& host) {
+  lps::UserIdentity me = lps::currentIdentity(user);
+  if (!host.empty()) me.host = host;
   auto attempt = lps::acquireScanLock(db, scan, me);
   if (!attempt) return fail(attempt.error());
   if (!attempt->acquired) {
@@ -80,7 +84,9 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   auto db = lps::ProjectDatabase::open(argv[2]);
   if (!db) return fail(db.error());
-  if (command == "hold" && argc == 5) return hold(*db, argv[3], argv[4]);
+  if (command == "hold" && (argc == 5 || argc == 6)) {
+    return hold(*db, argv[3], argv[4], argc == 6 ? argv[5] : "");
+  }
   if (command == "open-write" && argc == 4) return openWrite(*db, std::stoi(argv[3]));
   if (command == "churn" && argc == 4) return churn(*db, argv[3]);
   std::cerr << "workflow_probe: bad arguments\n";
