@@ -69,6 +69,7 @@ bool AnnotationDocument::hasRecoverableJournal() const {
 }
 
 Result<RecoveryReport> AnnotationDocument::recoverFromJournal() {
+  if (auto s = checkWritable(); !s) return s.error();
   if (history_.size() != 0 || journal_) {
     return badInput("recover the autosave journal before editing the scan");
   }

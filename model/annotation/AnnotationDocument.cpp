@@ -101,7 +101,7 @@ bool AnnotationDocument::undo() { return moveInHistory(false); }
 bool AnnotationDocument::redo() { return moveInHistory(true); }
 
 bool AnnotationDocument::moveInHistory(bool forward) {
-  if (forward ? !canRedo() : !canUndo()) return false;
+  if (isReadOnly() || (forward ? !canRedo() : !canUndo())) return false;
   stroke_has_step_ = false;  // later samples of a stroke start a new step
   const EditStep& step = forward ? history_.stepToRedo() : history_.stepToUndo();
   journalStep(forward ? JournalRecordKind::kRedo : JournalRecordKind::kUndo, false, step.name,

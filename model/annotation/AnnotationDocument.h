@@ -87,7 +87,13 @@ class AnnotationDocument {
   // Counts label changes (edits, undos, redos); views compare it to skip stale redraws.
   uint64_t revision() const { return revision_; }
 
-  // --- edits; each returns an error and changes nothing on bad input --------------------------
+  // While `reason` is not empty every edit, undo, redo and journal recovery is refused with it
+  // as the message (another process holds the scan's lock): the one gate all tools pass.
+  void setReadOnly(std::string reason) { read_only_reason_ = std::move(reason); }
+  bool isReadOnly() const { return !read_only_reason_.empty(); }
+  const std::string& readOnlyReason() const { return read_only_reason_; }
+
+  // --- edits; each returns an error and changes nothing on bad input or when read-only ------
   Status assignClass(const PointSet& points, uint32_t semantic);
   Result<uint32_t> createInstance(const PointSet& points, uint32_t thing_semantic);
   Status addToInstance(const PointSet& points, const InstanceRef& instance);
@@ -124,7 +130,7 @@ class AnnotationDocument {
   bool canRedo() const { return history_.canRedo(); }
   std::string undoName() const { return canUndo() ? history_.stepToUndo().name : ""; }
   std::string redoName() const { return canRedo() ? history_.stepToRedo().name : ""; }
-  bool undo();
+  bool undo();  // false when there is nothing to undo or the document is read-only
   bool redo();
   const UndoHistory& history() const { return history_; }
 
@@ -169,6 +175,7 @@ class AnnotationDocument {
   AnnotationDocument() = default;
 
   bool isThing(uint32_t semantic) const;
+  Status checkWritable() const;
   Status checkPoints(const PointSet& points) const;
   Status checkClass(uint32_t semantic) const;
   Status checkInstanceExists(const InstanceRef& instance) const;
@@ -192,6 +199,7 @@ class AnnotationDocument {
   std::vector<Provenance> provenance_;
   std::string provenance_note_;
   std::string label_path_;
+  std::string read_only_reason_;
   LabelFileStamp disk_stamp_;  // the label file as last read or written
   UndoHistory history_;
   uint64_t revision_ = 0;

@@ -29,6 +29,10 @@ bool AnnotationDocument::isThing(uint32_t semantic) const {
   return schema_.isThing(schema_.toLearning(semantic));
 }
 
+Status AnnotationDocument::checkWritable() const {
+  return read_only_reason_.empty() ? Status::ok() : badInput(read_only_reason_);
+}
+
 Status AnnotationDocument::checkPoints(const PointSet& points) const {
   for (uint32_t p : points) {
     if (p >= labels_.size()) {
@@ -77,6 +81,7 @@ LabelDiff AnnotationDocument::diffOver(const std::vector<uint32_t>& sorted_point
 // --- edits ---------------------------------------------------------------------------------
 
 Status AnnotationDocument::assignClass(const PointSet& points, uint32_t semantic) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkPoints(points); !s) return s;
   if (auto s = checkClass(semantic); !s) return s;
   commit("Assign " + schema_.rawName(semantic), diffOver(sortedUnique(points), [&](uint32_t old) {
@@ -87,6 +92,7 @@ Status AnnotationDocument::assignClass(const PointSet& points, uint32_t semantic
 
 Result<uint32_t> AnnotationDocument::createInstance(const PointSet& points,
                                                     uint32_t thing_semantic) {
+  if (auto s = checkWritable(); !s) return s.error();
   if (auto s = checkPoints(points); !s) return s.error();
   if (auto s = checkClass(thing_semantic); !s) return s.error();
   if (!isThing(thing_semantic)) {
@@ -103,6 +109,7 @@ Result<uint32_t> AnnotationDocument::createInstance(const PointSet& points,
 }
 
 Status AnnotationDocument::addToInstance(const PointSet& points, const InstanceRef& instance) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkPoints(points); !s) return s;
   if (auto s = checkClass(instance.semantic); !s) return s;
   if (auto s = checkInstanceExists(instance); !s) return s;
@@ -113,6 +120,7 @@ Status AnnotationDocument::addToInstance(const PointSet& points, const InstanceR
 }
 
 Status AnnotationDocument::removeFromInstance(const PointSet& points, const InstanceRef& instance) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkPoints(points); !s) return s;
   if (auto s = checkInstanceExists(instance); !s) return s;
   std::vector<uint32_t> members;
@@ -127,6 +135,7 @@ Status AnnotationDocument::removeFromInstance(const PointSet& points, const Inst
 }
 
 Status AnnotationDocument::setInstanceId(const PointSet& points, uint32_t id) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkPoints(points); !s) return s;
   if (id == 0 || id > kMaxInstanceId) {
     return badInput("instance id " + std::to_string(id) + " is outside 1.." +
@@ -146,6 +155,7 @@ Status AnnotationDocument::setInstanceId(const PointSet& points, uint32_t id) {
 
 Status AnnotationDocument::adoptLabels(const PointSet& points, const std::vector<uint32_t>& labels,
                                        Provenance provenance, const std::string& name) {
+  if (auto s = checkWritable(); !s) return s;
   if (points.size() != labels.size()) {
     return badInput(std::to_string(labels.size()) + " labels for " + std::to_string(points.size()) +
                     " points");
@@ -176,6 +186,7 @@ Status AnnotationDocument::adoptLabels(const PointSet& points, const std::vector
 }
 
 Status AnnotationDocument::mergeInstances(const std::vector<InstanceRef>& instances) {
+  if (auto s = checkWritable(); !s) return s;
   if (instances.size() < 2) return badInput("merging needs at least two instances");
   for (const auto& instance : instances) {
     if (auto s = checkInstanceExists(instance); !s) return s;
@@ -201,6 +212,7 @@ Status AnnotationDocument::mergeInstances(const std::vector<InstanceRef>& instan
 
 Result<std::vector<uint32_t>> AnnotationDocument::splitInstanceByConnectivity(
     const InstanceRef& instance, float distance, const MinimumInstanceSize& size) {
+  if (auto s = checkWritable(); !s) return s.error();
   if (!(distance > 0.f) || !std::isfinite(distance)) {
     return badInput("split distance must be a positive number of metres");
   }
@@ -244,6 +256,7 @@ Result<std::vector<uint32_t>> AnnotationDocument::splitInstanceByConnectivity(
 
 Result<uint32_t> AnnotationDocument::splitInstanceByPlane(const InstanceRef& instance,
                                                           const SplitPlane& plane) {
+  if (auto s = checkWritable(); !s) return s.error();
   const float norm = std::sqrt(plane.nx * plane.nx + plane.ny * plane.ny + plane.nz * plane.nz);
   if (!(norm > 0.f) || !std::isfinite(norm) || !std::isfinite(plane.offset)) {
     return badInput("split plane needs a finite, non-zero normal");
@@ -270,6 +283,7 @@ Result<uint32_t> AnnotationDocument::splitInstanceByPlane(const InstanceRef& ins
 }
 
 Status AnnotationDocument::deleteInstance(const InstanceRef& instance, uint32_t replacement) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkClass(replacement); !s) return s;
   if (isThing(replacement)) {
     return badInput("a deleted instance becomes unlabelled or a stuff class, not " +
@@ -283,6 +297,7 @@ Status AnnotationDocument::deleteInstance(const InstanceRef& instance, uint32_t 
 }
 
 Status AnnotationDocument::relabelClass(uint32_t from_semantic, uint32_t to_semantic) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkClass(to_semantic); !s) return s;
   std::vector<uint32_t> points;
   for (std::size_t i = 0; i < labels_.size(); ++i) {
@@ -294,6 +309,7 @@ Status AnnotationDocument::relabelClass(uint32_t from_semantic, uint32_t to_sema
 }
 
 Status AnnotationDocument::setMoving(const PointSet& points, bool moving) {
+  if (auto s = checkWritable(); !s) return s;
   if (auto s = checkPoints(points); !s) return s;
   commit(moving ? "Mark moving" : "Mark static", diffOver(sortedUnique(points), [&](uint32_t old) {
            const uint32_t semantic = PanopticLabels::semanticOf(old);
