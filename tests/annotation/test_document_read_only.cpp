@@ -17,16 +17,29 @@ const std::string kReason = "Read-only: 00/000001 is being edited by alice on ho
 std::vector<std::pair<std::string, std::function<Status(AnnotationDocument&)>>> everyEdit() {
   const InstanceRef car1{10, 1}, car2{10, 2};
   return {
-      {"assignClass", [](AnnotationDocument& d) { return d.assignClass({0, 1}, 48); }},
-      {"createInstance", [](AnnotationDocument& d) { return d.createInstance({0, 1}, 10).status(); }},
+      {"assignClass",
+       [](AnnotationDocument& d) {
+         return d.assignClass({0, 1}, 48);
+       }},
+      {"createInstance",
+       [](AnnotationDocument& d) {
+         return d.createInstance({0, 1}, 10).status();
+       }},
       {"addToInstance", [=](AnnotationDocument& d) { return d.addToInstance({0}, car1); }},
-      {"removeFromInstance", [=](AnnotationDocument& d) { return d.removeFromInstance({5}, car1); }},
-      {"setInstanceId", [](AnnotationDocument& d) { return d.setInstanceId({10, 11}, 7); }},
+      {"removeFromInstance",
+       [=](AnnotationDocument& d) { return d.removeFromInstance({5}, car1); }},
+      {"setInstanceId",
+       [](AnnotationDocument& d) {
+         return d.setInstanceId({10, 11}, 7);
+       }},
       {"adoptLabels",
        [](AnnotationDocument& d) {
          return d.adoptLabels({0}, {test::L(48, 0)}, Provenance::kPredicted, "adopt");
        }},
-      {"mergeInstances", [=](AnnotationDocument& d) { return d.mergeInstances({car1, car2}); }},
+      {"mergeInstances",
+       [=](AnnotationDocument& d) {
+         return d.mergeInstances({car1, car2});
+       }},
       {"splitInstanceByConnectivity",
        [=](AnnotationDocument& d) { return d.splitInstanceByConnectivity(car1, 1.f).status(); }},
       {"splitInstanceByPlane",
