@@ -1,7 +1,10 @@
-// The project database in the studio window (widgets/workflow/ProjectReview): navigator columns
-// and progress, Approve, the read-only banner while a second real process (workflow_probe) holds
-// the scan's lock, next scan to do, and a rejected scan's selection on opening.
+// The project database in the studio window (widgets/workflow/ProjectReview): navigator columns,
+// progress bars and assigning, Approve, the read-only banner and every edit refused while a
+// second real process (workflow_probe) holds the scan's lock, the takeover of a killed holder's
+// lock, next scan to do, and comments that keep and restore a point selection and a camera.
 
+#include <QListWidget>
+#include <QProgressBar>
 #include <cstdlib>
 
 #include "model/workflow/ProjectDatabase.h"
@@ -9,9 +12,16 @@
 #include "tests/widgets/StudioDatasets.h"
 #include "tests/workflow/ChildProcess.h"
 #include "tests/workflow/DatasetFiles.h"
+#include "tests/workflow/PlantedScans.h"
+#include "widgets/assist/GroundLabelling.h"
+#include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/InstancePanelDock.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
+#include "widgets/studio/StudioStatusBar.h"
 #include "widgets/workflow/ProjectReview.h"
+#include "widgets/workflow/ScanCommentsDock.h"
 
 namespace lps {
 namespace {
@@ -53,7 +63,7 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
   EXPECT_EQ(navigator->assigneeText(0), "alice");
   EXPECT_EQ(navigator->reviewText(1), "to do");
   EXPECT_EQ(navigator->reviewText(2), "rejected");
-  EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 0 of 3");
+  EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 0 of 3, labelled 1");
   EXPECT_FALSE(review->isReadOnly());
   auto own = holderOf(db_path, "00/000000");
   ASSERT_TRUE(own);
@@ -62,7 +72,7 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
 
   ASSERT_TRUE(review->approveCurrent("fine"));
   EXPECT_EQ(navigator->reviewText(0), "approved");
-  EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 1 of 3");
+  EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 1 of 3, labelled 1");
   // The navigator's filters: review state, then assignee.
   navigator->setReviewFilter("approved", "");
   EXPECT_FALSE(navigator->isScanHidden(0));
@@ -126,6 +136,255 @@ TEST(ProjectReview, ViewingWritesNothingAndTheFirstVerdictCreatesTheDatabase) {
   // Closing the window releases the lock.
   window.reset();
   EXPECT_FALSE(holderOf(db_path, "00/000000"));
+}
+
+void expectCamera(const CameraPose& got, const CameraPose& want) {
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(got.position[k], want.position[k], 1e-9) << k;
+    EXPECT_NEAR(got.focal_point[k], want.focal_point[k], 1e-9) << k;
+    EXPECT_NEAR(got.view_up[k], want.view_up[k], 1e-9) << k;
+  }
+}
+
+bool sameCamera(const CameraPose& a, const CameraPose& b) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(a.position[k] - b.position[k]) > 1e-9 ||
+        std::abs(a.focal_point[k] - b.focal_point[k]) > 1e-9) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  test::ChildProcess alice(
+      {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, "00/000001", "alice"});
+  ASSERT_EQ(alice.readLine(), "acquired");
+
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  ASSERT_TRUE(review->isReadOnly());
+  AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  const std::vector<uint32_t> before = doc->labels().values();
+  StudioStatusBar* status = window->studioStatusBar();
+  const auto refused = [&](const char* what) {
+    EXPECT_EQ(doc->labels().values(), before) << what;
+    EXPECT_EQ(doc->revision(), 0u) << what;
+    EXPECT_NE(status->warningText().toStdString().find(
+                  "Read-only: 00/000001 is being edited by alice on "),
+              std::string::npos)
+        << what << ": " << status->warningText().toStdString();
+    status->setWarning({});
+  };
+  status->setWarning({});
+  // Brush / lasso / box strokes all end in the controller's strokes.
+  window->editing()->setCurrentClass(48);  // sidewalk
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
+  refused("brush");
+  window->editing()->applyToPoints(StrokeMode::kNewInstance, {3, 4});
+  refused("new instance stroke");
+  // The instance panel's operations.
+  const InstanceRef car1{test::kCarId, 1}, car2{test::kCarId, 2};
+  emit window->instancePanel()->deleteRequested(car1);
+  refused("delete instance");
+  emit window->instancePanel()->mergeRequested({car1, car2});
+  refused("merge instances");
+  emit window->instancePanel()->splitRequested(car1, 0.05f);
+  refused("split instance");
+  // The ground tool (Assist menu).
+  window->editing()->setCurrentClass(72);  // terrain
+  EXPECT_FALSE(GroundLabelling::of(window.get())->labelGround());
+  refused("label ground");
+  EXPECT_FALSE(window->editing()->undo());
+  refused("undo");
+  EXPECT_FALSE(window->saveLabels());
+  refused("save");
+
+  // Released by its holder and shown again: the same stroke edits (it was refused, not invalid).
+  alice.writeLine("release");
+  ASSERT_EQ(alice.readLine(), "released");
+  window->showScan(0);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 0));
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  EXPECT_FALSE(review->isReadOnly());
+  window->editing()->setCurrentClass(48);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
+  ASSERT_NE(window->editing()->document(), nullptr);
+  EXPECT_EQ(window->editing()->document()->labels().raw(0), PanopticLabels::compose(48, 0));
+  EXPECT_TRUE(window->editing()->document()->isDirty());
+}
+
+TEST(ProjectReview, LockOfAKilledProcessOnThisHostIsTakenOverAtOnce) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  test::ChildProcess alice(
+      {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, "00/000001", "alice"});
+  ASSERT_EQ(alice.readLine(), "acquired");
+  const pid_t alice_pid = alice.pid();
+  alice.kill(SIGKILL);
+  ASSERT_EQ(alice.wait(), 128 + SIGKILL);
+
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  // Its heartbeat is seconds old (far inside the 60 s timeout), but its process is gone.
+  EXPECT_FALSE(review->isReadOnly());
+  EXPECT_TRUE(review->bannerText().isEmpty());
+  EXPECT_EQ(window->studioStatusBar()->warningText().toStdString(),
+            "took over the lock of 00/000001 from alice on " + currentIdentity().host + " (pid " +
+                std::to_string(alice_pid) + ") (its process has ended)");
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.pid, static_cast<int64_t>(::getpid()));
+}
+
+TEST(ProjectReview, CommentsKeepAndRestoreTheSelectionAndTheCamera) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  PointCloudView* view = window->cloudView();
+
+  const CameraPose pose{{12.0, -7.0, 9.0}, {1.0, 2.0, -1.0}, {0.0, 0.0, 1.0}};
+  window->selection()->selectPoints({3, 4});
+  view->setCamera(pose);
+  ASSERT_TRUE(review->rejectCurrent("car 2 is a van")) << review->lastError().toStdString();
+  {
+    auto db = ProjectDatabase::open(db_path);
+    ASSERT_TRUE(db.isOk());
+    auto comments = db->comments("00/000000");
+    ASSERT_EQ(comments->size(), 1u);
+    EXPECT_EQ(comments->front().points, (std::vector<uint32_t>{3, 4}));
+    ASSERT_TRUE(comments->front().camera);
+    expectCamera(*comments->front().camera, pose);
+  }
+  ScanCommentsDock* dock = review->commentsDock();
+  ASSERT_EQ(dock->commentCount(), 1);
+  EXPECT_NE(dock->rowText(0).toStdString().find("rita"), std::string::npos);
+  EXPECT_NE(dock->rowText(0).toStdString().find("car 2 is a van [2 points, view]"),
+            std::string::npos)
+      << dock->rowText(0).toStdString();
+
+  // Away and back: the rejected scan opens with its comments, selection and view.
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  EXPECT_EQ(dock->commentCount(), 0);
+  window->selection()->selectPoints({});
+  view->applyCameraPreset(CameraPreset::kBirdsEye);
+  window->showScan(0);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 0));
+  EXPECT_TRUE(dock->isVisible());
+  ASSERT_EQ(dock->commentCount(), 1);
+  QTRY_COMPARE_WITH_TIMEOUT(window->selection()->selectedPoints(), (std::vector<int32_t>{3, 4}),
+                            5000);
+  expectCamera(view->currentCamera(), pose);
+
+  // Another view and selection, then a click on the comment brings both back.
+  window->selection()->selectPoints({9});
+  view->applyCameraPreset(CameraPreset::kBirdsEye);
+  ASSERT_FALSE(sameCamera(view->currentCamera(), pose));
+  auto* list = dock->findChild<QListWidget*>();
+  ASSERT_NE(list, nullptr);
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier,
+                    list->visualItemRect(list->item(0)).center());
+  QTRY_COMPARE_WITH_TIMEOUT(window->selection()->selectedPoints(), (std::vector<int32_t>{3, 4}),
+                            5000);
+  QTRY_VERIFY_WITH_TIMEOUT(sameCamera(view->currentCamera(), pose), 5000);
+  expectCamera(view->currentCamera(), pose);
+
+  // A plain comment keeps the selection and view too, and leaves the state alone.
+  const CameraPose other{{-3.0, 4.0, 20.0}, {0.5, 0.5, 0.0}, {0.0, 0.0, 1.0}};
+  window->selection()->selectPoints({7});
+  view->setCamera(other);
+  ASSERT_TRUE(review->commentCurrent("also the pole"));
+  EXPECT_EQ(dock->commentCount(), 2);
+  auto db = ProjectDatabase::open(db_path);
+  ASSERT_TRUE(db.isOk());
+  EXPECT_EQ(db->review("00/000000")->state, ReviewState::kRejected);
+  auto comments = db->comments("00/000000");
+  ASSERT_EQ(comments->size(), 2u);
+  EXPECT_EQ(comments->back().text, "also the pole");
+  EXPECT_EQ(comments->back().author, "rita");
+  EXPECT_EQ(comments->back().points, (std::vector<uint32_t>{7}));
+  ASSERT_TRUE(comments->back().camera);
+  expectCamera(*comments->back().camera, other);
+}
+
+TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "lead", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00",
+                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  ScanNavigatorDock* navigator = window->navigator();
+
+  // The context menu's action, its name dialog answered once it shows.
+  navigator->selectScans({0, 2});
+  EXPECT_EQ(navigator->selectedScans(), (std::vector<std::size_t>{0, 2}));
+  auto* assign = navigator->findChild<QAction*>("AssignScansAction");
+  ASSERT_NE(assign, nullptr);
+  QTimer answer;
+  answer.setInterval(10);
+  QObject::connect(&answer, &QTimer::timeout, [&answer] {
+    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    dialog->setTextValue("bob");
+    dialog->accept();
+    answer.stop();
+  });
+  answer.start();
+  assign->trigger();
+  EXPECT_EQ(navigator->assigneeText(0), "bob");
+  EXPECT_EQ(navigator->assigneeText(1), "");
+  EXPECT_EQ(navigator->assigneeText(2), "bob");
+  ASSERT_TRUE(review->setReviewerOf({1}, "rita"));
+  EXPECT_EQ(navigator->reviewerText(1), "rita");
+  {
+    auto db = ProjectDatabase::open(db_path);  // assigning created it
+    ASSERT_TRUE(db.isOk());
+    EXPECT_EQ(db->review("00/000000")->assignee, std::optional<std::string>("bob"));
+    EXPECT_FALSE(db->review("00/000001")->assignee);
+    EXPECT_EQ(db->review("00/000001")->reviewer, std::optional<std::string>("rita"));
+    EXPECT_EQ(db->review("00/000002")->assignee, std::optional<std::string>("bob"));
+    // Another process labels scan 1 meanwhile.
+    ASSERT_TRUE(db->setState("00/000001", ReviewState::kLabelled, "bob", ProjectRole::kAnnotator));
+  }
+  navigator->setReviewFilter("", "bob");
+  EXPECT_FALSE(navigator->isScanHidden(0));
+  EXPECT_TRUE(navigator->isScanHidden(1));
+  navigator->setReviewFilter("", "");
+
+  const QProgressBar* bar = navigator->sequenceProgressBar("00");
+  ASSERT_NE(bar, nullptr);
+  EXPECT_EQ(bar->maximum(), 3);
+  EXPECT_EQ(bar->value(), 0);
+  ASSERT_TRUE(review->approveCurrent(""));
+  EXPECT_EQ(bar->value(), 1);
+  EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 1 of 3, labelled 2");
+  EXPECT_EQ(navigator->reviewText(1), "labelled");
 }
 
 }  // namespace

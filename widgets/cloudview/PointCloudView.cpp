@@ -273,7 +273,19 @@ void PointCloudView::setBackgroundColour(const QColor& colour) {
 }
 
 void PointCloudView::applyCameraPreset(CameraPreset preset, double orbit_degrees) {
-  const CameraPose pose = cameraPose(preset, orbit_degrees);
+  setCamera(cameraPose(preset, orbit_degrees));
+}
+
+CameraPose PointCloudView::currentCamera() const {
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  CameraPose pose;
+  camera->GetPosition(pose.position.data());
+  camera->GetFocalPoint(pose.focal_point.data());
+  camera->GetViewUp(pose.view_up.data());
+  return pose;
+}
+
+void PointCloudView::setCamera(const CameraPose& pose) {
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->SetPosition(pose.position.data());
   camera->SetFocalPoint(pose.focal_point.data());

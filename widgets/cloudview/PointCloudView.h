@@ -59,6 +59,9 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   void setBackgroundColour(const QColor& colour);
   QColor backgroundColour() const { return background_; }
   void applyCameraPreset(CameraPreset preset, double orbit_degrees = 0.0);
+  // The camera as a review comment stores it, and back (model/workflow/ProjectDatabase).
+  CameraPose currentCamera() const;
+  void setCamera(const CameraPose& pose);
   // While the camera moves, only every k-th point is drawn so that software GL keeps up
   // (about 0.8 us per point with Mesa llvmpipe); the full cloud returns when it stops.
   void setInteractivePointBudget(std::size_t points);

@@ -61,6 +61,7 @@ bool AnnotationController::open(ViewedScanPtr scan, const std::string& label_pat
   }
   scan_ = std::move(scan);
   document_ = std::move(*doc);
+  document_->setReadOnly(label_path == read_only_path_ ? read_only_reason_ : std::string());
   document_->enableAutosave(JournalOptions().syncIntervalSeconds(options_.autosave_sync_seconds));
   observer_id_ = document_->addObserver([this](const DocumentChange& change) {
     if (!change.points.empty()) emit labelsChanged(change.points);
@@ -133,6 +134,10 @@ bool AnnotationController::check(const Status& status) {
 
 void AnnotationController::beginStroke(StrokeMode mode) {
   if (!document_ || in_stroke_) return;
+  if (document_->isReadOnly()) {
+    emit editRejected(QString::fromStdString(document_->readOnlyReason()));
+    return;
+  }
   in_stroke_ = true;
   stroke_mode_ = mode;
   stroke_made_instance_ = false;
@@ -189,8 +194,27 @@ void AnnotationController::applySample(std::vector<uint32_t> points) {
   }
 }
 
-bool AnnotationController::undo() { return document_ && document_->undo(); }
-bool AnnotationController::redo() { return document_ && document_->redo(); }
+void AnnotationController::setReadOnly(const std::string& label_path, const QString& reason) {
+  read_only_path_ = label_path;
+  read_only_reason_ = reason.toStdString();
+  if (document_ && document_->labelPath() == label_path) document_->setReadOnly(read_only_reason_);
+}
+
+bool AnnotationController::undo() {
+  if (document_ && document_->isReadOnly()) {
+    emit editRejected(QString::fromStdString(document_->readOnlyReason()));
+    return false;
+  }
+  return document_ && document_->undo();
+}
+
+bool AnnotationController::redo() {
+  if (document_ && document_->isReadOnly()) {
+    emit editRejected(QString::fromStdString(document_->readOnlyReason()));
+    return false;
+  }
+  return document_ && document_->redo();
+}
 
 bool AnnotationController::save(AnnotationDocument::OnDiskChange on_change) {
   if (!document_) return false;

@@ -66,6 +66,12 @@ class AnnotationController : public QObject {
   const ViewedScanPtr& scan() const { return scan_; }
   bool isDirty() const { return document_ && document_->isDirty(); }
 
+  // The document of `label_path` refuses every edit with `reason` (empty: writable again), now
+  // and each time it is reopened (a reload from disk), until the next call: another process
+  // holds the scan (widgets/workflow/ProjectReview). Refused edits report editRejected.
+  void setReadOnly(const std::string& label_path, const QString& reason);
+  bool isReadOnly() const { return document_ && document_->isReadOnly(); }
+
   // One flag per point that tools may change (the views draw the same points); empty = all.
   void setEditable(std::vector<uint8_t> editable) { editable_ = std::move(editable); }
   const std::vector<uint8_t>& editable() const { return editable_; }
@@ -128,6 +134,8 @@ class AnnotationController : public QObject {
   bool stroke_made_instance_ = false;
   QTimer autosave_timer_;
   bool autosave_warned_ = false;
+  std::string read_only_path_;
+  std::string read_only_reason_;
 };
 
 }  // namespace lps

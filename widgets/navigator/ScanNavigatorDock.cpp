@@ -5,11 +5,13 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <map>
 
 #include "model/workflow/ReviewState.h"
@@ -34,6 +36,8 @@ ScanNavigatorDock::ScanNavigatorDock(QWidget* parent) : QDockWidget(tr("Scans"),
   // columns in a narrow dock a stretched first column was squeezed to nothing.
   tree_->setColumnWidth(0, 2 * tree_->indentation() + fontMetrics().horizontalAdvance("00000000"));
   tree_->setUniformRowHeights(true);  // thousands of scans per sequence stay fast
+  tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);  // assign several at once
+  tree_->setContextMenuPolicy(Qt::ActionsContextMenu);
   layout->addWidget(tree_);
 
   auto* filters = new QHBoxLayout();
@@ -85,6 +89,7 @@ void ScanNavigatorDock::setCatalogue(const ScanCatalogue& catalogue) {
   tree_->clear();
   items_.clear();
   sequence_items_.clear();
+  progress_bars_.clear();  // the tree owned them
   current_ = -1;
   std::map<std::string, QTreeWidgetItem*>& sequences = sequence_items_;
   for (std::size_t i = 0; i < catalogue.size(); ++i) {
@@ -125,18 +130,73 @@ QString ScanNavigatorDock::statusText(std::size_t index) const {
   return index < items_.size() ? items_[index]->text(1) : QString();
 }
 
-void ScanNavigatorDock::setReview(std::size_t index, const QString& state,
-                                  const QString& assignee) {
+void ScanNavigatorDock::setReview(std::size_t index, const QString& state, const QString& assignee,
+                                  const QString& reviewer) {
   if (index >= items_.size()) return;
   items_[index]->setText(kReviewColumn, state);
   items_[index]->setText(kAssigneeColumn, assignee);
+  items_[index]->setData(kAssigneeColumn, Qt::UserRole, reviewer);
+  items_[index]->setToolTip(kAssigneeColumn,
+                            reviewer.isEmpty() ? QString() : tr("reviewer: %1").arg(reviewer));
 }
 
-void ScanNavigatorDock::setSequenceProgress(const std::string& sequence, int approved, int total) {
+void ScanNavigatorDock::setSequenceProgress(const std::string& sequence,
+                                            const SequenceProgress& progress) {
   const auto it = sequence_items_.find(sequence);
   if (it == sequence_items_.end()) return;
-  it->second->setText(kReviewColumn, tr("approved %1 of %2").arg(approved).arg(total));
+  QProgressBar*& bar = progress_bars_[sequence];
+  if (!bar) {
+    bar = new QProgressBar(tree_);
+    bar->setObjectName(QString("SequenceProgress_%1").arg(QString::fromStdString(sequence)));
+    bar->setTextVisible(true);
+    bar->setMaximumHeight(tree_->fontMetrics().height() + 4);
+    // In the review column of the sequence's row (scans show their state there).
+    tree_->setItemWidget(it->second, kReviewColumn, bar);
+  }
+  bar->setRange(0, std::max(1, progress.total));
+  bar->setValue(progress.approved);
+  bar->setFormat(tr("approved %1 of %2, labelled %3")
+                     .arg(progress.approved)
+                     .arg(progress.total)
+                     .arg(progress.labelled));
+  const auto percent = [&](int n) { return progress.total ? 100 * n / progress.total : 0; };
+  bar->setToolTip(tr("%1 % approved, %2 % labelled (labelled, in review or approved)")
+                      .arg(percent(progress.approved))
+                      .arg(percent(progress.labelled)));
 }
+
+const QProgressBar* ScanNavigatorDock::sequenceProgressBar(const std::string& sequence) const {
+  const auto it = progress_bars_.find(sequence);
+  return it == progress_bars_.end() ? nullptr : it->second;
+}
+
+std::vector<std::size_t> ScanNavigatorDock::selectedScans() const {
+  std::vector<std::size_t> scans;
+  for (QTreeWidgetItem* item : tree_->selectedItems()) {
+    const QVariant index = item->data(0, kIndexRole);
+    if (index.isValid()) {
+      scans.push_back(static_cast<std::size_t>(index.toInt()));
+      continue;
+    }
+    for (int c = 0; c < item->childCount(); ++c) {
+      const QVariant child = item->child(c)->data(0, kIndexRole);
+      if (child.isValid()) scans.push_back(static_cast<std::size_t>(child.toInt()));
+    }
+  }
+  if (scans.empty() && current_ >= 0) scans.push_back(static_cast<std::size_t>(current_));
+  std::sort(scans.begin(), scans.end());
+  scans.erase(std::unique(scans.begin(), scans.end()), scans.end());
+  return scans;
+}
+
+void ScanNavigatorDock::selectScans(const std::vector<std::size_t>& indices) {
+  tree_->clearSelection();
+  for (std::size_t i : indices) {
+    if (i < items_.size()) items_[i]->setSelected(true);
+  }
+}
+
+void ScanNavigatorDock::addScanAction(QAction* action) { tree_->addAction(action); }
 
 void ScanNavigatorDock::setReviewFilter(const QString& state, const QString& assignee) {
   const QSignalBlocker block_state(state_filter_), block_assignee(assignee_filter_);
@@ -169,9 +229,14 @@ QString ScanNavigatorDock::assigneeText(std::size_t index) const {
   return index < items_.size() ? items_[index]->text(kAssigneeColumn) : QString();
 }
 
+QString ScanNavigatorDock::reviewerText(std::size_t index) const {
+  return index < items_.size() ? items_[index]->data(kAssigneeColumn, Qt::UserRole).toString()
+                               : QString();
+}
+
 QString ScanNavigatorDock::sequenceProgressText(const std::string& sequence) const {
-  const auto it = sequence_items_.find(sequence);
-  return it == sequence_items_.end() ? QString() : it->second->text(kReviewColumn);
+  const QProgressBar* bar = sequenceProgressBar(sequence);
+  return bar ? bar->text() : QString();
 }
 
 }  // namespace lps

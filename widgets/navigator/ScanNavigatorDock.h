@@ -11,7 +11,9 @@
 
 #include "model/viewing/ScanCatalogue.h"
 
+class QAction;
 class QComboBox;
+class QProgressBar;
 class QLineEdit;
 class QSpinBox;
 class QTreeWidget;
@@ -31,13 +33,29 @@ class ScanNavigatorDock : public QDockWidget {
   int current() const { return current_; }
   int scanCount() const { return static_cast<int>(items_.size()); }
   QString statusText(std::size_t index) const;
-  // The project database's columns: review state and assignee of a scan, and per sequence
-  // "approved A of N" on its row.
-  void setReview(std::size_t index, const QString& state, const QString& assignee);
-  void setSequenceProgress(const std::string& sequence, int approved, int total);
+  // The project database's columns: review state and assignee of a scan (the reviewer in its
+  // tooltip), and on each sequence's row a progress bar: the share approved, with the number
+  // labelled (labelled, in review or approved) in its text.
+  void setReview(std::size_t index, const QString& state, const QString& assignee,
+                 const QString& reviewer = {});
+  struct SequenceProgress {
+    int approved = 0;
+    int labelled = 0;  // labelled, in review or approved
+    int total = 0;
+  };
+  void setSequenceProgress(const std::string& sequence, const SequenceProgress& progress);
   QString reviewText(std::size_t index) const;
   QString assigneeText(std::size_t index) const;
+  QString reviewerText(std::size_t index) const;
+  // "approved A of N, labelled L" (the bar's text); empty before any progress was set.
   QString sequenceProgressText(const std::string& sequence) const;
+  const QProgressBar* sequenceProgressBar(const std::string& sequence) const;
+  // Scans selected in the tree (several with Shift / Ctrl; a sequence row stands for all its
+  // scans), ascending; the scan on screen when nothing else is selected.
+  std::vector<std::size_t> selectedScans() const;
+  void selectScans(const std::vector<std::size_t>& indices);
+  // Adds `action` to the tree's context menu (it acts on selectedScans()).
+  void addScanAction(QAction* action);
   // Shows only scans in review state `state` (a reviewStateLabel, empty: any) whose assignee
   // contains `assignee` (empty: anyone). The filter row under the tree sets the same.
   void setReviewFilter(const QString& state, const QString& assignee);
@@ -55,6 +73,7 @@ class ScanNavigatorDock : public QDockWidget {
   QLabel* position_;
   std::vector<QTreeWidgetItem*> items_;
   std::map<std::string, QTreeWidgetItem*> sequence_items_;
+  std::map<std::string, QProgressBar*> progress_bars_;
   int current_ = -1;
 };
 

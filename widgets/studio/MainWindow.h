@@ -163,10 +163,11 @@ class MainWindow : public QMainWindow {
   void setIncludeHidden(bool on);
   bool includeHidden() const { return include_hidden_; }
   bool saveLabels();
-  // While `reason` is not empty, saves of the open scan are refused with it (another process
-  // holds the scan's lock: widgets/workflow/ProjectReview).
-  void setSaveBlocked(const QString& reason) { save_blocked_ = reason; }
-  const QString& saveBlocked() const { return save_blocked_; }
+  // While `reason` is not empty, the open scan is read-only: every edit (through its document)
+  // and every save of it is refused with `reason` in the status bar (another process holds the
+  // scan's lock: widgets/workflow/ProjectReview).
+  void setReadOnly(const QString& reason);
+  const QString& readOnlyReason() const { return save_blocked_; }
   // Saves into another dataset folder (DATASET/sequences/NN/labels/NNNNNN.label).
   bool saveLabelsToDataset(const QString& dataset_folder);
   // Writes the scans edited in this session (of the current scan's sequence) in SemanticKITTI

@@ -512,6 +512,11 @@ QString MainWindow::askAboutDiskChange(const QString& label_path) {
                                             : "cancel";
 }
 
+void MainWindow::setReadOnly(const QString& reason) {
+  save_blocked_ = reason;
+  if (current_) editing_->setReadOnly(current_->entry.label_path, reason);
+}
+
 bool MainWindow::saveLabels() {
   AnnotationDocument* current_doc = editing_->document();
   if (!current_doc) return false;

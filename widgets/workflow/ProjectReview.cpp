@@ -4,17 +4,20 @@
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QTimer>
 #include <QToolBar>
 #include <map>
 
+#include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/AnnotationController.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/review/ReviewMenu.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/MainWindow.h"
 #include "widgets/studio/StudioStatusBar.h"
+#include "widgets/workflow/ScanCommentsDock.h"
 
 namespace lps {
 
@@ -40,6 +43,12 @@ ProjectReview* ProjectReview::install(MainWindow* window) {
   window->addToolBar(Qt::TopToolBarArea, review->banner_);
   review->banner_->hide();
 
+  review->comments_dock_ = new ScanCommentsDock(window);
+  window->addDockWidget(Qt::RightDockWidgetArea, review->comments_dock_);
+  review->comments_dock_->hide();
+  connect(review->comments_dock_, &ScanCommentsDock::commentActivated, review,
+          &ProjectReview::restoreComment);
+
   QMenu* menu = reviewMenu(window);
   menu->addSeparator();
   QAction* approve = menu->addAction(tr("&Approve scan..."));
@@ -57,6 +66,16 @@ ProjectReview* ProjectReview::install(MainWindow* window) {
         &ok);
     if (ok) review->rejectCurrent(text);
   });
+  QAction* comment = menu->addAction(tr("&Comment on scan..."));
+  comment->setShortcut(QKeySequence(QObject::tr("Ctrl+Alt+M")));
+  connect(comment, &QAction::triggered, review, [review, window] {
+    bool ok = false;
+    const QString text = QInputDialog::getMultiLineText(
+        window, tr("Comment on scan"), tr("Comment (the selected points and the view are kept):"),
+        {}, &ok);
+    if (ok) review->commentCurrent(text);
+  });
+  menu->addAction(review->comments_dock_->toggleViewAction());
   QAction* next_todo = menu->addAction(tr("Next scan to &do"));
   next_todo->setShortcut(QKeySequence(QObject::tr("Ctrl+Alt+D")));
   connect(next_todo, &QAction::triggered, review,
@@ -65,6 +84,27 @@ ProjectReview* ProjectReview::install(MainWindow* window) {
   next_review->setShortcut(QKeySequence(QObject::tr("Ctrl+Alt+R")));
   connect(next_review, &QAction::triggered, review,
           [review] { review->showNext(ReviewWork::kToReview); });
+
+  // The navigator's context menu acts on its selected scans.
+  ScanNavigatorDock* navigator = window->navigator();
+  auto* assign = new QAction(tr("Assign selected scans to..."), navigator);
+  assign->setObjectName("AssignScansAction");
+  connect(assign, &QAction::triggered, review, [review, window, navigator] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        window, tr("Assign scans"), tr("Annotator (empty: nobody):"), QLineEdit::Normal, {}, &ok);
+    if (ok) review->assignScans(navigator->selectedScans(), name.trimmed());
+  });
+  auto* reviewer = new QAction(tr("Set reviewer of selected scans..."), navigator);
+  reviewer->setObjectName("SetReviewerAction");
+  connect(reviewer, &QAction::triggered, review, [review, window, navigator] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(
+        window, tr("Set reviewer"), tr("Reviewer (empty: anyone):"), QLineEdit::Normal, {}, &ok);
+    if (ok) review->setReviewerOf(navigator->selectedScans(), name.trimmed());
+  });
+  navigator->addScanAction(assign);
+  navigator->addScanAction(reviewer);
   return review;
 }
 
@@ -130,8 +170,8 @@ void ProjectReview::lockScan(int index) {
   if (!attempt) {
     reportError(QString::fromStdString(attempt.message()));
   } else if (!attempt->acquired) {
-    read_only_reason_ = tr("Read-only: %1 is being edited by %2. Your changes cannot be saved "
-                           "here until the lock is released.")
+    read_only_reason_ = tr("Read-only: %1 is being edited by %2. Editing and saving are off "
+                           "until the lock is released.")
                             .arg(QString::fromStdString(scan),
                                  QString::fromStdString(describeLockOwner(attempt->holder->owner)));
   } else {
@@ -140,12 +180,13 @@ void ProjectReview::lockScan(int index) {
     heartbeat_->start();
     if (attempt->taken_over) {
       window_->studioStatusBar()->setWarning(
-          tr("took over the stale lock of %1 from %2")
+          tr("took over the lock of %1 from %2 (%3)")
               .arg(QString::fromStdString(scan),
-                   QString::fromStdString(describeLockOwner(attempt->taken_over->owner))));
+                   QString::fromStdString(describeLockOwner(attempt->taken_over->owner)),
+                   QString::fromStdString(attempt->takeover_reason)));
     }
   }
-  window_->setSaveBlocked(read_only_reason_);
+  window_->setReadOnly(read_only_reason_);
   if (banner_) {
     banner_label_->setText(read_only_reason_);
     banner_->setVisible(!read_only_reason_.isEmpty());
@@ -154,11 +195,12 @@ void ProjectReview::lockScan(int index) {
 
 void ProjectReview::heartbeat() {
   if (!db_ || shown_ < 0 || !holds_lock_) return;
+  refreshColumns();  // states another process set since
   if (auto s = heartbeatScanLock(*db_, shown_scan_, me_); !s) {
     holds_lock_ = false;
     heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());
-    window_->setSaveBlocked(read_only_reason_);
+    window_->setReadOnly(read_only_reason_);
     if (banner_) {
       banner_label_->setText(read_only_reason_);
       banner_->show();
@@ -168,14 +210,14 @@ void ProjectReview::heartbeat() {
 
 void ProjectReview::onScanShown(int index) {
   if (!ensureDatabase(false)) {
-    window_->setSaveBlocked({});
+    window_->setReadOnly({});
     return;
   }
   if (index != shown_) {
     leaveScan();
     shown_ = index;
     lockScan(index);
-    showRejection(index);
+    showComments(index);
   }
   refreshColumns();
 }
@@ -190,40 +232,69 @@ void ProjectReview::refreshColumns() {
   }
   std::map<std::string, const ScanReview*> by_scan;
   for (const auto& r : *rows) by_scan[r.scan] = &r;
-  std::map<std::string, std::pair<int, int>> progress;  // approved, total per sequence
+  std::map<std::string, ScanNavigatorDock::SequenceProgress> progress;
   ScanNavigatorDock* navigator = window_->navigator();
   for (std::size_t i = 0; i < catalogue->size(); ++i) {
     const auto it = by_scan.find(catalogue->displayName(i));
     const ReviewState state = it == by_scan.end() ? ReviewState::kToDo : it->second->state;
-    const QString assignee = it == by_scan.end() || !it->second->assignee
-                                 ? QString()
-                                 : QString::fromStdString(*it->second->assignee);
-    navigator->setReview(i, reviewStateLabel(state), assignee);
-    auto& [approved, total] = progress[catalogue->entry(i).sequence];
-    approved += state == ReviewState::kApproved;
-    ++total;
+    const auto person = [&](const std::optional<std::string> ScanReview::*field) {
+      return it == by_scan.end() || !(it->second->*field)
+                 ? QString()
+                 : QString::fromStdString(*(it->second->*field));
+    };
+    navigator->setReview(i, reviewStateLabel(state), person(&ScanReview::assignee),
+                         person(&ScanReview::reviewer));
+    auto& counts = progress[catalogue->entry(i).sequence];
+    counts.approved += state == ReviewState::kApproved;
+    counts.labelled += state == ReviewState::kLabelled || state == ReviewState::kInReview ||
+                       state == ReviewState::kApproved;
+    ++counts.total;
   }
-  for (const auto& [sequence, counts] : progress) {
-    navigator->setSequenceProgress(sequence, counts.first, counts.second);
-  }
+  for (const auto& [sequence, counts] : progress) navigator->setSequenceProgress(sequence, counts);
   emit reviewChanged();
 }
 
-void ProjectReview::showRejection(int index) {
-  auto review = db_->review(scanName(index));
-  if (!review || review->state != ReviewState::kRejected) return;
+void ProjectReview::showComments(int index) {
   auto comments = db_->comments(scanName(index));
-  if (!comments || comments->empty()) return;
+  if (!comments) {
+    reportError(QString::fromStdString(comments.message()));
+    return;
+  }
+  comments_dock_->setComments(QString::fromStdString(scanName(index)), *comments);
+  auto review = db_->review(scanName(index));
+  if (!review || review->state != ReviewState::kRejected || comments->empty()) return;
   const ScanComment& last = comments->back();
   window_->studioStatusBar()->setWarning(
       tr("rejected by %1: %2")
           .arg(QString::fromStdString(last.author), QString::fromStdString(last.text)));
-  // The rejection's points, once the document of this scan is there.
-  for (auto it = comments->rbegin(); it != comments->rend(); ++it) {
-    if (it->points.empty()) continue;
-    window_->selection()->selectPoints(std::vector<int32_t>(it->points.begin(), it->points.end()));
+  comments_dock_->show();
+  comments_dock_->raise();
+  // The latest comment that pointed at something: its points and view.
+  for (int row = comments_dock_->commentCount() - 1; row >= 0; --row) {
+    const ScanComment& c = comments_dock_->comments()[static_cast<std::size_t>(row)];
+    if (c.points.empty() && !c.camera) continue;
+    comments_dock_->activate(row);
     break;
   }
+}
+
+void ProjectReview::restoreComment(const ScanComment& comment) {
+  if (!comment.points.empty()) {
+    window_->selection()->selectPoints(
+        std::vector<int32_t>(comment.points.begin(), comment.points.end()));
+  }
+  if (comment.camera) {
+    window_->cloudView()->setCamera(*comment.camera);
+    window_->cloudView()->requestRender();
+  }
+}
+
+std::vector<uint32_t> ProjectReview::selectedPoints() const {
+  std::vector<uint32_t> points;
+  for (int32_t p : window_->selection()->selectedPoints()) {
+    if (p >= 0) points.push_back(static_cast<uint32_t>(p));
+  }
+  return points;
 }
 
 bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
@@ -231,15 +302,15 @@ bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
   if (!ensureDatabase(true) || shown < 0) return false;
   if (shown_ != shown) onScanShown(shown);  // a database made just now: lock the scan first
   const std::string scan = scanName(shown_);
-  // A rejection keeps the current selection with its comment, in the same transaction.
+  // A rejection keeps the current selection and camera with its comment, in one transaction.
   std::vector<uint32_t> points;
+  std::optional<CameraPose> camera;
   if (state == ReviewState::kRejected) {
-    for (int32_t p : window_->selection()->selectedPoints()) {
-      if (p >= 0) points.push_back(static_cast<uint32_t>(p));
-    }
+    points = selectedPoints();
+    camera = window_->cloudView()->currentCamera();
   }
-  const Status s =
-      db_->setState(scan, state, me_.user, ProjectRole::kReviewer, comment.toStdString(), points);
+  const Status s = db_->setState(scan, state, me_.user, ProjectRole::kReviewer,
+                                 comment.toStdString(), points, camera);
   if (!s) {
     reportError(QString::fromStdString(s.message()));
     return false;
@@ -247,7 +318,66 @@ bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
   window_->studioStatusBar()->showMessage(
       tr("%1 %2").arg(QString::fromStdString(scan), reviewStateLabel(state)), 5000);
   refreshColumns();
+  showComments(shown_);
   return true;
+}
+
+bool ProjectReview::commentCurrent(const QString& text) {
+  const int shown = window_->currentIndex();
+  if (!ensureDatabase(true) || shown < 0) return false;
+  if (shown_ != shown) onScanShown(shown);
+  ScanComment comment;
+  comment.scan = scanName(shown_);
+  comment.author = me_.user;
+  comment.text = text.toStdString();
+  comment.points = selectedPoints();
+  comment.camera = window_->cloudView()->currentCamera();
+  if (auto id = db_->addComment(comment); !id) {
+    reportError(QString::fromStdString(id.message()));
+    return false;
+  }
+  showComments(shown_);
+  comments_dock_->show();
+  window_->studioStatusBar()->showMessage(
+      tr("comment added to %1 (its %2 selected points and the view kept)")
+          .arg(QString::fromStdString(comment.scan))
+          .arg(comment.points.size()),
+      5000);
+  return true;
+}
+
+bool ProjectReview::setPerson(const std::vector<std::size_t>& indices, const QString& name,
+                              bool reviewer) {
+  if (!ensureDatabase(true) || indices.empty()) return false;
+  const std::optional<std::string> person =
+      name.isEmpty() ? std::nullopt : std::optional<std::string>(name.toStdString());
+  for (std::size_t i : indices) {
+    const std::string scan = scanName(static_cast<int>(i));
+    if (scan.empty()) continue;
+    const Status s = reviewer ? db_->setReviewer(scan, person, me_.user)
+                              : db_->setAssignee(scan, person, me_.user);
+    if (!s) {
+      reportError(QString::fromStdString(s.message()));
+      refreshColumns();
+      return false;
+    }
+  }
+  window_->studioStatusBar()->showMessage(
+      (reviewer ? tr("reviewer of %1 scans: %2") : tr("%1 scans assigned to %2"))
+          .arg(indices.size())
+          .arg(name.isEmpty() ? tr("nobody") : name),
+      5000);
+  refreshColumns();
+  return true;
+}
+
+bool ProjectReview::assignScans(const std::vector<std::size_t>& indices, const QString& assignee) {
+  return setPerson(indices, assignee, false);
+}
+
+bool ProjectReview::setReviewerOf(const std::vector<std::size_t>& indices,
+                                  const QString& reviewer) {
+  return setPerson(indices, reviewer, true);
 }
 
 bool ProjectReview::approveCurrent(const QString& comment) {

@@ -2,11 +2,13 @@
 // The studio's side of the project database (model/workflow/ProjectDatabase): for an open
 // dataset it fills the navigator's review and assignee columns and per-sequence progress, locks
 // the scan on screen (heartbeat while shown, released on leaving it), shows a read-only banner
-// and refuses saves while another process holds the lock, adds the time a scan was shown to
-// its editing time, shows a rejected scan's comments and selects their points, and adds
-// Review -> Approve / Reject (with a comment and the current selection) and next scan to do /
-// to review. Opening a dataset uses DATASET/lps-project.sqlite only when it exists; the first
-// review action creates it. A database error is shown once; the labels are never touched by it.
+// and makes the scan read-only (every edit and save refused) while another process holds the
+// lock, adds the time a scan was shown to its editing time, lists the scan's comments in a dock
+// (a click restores a comment's point selection and camera; a rejected scan opens with them),
+// assigns the scans selected in the navigator (context menu), and adds Review -> Approve /
+// Reject / Comment (with the current selection and camera) and next scan to do / to review. Opening
+// a dataset uses DATASET/lps-project.sqlite only when it exists; the first review action creates
+// it. A database error is shown once; the labels are never touched by it.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -26,6 +28,7 @@ class QToolBar;
 namespace lps {
 
 class MainWindow;
+class ScanCommentsDock;
 
 class ProjectReview : public QObject {
   Q_OBJECT
@@ -42,8 +45,16 @@ class ProjectReview : public QObject {
   void setStaleAfterMs(int64_t ms) { stale_after_ms_ = ms; }
 
   bool approveCurrent(const QString& comment);
-  // Rejects with the comment and the current point selection.
+  // Rejects with the comment, the current point selection and the 3D view's camera.
   bool rejectCurrent(const QString& comment);
+  // A comment on the scan on screen with the current selection and camera; no state change.
+  bool commentCurrent(const QString& comment);
+  // Sets (empty name: clears) the assignee / reviewer of catalogue scans `indices`.
+  bool assignScans(const std::vector<std::size_t>& indices, const QString& assignee);
+  bool setReviewerOf(const std::vector<std::size_t>& indices, const QString& reviewer);
+  // Restores a comment's point selection and camera on the scan on screen.
+  void restoreComment(const ScanComment& comment);
+  ScanCommentsDock* commentsDock() const { return comments_dock_; }
   // Shows the next scan needing `work`; false when there is none.
   bool showNext(ReviewWork work);
 
@@ -62,8 +73,11 @@ class ProjectReview : public QObject {
   void lockScan(int index);
   void heartbeat();
   void refreshColumns();
-  void showRejection(int index);
+  void showComments(int index);
   bool setVerdict(ReviewState state, const QString& comment);
+  bool setPerson(const std::vector<std::size_t>& indices, const QString& name, bool reviewer);
+  // The selection and camera a comment written now keeps.
+  std::vector<uint32_t> selectedPoints() const;
   std::string scanName(int index) const;
   void reportError(const QString& message);
 
@@ -79,6 +93,7 @@ class ProjectReview : public QObject {
   QTimer* heartbeat_;
   QToolBar* banner_ = nullptr;
   QLabel* banner_label_ = nullptr;
+  ScanCommentsDock* comments_dock_ = nullptr;
   QString read_only_reason_;
   QString last_error_;
 };
