@@ -42,4 +42,7 @@ if(TARGET lps_widgets)
     LIBS lps_widgets Qt5::Test LABELS gui)
   set_target_properties(test_project_review PROPERTIES AUTOMOC ON)
   add_dependencies(test_project_review workflow_probe)
+  if(TARGET lps-studio)
+    add_dependencies(test_project_review lps-studio)  # the second studio process
+  endif()
 endif()

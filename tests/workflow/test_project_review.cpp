@@ -387,5 +387,51 @@ TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
   EXPECT_EQ(navigator->reviewText(1), "labelled");
 }
 
+// Two real lps-studio processes: the built application (as alice) shows scan 1 and holds it;
+// this window (rita) opens it read-only, naming that process; after a SIGKILL of the
+// application the lock is taken over at once.
+TEST(ProjectReview, TwoStudioProcessesShareADatasetAndAKilledOnesLockIsTakenOver) {
+  LPS_REQUIRE_DISPLAY();
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  // The application keeps its settings in the temporary folder, not the user's.
+  ::setenv("XDG_CONFIG_HOME", dir.file("config").c_str(), 1);
+  ::setenv("LPS_USER", "alice", 1);
+  test::ChildProcess studio({test::binaryPath("app/lps-studio"), dir.path(), "--scan", "1"});
+  ::setenv("LPS_USER", "rita", 1);
+  ASSERT_TRUE(studio.started());
+  QTRY_VERIFY_WITH_TIMEOUT(holderOf(db_path, "00/000001").has_value(), 120000);
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "alice");
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.pid, static_cast<int64_t>(studio.pid()));
+
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  EXPECT_TRUE(review->isReadOnly());
+  const std::string alice =
+      "alice on " + currentIdentity().host + " (pid " + std::to_string(studio.pid()) + ")";
+  EXPECT_NE(review->bannerText().toStdString().find("00/000001 is being edited by " + alice),
+            std::string::npos)
+      << review->bannerText().toStdString();
+  window->editing()->setCurrentClass(48);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {0});
+  EXPECT_FALSE(window->editing()->document()->isDirty());
+
+  studio.kill(SIGKILL);
+  ASSERT_EQ(studio.wait(), 128 + SIGKILL);
+  window->showScan(0);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 0));
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  EXPECT_FALSE(review->isReadOnly());
+  EXPECT_EQ(window->studioStatusBar()->warningText().toStdString(),
+            "took over the lock of 00/000001 from " + alice + " (its process has ended)");
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "rita");
+}
+
 }  // namespace
 }  // namespace lps
