@@ -166,17 +166,32 @@ TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
   test::ChildProcess alice(
       {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, "00/000001", "alice"});
   ASSERT_EQ(alice.readLine(), "acquired");
+  // An autosave journal of scan 1 from an earlier session: not replayed while alice holds it.
+  const std::string label_path = dir.path() + "/sequences/00/labels/000001.label";
+  {
+    auto earlier = AnnotationDocument::open(dir.path() + "/sequences/00/velodyne/000001.bin",
+                                            label_path, test::studioSchema());
+    ASSERT_TRUE(earlier.isOk()) << earlier.message();
+    earlier->enableAutosave();
+    ASSERT_TRUE(earlier->assignClass({5, 6}, 48));
+    ASSERT_TRUE(earlier->flushAutosave());
+  }
 
-  auto window = test::openStudio(dir.path(), StudioOptions());
+  auto window = test::openStudio(dir.path(), StudioOptions().recoveryAnswer("recover"));
   ProjectReview* review = ProjectReview::of(window.get());
   QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  StudioStatusBar* status = window->studioStatusBar();
+  status->setWarning({});
   window->showScan(1);
   ASSERT_TRUE(test::waitForScan(*window, shown, 1));
   ASSERT_TRUE(review->isReadOnly());
   AnnotationDocument* doc = window->editing()->document();
   ASSERT_NE(doc, nullptr);
   const std::vector<uint32_t> before = doc->labels().values();
-  StudioStatusBar* status = window->studioStatusBar();
+  EXPECT_NE(before[5], PanopticLabels::compose(48, 0));  // the journal's edit was refused
+  EXPECT_TRUE(doc->hasRecoverableJournal());             // and kept for later
+  EXPECT_NE(status->warningText().toStdString().find("Read-only: 00/000001"), std::string::npos)
+      << status->warningText().toStdString();
   const auto refused = [&](const char* what) {
     EXPECT_EQ(doc->labels().values(), before) << what;
     EXPECT_EQ(doc->revision(), 0u) << what;
@@ -222,6 +237,8 @@ TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
   ASSERT_NE(window->editing()->document(), nullptr);
   EXPECT_EQ(window->editing()->document()->labels().raw(0), PanopticLabels::compose(48, 0));
+  EXPECT_EQ(window->editing()->document()->labels().raw(5), PanopticLabels::compose(48, 0))
+      << "the journal is replayed once the lock is ours";
   EXPECT_TRUE(window->editing()->document()->isDirty());
 }
 

@@ -189,6 +189,7 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
       labels ? instanceBoxes(current_->scan, *labels, schema_) : std::vector<InstanceBox>(),
       schema_);
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
+  emit scanOpening(index);
   openDocument();
   if (!editing_->document()) {
     const PanopticLabels* shown = current_->displayedLabels();  // openDocument may replace it

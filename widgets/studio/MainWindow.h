@@ -187,6 +187,9 @@ class MainWindow : public QMainWindow {
   QAction* redoAction() const { return redo_; }
 
  signals:
+  // Scan `index` is the current one and its document is about to open (a lock decides here
+  // whether it opens read-only, before a journal recovery is offered).
+  void scanOpening(int index);
   void scanShown(int index);
   void exportFinished(bool ok, QString message);
 

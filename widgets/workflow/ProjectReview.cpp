@@ -26,6 +26,7 @@ ProjectReview::ProjectReview(MainWindow* window)
   setObjectName("ProjectReview");
   heartbeat_->setInterval(static_cast<int>(kDefaultHeartbeatMs));
   connect(heartbeat_, &QTimer::timeout, this, &ProjectReview::heartbeat);
+  connect(window_, &MainWindow::scanOpening, this, &ProjectReview::onScanOpening);
   connect(window_, &MainWindow::scanShown, this, &ProjectReview::onScanShown);
 }
 
@@ -160,6 +161,7 @@ void ProjectReview::leaveScan() {
   }
   holds_lock_ = false;
   shown_ = -1;
+  comments_for_ = -1;
 }
 
 void ProjectReview::lockScan(int index) {
@@ -208,7 +210,7 @@ void ProjectReview::heartbeat() {
   }
 }
 
-void ProjectReview::onScanShown(int index) {
+void ProjectReview::onScanOpening(int index) {
   if (!ensureDatabase(false)) {
     window_->setReadOnly({});
     return;
@@ -217,6 +219,16 @@ void ProjectReview::onScanShown(int index) {
     leaveScan();
     shown_ = index;
     lockScan(index);
+  } else {
+    window_->setReadOnly(read_only_reason_);  // the same scan reloaded: same lock
+  }
+}
+
+void ProjectReview::onScanShown(int index) {
+  if (!ensureDatabase(false)) return;
+  if (index != shown_) onScanOpening(index);  // a database made since it opened
+  if (comments_for_ != index) {
+    comments_for_ = index;
     showComments(index);
   }
   refreshColumns();

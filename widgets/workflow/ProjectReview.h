@@ -67,7 +67,8 @@ class ProjectReview : public QObject {
   void reviewChanged();
 
  private:
-  void onScanShown(int index);
+  void onScanOpening(int index);  // locks it: the document opens read-only when refused
+  void onScanShown(int index);    // its comments and the columns
   bool ensureDatabase(bool create);
   void leaveScan();
   void lockScan(int index);
@@ -87,6 +88,7 @@ class ProjectReview : public QObject {
   UserIdentity me_;
   int64_t stale_after_ms_ = kDefaultStaleLockMs;
   int shown_ = -1;
+  int comments_for_ = -1;   // the scan whose comments the dock shows
   std::string shown_scan_;  // "NN/NNNNNN" of shown_
   bool holds_lock_ = false;
   QElapsedTimer shown_since_;
