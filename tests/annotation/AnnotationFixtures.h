@@ -22,6 +22,13 @@ constexpr uint32_t L(uint32_t semantic, uint32_t instance) {
   return PanopticLabels::compose(semantic, instance);
 }
 
+// A scan of just these points.
+inline Scan scanOfPoints(std::vector<LidarPoint> points) {
+  Scan scan;
+  scan.points = std::move(points);
+  return scan;
+}
+
 // Twenty points on the x axis, labelled as follows (raw id | instance):
 //   0-4   road 40            x = 0..4
 //   5-9   car 10, id 1       x = 10, 10.2, 10.4 and 20, 20.2 (two parts 9.6 m apart)

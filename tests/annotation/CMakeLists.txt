@@ -12,4 +12,5 @@ lps_add_gtest(test_annotation
     test_small_instances.cpp
     test_document_disk_changes.cpp
     test_annotation_registry.cpp
+    test_point_bounds.cpp
   LIBS lps_model LABELS unit data)
