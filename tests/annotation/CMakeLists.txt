@@ -13,4 +13,5 @@ lps_add_gtest(test_annotation
     test_document_disk_changes.cpp
     test_annotation_registry.cpp
     test_point_bounds.cpp
+    test_split_plane.cpp
   LIBS lps_model LABELS unit data)

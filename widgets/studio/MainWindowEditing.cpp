@@ -17,6 +17,7 @@
 
 #include "model/annotation/RangeImageSelection.h"
 #include "model/annotation/ScanExport.h"
+#include "model/annotation/SplitPlane.h"
 #include "model/io/LabelFile.h"
 #include "model/viewing/ClassVisibility.h"
 #include "model/viewing/ColourPatch.h"
@@ -123,24 +124,9 @@ void MainWindow::createEditing() {
   connect(instance_panel_, &InstancePanelDock::planeSplitRequested, this, [this](InstanceRef ref) {
     auto* doc = editing_->document();
     if (!doc) return;
-    // The plane through the centroid, across the instance's longer horizontal extent.
-    const std::vector<uint32_t> members = instanceMembers(doc->labels(), ref);
-    if (members.empty()) return;
-    double c[3] = {0, 0, 0}, lo[2] = {1e30, 1e30}, hi[2] = {-1e30, -1e30};
-    for (uint32_t p : members) {
-      const LidarPoint& q = doc->scan().points[p];
-      const double xy[2] = {q.x, q.y};
-      c[0] += q.x, c[1] += q.y, c[2] += q.z;
-      for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], xy[a]), hi[a] = std::max(hi[a], xy[a]);
-    }
-    for (double& v : c) v /= members.size();
-    SplitPlane plane;
-    const bool along_x = hi[0] - lo[0] >= hi[1] - lo[1];
-    plane.nx = along_x ? 1.f : 0.f;
-    plane.ny = along_x ? 0.f : 1.f;
-    plane.nz = 0.f;
-    plane.offset = static_cast<float>(-(along_x ? c[0] : c[1]));
-    auto part = doc->splitInstanceByPlane(ref, plane);
+    const auto plane = crossSplitPlane(doc->scan(), instanceMembers(doc->labels(), ref));
+    if (!plane) return;
+    auto part = doc->splitInstanceByPlane(ref, *plane);
     runInstanceOperation(part ? Status::ok() : Status(part.error()));
   });
   connect(instance_panel_, &InstancePanelDock::deleteRequested, this, [this](InstanceRef ref) {
