@@ -12,6 +12,7 @@ lps_add_gtest(test_annotation
     test_small_instances.cpp
     test_document_disk_changes.cpp
     test_annotation_registry.cpp
-    test_point_bounds.cpp
     test_split_plane.cpp
+    test_point_bounds.cpp
+    test_instance_confidence.cpp
   LIBS lps_model LABELS unit data)

@@ -11,6 +11,9 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
+
+#include "model/annotation/InstanceConfidence.h"
 
 namespace lps {
 
@@ -99,19 +102,7 @@ void InstancePanelDock::setInstances(const PanopticLabels& labels,
                                      const std::vector<float>& confidence) {
   const std::vector<InstanceRef> keep = selectedInstances();
   const std::vector<InstanceSummary> summaries = listInstances(labels, provenance);
-  // Mean confidence per instance, in one pass over the points.
-  std::vector<double> score_sum(summaries.size(), 0.0);
-  if (confidence.size() == labels.size() && !summaries.empty()) {
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      if (labels.instance(i) == 0) continue;
-      for (std::size_t k = 0; k < summaries.size(); ++k) {
-        if (isInstanceMember(labels.raw(i), summaries[k].ref)) {
-          score_sum[k] += confidence[i];
-          break;
-        }
-      }
-    }
-  }
+  const std::vector<double> mean_confidence = meanInstanceConfidence(labels, summaries, confidence);
   QSignalBlocker block(list_);
   list_->clear();
   rows_.clear();
@@ -127,8 +118,8 @@ void InstancePanelDock::setInstances(const PanopticLabels& labels,
     item->setText(3, source == "mixed"
                          ? tr("mixed (manual %1 / %2)").arg(s.manual_count).arg(s.point_count)
                          : QString::fromStdString(source));
-    item->setText(4, confidence.size() == labels.size() && s.point_count > 0
-                         ? QString::number(score_sum[k] / s.point_count, 'f', 2)
+    item->setText(4, !mean_confidence.empty() && !std::isnan(mean_confidence[k])
+                         ? QString::number(mean_confidence[k], 'f', 2)
                          : QString());
   }
   selectInstances(keep);
