@@ -8,6 +8,7 @@
 #include "model/io/ResourcePaths.h"
 #include "model/projection/ScanProjector.h"
 #include "model/viewing/ColourPatch.h"
+#include "model/viewing/DrawnShape.h"
 #include "model/viewing/ScreenSelection.h"
 
 namespace lps {
@@ -67,6 +68,37 @@ TEST(ScreenSelection, ProjectsAndSelectsByHandWorkedPositions) {
   const ScreenProjection masked =
       projectToScreen(points, lookAlongX(0.5, 400), 200, 100, {0, 1, 1, 1, 1});
   EXPECT_LE(masked.depth[0], 0.f);
+}
+
+// The box and lasso tools draw in widget pixels; the projection is in device pixels.
+TEST(ScreenSelection, DrawnShapesScaleToDevicePixelsBeforeSelecting) {
+  const std::vector<LidarPoint> points = {
+      {10, 0, 0, 0},     // (100, 50)
+      {10, 5, 0, 0},     // (150, 50)
+      {10, 0, 2.5, 0},   // (100, 25)
+      {20, -10, -5, 0},  // (50, 75)
+  };
+  const ScreenProjection p = projectToScreen(points, lookAlongX(0.5, 400), 200, 100);
+  // Widget box (40, 20)-(60, 30) at ratio 2.5 is device box (100, 50)-(150, 75): points 0, 1;
+  // the corners may come in any order.
+  EXPECT_EQ(pointsInDrawnShape(p, {}, DrawnShape::box(40, 20, 60, 30), 2.5),
+            (std::vector<uint32_t>{0, 1}));
+  EXPECT_EQ(pointsInDrawnShape(p, {}, DrawnShape::box(60, 30, 40, 20), 2.5),
+            (std::vector<uint32_t>{0, 1}));
+  EXPECT_TRUE(pointsInDrawnShape(p, {}, DrawnShape::box(40, 20, 60, 30), 1.0).empty());
+  EXPECT_EQ(pointsInDrawnShape(p, {1, 0, 1, 1}, DrawnShape::box(40, 20, 60, 30), 2.5),
+            (std::vector<uint32_t>{0}));
+  // Triangle (45, 20), (80, 20), (45, 40) at ratio 2: (90, 40), (160, 40), (90, 80). Point 0
+  // is inside; point 1 lies right of the slanted edge (x 142.5 at y 50); 2 above, 3 left of it.
+  const DrawnShape triangle = DrawnShape::polygon({45, 80, 45}, {20, 20, 40});
+  EXPECT_EQ(pointsInDrawnShape(p, {}, triangle, 2.0), (std::vector<uint32_t>{0}));
+  EXPECT_TRUE(pointsInDrawnShape(p, {}, triangle, 1.0).empty());
+  EXPECT_TRUE(pointsInDrawnShape(p, {}, DrawnShape::polygon({45, 80}, {20, 20}), 2.0).empty());
+  // The same as the device-pixel selections they stand for.
+  EXPECT_EQ(pointsInDrawnShape(p, {}, triangle, 2.0),
+            pointsInScreenPolygon(p, {}, {90, 160, 90}, {40, 40, 80}));
+  EXPECT_EQ(pointsInDrawnShape(p, {}, DrawnShape::box(40, 20, 60, 30), 2.5),
+            pointsInScreenBox(p, {}, 100, 50, 150, 75));
 }
 
 TEST(ScreenSelection, DepthTestKeepsThePointsTheBufferShows) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <set>
 
+#include "model/viewing/DrawnShape.h"
 #include "model/viewing/ScreenSelection.h"
 #include "model/viewing/ViewedScan.h"
 #include "widgets/cloudview/PointCloudView.h"
@@ -85,28 +86,25 @@ void AggregateWindow::connectShapes() {
     }
     return select(shape_projection_, shape_eligible_);
   };
-  auto box_select = [this](const QRectF& box) {
+  auto shape_select = [this](DrawnShape shape) {
     const double r = view_->devicePixelRatioOfView();
-    return [box, r](const ScreenProjection& projection, const std::vector<uint8_t>& ok) {
-      return pointsInScreenBox(
-          projection, ok, static_cast<float>(box.left() * r), static_cast<float>(box.top() * r),
-          static_cast<float>(box.right() * r), static_cast<float>(box.bottom() * r));
+    return [shape = std::move(shape), r](const ScreenProjection& projection,
+                                         const std::vector<uint8_t>& ok) {
+      return pointsInDrawnShape(projection, ok, shape, r);
     };
   };
-  auto lasso_select = [this](std::vector<float> xs, std::vector<float> ys) {
-    const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
-    for (float& x : xs) x *= ratio;
-    for (float& y : ys) y *= ratio;
-    return [xs, ys](const ScreenProjection& projection, const std::vector<uint8_t>& ok) {
-      return pointsInScreenPolygon(projection, ok, xs, ys);
-    };
+  auto box_select = [shape_select](const QRectF& box) {
+    return shape_select(DrawnShape::box(box.left(), box.top(), box.right(), box.bottom()));
+  };
+  auto lasso_select = [shape_select](const std::vector<float>& xs, const std::vector<float>& ys) {
+    return shape_select(DrawnShape::polygon(xs, ys));
   };
   connect(view_, &PointCloudView::boxMoved, this, [=](QRectF box) {
     if (annotation_) showPreview(shape_points(box_select(box)));
   });
   connect(view_, &PointCloudView::lassoMoved, this,
           [=](std::vector<float> xs, std::vector<float> ys) {
-            if (annotation_) showPreview(shape_points(lasso_select(std::move(xs), std::move(ys))));
+            if (annotation_) showPreview(shape_points(lasso_select(xs, ys)));
           });
   connect(view_, &PointCloudView::boxFinished, this,
           [=](QRectF box, Qt::KeyboardModifiers modifiers) {
@@ -118,7 +116,7 @@ void AggregateWindow::connectShapes() {
   connect(view_, &PointCloudView::lassoFinished, this,
           [=](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
             if (!annotation_) return;
-            const auto points = shape_points(lasso_select(std::move(xs), std::move(ys)));
+            const auto points = shape_points(lasso_select(xs, ys));
             shape_active_ = false;
             report(applyToDisplayPoints(points, strokeModeFor(modifiers)), tr("Edited"));
           });
@@ -451,20 +449,17 @@ void AggregateWindow::recolour() {
 std::vector<uint32_t> AggregateWindow::displayPointsInBox(const QRectF& box) const {
   if (!annotation_) return {};
   const ScreenProjection projection = view_->projectDrawnPoints();
-  const double r = view_->devicePixelRatioOfView();
-  return pointsInScreenBox(projection, eligible(projection), static_cast<float>(box.left() * r),
-                           static_cast<float>(box.top() * r), static_cast<float>(box.right() * r),
-                           static_cast<float>(box.bottom() * r));
+  return pointsInDrawnShape(projection, eligible(projection),
+                            DrawnShape::box(box.left(), box.top(), box.right(), box.bottom()),
+                            view_->devicePixelRatioOfView());
 }
 
 std::vector<uint32_t> AggregateWindow::displayPointsInPolygon(std::vector<float> xs,
                                                               std::vector<float> ys) const {
   if (!annotation_) return {};
-  const float ratio = static_cast<float>(view_->devicePixelRatioOfView());
-  for (float& x : xs) x *= ratio;
-  for (float& y : ys) y *= ratio;
   const ScreenProjection projection = view_->projectDrawnPoints();
-  return pointsInScreenPolygon(projection, eligible(projection), xs, ys);
+  return pointsInDrawnShape(projection, eligible(projection), DrawnShape::polygon(xs, ys),
+                            view_->devicePixelRatioOfView());
 }
 
 Status AggregateWindow::applyToDisplayPoints(const std::vector<uint32_t>& display_points,

@@ -21,6 +21,7 @@
 #include "model/io/LabelFile.h"
 #include "model/viewing/ClassVisibility.h"
 #include "model/viewing/ColourPatch.h"
+#include "model/viewing/DrawnShape.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/CameraFraming.h"
@@ -421,21 +422,19 @@ void MainWindow::connectCloudTools() {
   connect(cloud_view_, &PointCloudView::lassoFinished, this,
           [this](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
-            const float ratio = static_cast<float>(cloud_view_->devicePixelRatioOfView());
-            for (float& x : xs) x *= ratio;
-            for (float& y : ys) y *= ratio;
-            editing_->applyToPoints(
-                strokeModeFor(modifiers),
-                pointsInScreenPolygon(stroke_projection_, stroke_eligible_, xs, ys));
+            editing_->applyToPoints(strokeModeFor(modifiers),
+                                    pointsInDrawnShape(stroke_projection_, stroke_eligible_,
+                                                       DrawnShape::polygon(xs, ys),
+                                                       cloud_view_->devicePixelRatioOfView()));
           });
   connect(cloud_view_, &PointCloudView::boxFinished, this,
           [this](QRectF box, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
-            const double r = cloud_view_->devicePixelRatioOfView();
             editing_->applyToPoints(
                 strokeModeFor(modifiers),
-                pointsInScreenBox(stroke_projection_, stroke_eligible_, box.left() * r,
-                                  box.top() * r, box.right() * r, box.bottom() * r));
+                pointsInDrawnShape(stroke_projection_, stroke_eligible_,
+                                   DrawnShape::box(box.left(), box.top(), box.right(), box.bottom()),
+                                   cloud_view_->devicePixelRatioOfView()));
           });
   connect(cloud_view_, &PointCloudView::brushRadiusWheel, this,
           [this](int steps) { setBrushRadius(brush_radius_ + steps); });
