@@ -5,16 +5,12 @@
 // the ranks' tallies. Either way the figures equal a single process's exactly.
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <filesystem>
 #include <iomanip>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "app/lps/BatchSharding.h"
 #include "app/lps/CliSupport.h"
@@ -23,13 +19,12 @@
 #include "model/batch/PanopticTallyFile.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
-#include "model/io/PointCloudReaders.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "model/metrics/BenchmarkLayout.h"
 #include "model/metrics/BorderIoU.h"
+#include "model/metrics/DatasetEvaluation.h"
 #include "model/metrics/PanopticEvaluator.h"
 #include "model/metrics/ScanScores.h"
-#include "model/projection/ScanProjector.h"
 
 namespace lps::cli {
 namespace {
@@ -48,66 +43,6 @@ struct EvalOptions {
   std::string tallies_out;
   std::vector<std::string> merge_tallies;
 };
-
-// What the workers share; each thread keeps its own tallies, every scan added at its index, and
-// they are merged at the end, which is exact, so --threads never changes a figure.
-struct EvalRun {
-  const EvalOptions& options;
-  const LabelSchema& schema;
-  const std::vector<EvaluationPair>& pairs;
-  const std::vector<std::size_t>& positions;  // the scans of this shard, indices into pairs
-  std::vector<ScanScore> scan_scores;
-  std::vector<std::string> errors;  // per scan, empty when fine
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-};
-
-std::string velodynePath(const EvalOptions& o, const EvaluationPair& p) {
-  return (std::filesystem::path(o.dataset) / "sequences" / p.sequence / "velodyne" /
-          (p.frame + ".bin"))
-      .string();
-}
-
-// Evaluates one scan; returns an error message or "".
-std::string evaluateScan(EvalRun& run, std::size_t index, PanopticEvaluator& panoptic,
-                         BorderIoUEvaluator& border) {
-  const EvaluationPair& pair = run.pairs[index];
-  auto gt = readLabelFile(pair.gt_path);
-  if (!gt) return gt.message();
-  auto pred = readLabelFile(pair.pred_path);
-  if (!pred) return pred.message();
-  if (pred->size() != gt->size()) {
-    return pair.pred_path + ": holds " + std::to_string(pred->size()) + " labels but " +
-           pair.gt_path + " holds " + std::to_string(gt->size());
-  }
-  auto counts = panoptic.countScan(*gt, *pred);
-  if (!counts) return pair.pred_path + ": " + counts.message();
-  run.scan_scores[index] = scoreScan(*counts, run.schema);
-  const Status added = panoptic.addScanCounts(*counts, static_cast<int64_t>(index));
-  if (!added) return added.message();
-  if (run.options.border_iou) {
-    auto scan = readPointCloud(velodynePath(run.options, pair));
-    if (!scan) return scan.message() + " (needed by --border-iou)";
-    if (scan->size() != gt->size()) {
-      return scan->source_path + ": " + std::to_string(scan->size()) + " points but " +
-             pair.gt_path + " holds " + std::to_string(gt->size()) + " labels";
-    }
-    const ProjectedScan projected = projectScan(*scan, ProjectionConfig());
-    const Status border_added = border.addScan(projected.image, *gt, *pred);
-    if (!border_added) return border_added.message();
-  }
-  return "";
-}
-
-void worker(EvalRun& run, PanopticEvaluator& panoptic, BorderIoUEvaluator& border) {
-  while (!run.failed) {
-    const std::size_t k = run.next++;
-    if (k >= run.positions.size()) return;
-    const std::size_t i = run.positions[k];
-    run.errors[i] = evaluateScan(run, i, panoptic, border);
-    if (!run.errors[i].empty()) run.failed = true;
-  }
-}
 
 std::string percent(double fraction) {
   std::ostringstream s;
@@ -262,40 +197,17 @@ struct ShardEvaluation {
 Result<ShardEvaluation> evaluateShard(const EvalOptions& o, const LabelSchema& schema,
                                       const std::vector<EvaluationPair>& pairs,
                                       const ShardSpec& shard) {
-  const std::vector<std::size_t> positions = shardPositions(pairs.size(), shard);
-  const PanopticEvaluatorOptions eval_options = PanopticEvaluatorOptions().minPoints(o.min_points);
-  EvalRun run{o,
-              schema,
-              pairs,
-              positions,
-              std::vector<ScanScore>(pairs.size()),
-              std::vector<std::string>(pairs.size())};
-  const int threads = std::max(1, std::min<int>(o.threads, static_cast<int>(positions.size())));
-  std::vector<std::unique_ptr<PanopticEvaluator>> panoptic;
-  std::vector<std::unique_ptr<BorderIoUEvaluator>> border;
-  for (int t = 0; t < threads; ++t) {
-    panoptic.push_back(std::make_unique<PanopticEvaluator>(schema, eval_options));
-    border.push_back(std::make_unique<BorderIoUEvaluator>(schema));
-  }
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) {
-    pool.emplace_back(worker, std::ref(run), std::ref(*panoptic[t]), std::ref(*border[t]));
-  }
-  worker(run, *panoptic[0], *border[0]);
-  for (auto& th : pool) th.join();
-  for (const std::string& e : run.errors) {
-    if (!e.empty()) return badInput(e);
-  }
-  for (int t = 1; t < threads; ++t) {
-    const Status merged = panoptic[0]->merge(*panoptic[t]);
-    if (!merged) return internalError(merged.message());
-    border[0]->merge(*border[t]);
-  }
+  auto evaluated = evaluateDatasetScans(pairs, shardPositions(pairs.size(), shard), schema,
+                                        DatasetEvaluationOptions()
+                                            .minPoints(o.min_points)
+                                            .threadCount(o.threads)
+                                            .borderIoU(o.border_iou, o.dataset));
+  if (!evaluated) return evaluated.error();
   ShardEvaluation result;
   result.tallies = PanopticTallies{schema.name(), o.min_points, static_cast<int64_t>(pairs.size()),
-                                   panoptic[0]->counts()};
-  result.scan_scores = std::move(run.scan_scores);
-  if (o.border_iou) result.border = border[0]->results();
+                                   std::move(evaluated->counts)};
+  result.scan_scores = std::move(evaluated->scan_scores);
+  result.border = std::move(evaluated->border);
   return result;
 }
 

@@ -3,46 +3,17 @@
 #include <filesystem>
 
 #include "model/io/LabelFile.h"
-#include "model/io/PointCloudReaders.h"
-#include "model/projection/ScanProjector.h"
+#include "model/metrics/DatasetEvaluation.h"
 
 namespace lps {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Tallies of one model, filled scan by scan in review order.
-struct ModelTally {
-  PanopticEvaluator panoptic;
-  BorderIoUEvaluator border;
-  ModelTally(const LabelSchema& schema, int min_points)
-      : panoptic(schema, PanopticEvaluatorOptions().minPoints(min_points)), border(schema) {}
-};
-
-Result<ScanScore> addScan(ModelTally& tally, const LabelSchema& schema, std::size_t index,
-                          const PanopticLabels& gt, const std::string& pred_path,
-                          const RangeImage* image) {
-  auto pred = readLabelFile(pred_path);
-  if (!pred) return pred.error();
-  if (pred->size() != gt.size()) {
-    return badInput(pred_path + ": holds " + std::to_string(pred->size()) +
-                    " labels but the ground truth holds " + std::to_string(gt.size()));
-  }
-  auto counts = tally.panoptic.countScan(gt, *pred);
-  if (!counts) return badInput(pred_path + ": " + counts.message());
-  const Status added = tally.panoptic.addScanCounts(*counts, static_cast<int64_t>(index));
-  if (!added) return added.error();
-  if (image) {
-    const Status border_added = tally.border.addScan(*image, gt, *pred);
-    if (!border_added) return badInput(pred_path + ": " + border_added.message());
-  }
-  return scoreScan(*counts, schema);
-}
-
-ReviewedModel finish(const ModelTally& tally, bool with_border) {
+ReviewedModel modelOf(const DatasetEvaluation& evaluation, const LabelSchema& schema) {
   ReviewedModel model;
-  model.scores = tally.panoptic.results();
-  if (with_border) model.border = tally.border.results();
+  model.scores = panopticScores(evaluation.counts, schema);
+  model.border = evaluation.border;
   return model;
 }
 
@@ -67,44 +38,45 @@ Result<ReviewSession> ReviewSession::open(const ReviewOptions& options, const La
   for (std::size_t i = 0; i < pairs->size(); ++i) {
     ReviewedScan scan;
     scan.pair = (*pairs)[i];
-    scan.scan_path = (fs::path(options.dataset) / "sequences" / scan.pair.sequence / "velodyne" /
-                      (scan.pair.frame + ".bin"))
-                         .string();
+    scan.scan_path = velodynePathOf(options.dataset, scan.pair);
     if (with_baseline) scan.baseline_path = baseline_pairs[i].pred_path;
     // Border IoU needs the points of every scan; without them the review has no border figure.
     if (!fs::exists(scan.scan_path)) with_border = false;
     session.scans_.push_back(std::move(scan));
   }
 
-  ModelTally pred_tally(schema, options.min_points), base_tally(schema, options.min_points);
+  // The same evaluation as `lps eval`, once per model; progress counts both passes.
+  const DatasetEvaluationOptions evaluation_options = DatasetEvaluationOptions()
+                                                          .minPoints(options.min_points)
+                                                          .borderIoU(with_border, options.dataset);
+  const std::size_t passes = with_baseline ? 2 : 1;
+  auto evaluate = [&](const std::vector<EvaluationPair>& model_pairs,
+                      std::size_t pass) -> Result<DatasetEvaluation> {
+    EvaluationProgress pass_progress;
+    if (progress) {
+      pass_progress = [&progress, pass, passes](std::size_t done, std::size_t total) {
+        progress(pass * total + done, passes * total);
+      };
+    }
+    auto evaluated =
+        evaluateDataset(model_pairs, schema, evaluation_options, pass_progress, cancel);
+    if (!evaluated && cancel && *cancel) return badInput("review: cancelled");
+    return evaluated;
+  };
+  auto prediction = evaluate(*pairs, 0);
+  if (!prediction) return prediction.error();
   for (std::size_t i = 0; i < session.scans_.size(); ++i) {
-    if (cancel && *cancel) return badInput("review: cancelled");
-    ReviewedScan& scan = session.scans_[i];
-    auto gt = readLabelFile(scan.pair.gt_path);
-    if (!gt) return gt.error();
-    std::optional<ProjectedScan> projected;
-    if (with_border) {
-      auto points = readPointCloud(scan.scan_path);
-      if (!points) return points.error();
-      if (points->size() != gt->size()) {
-        return badInput(scan.scan_path + ": " + std::to_string(points->size()) + " points but " +
-                        scan.pair.gt_path + " holds " + std::to_string(gt->size()) + " labels");
-      }
-      projected = projectScan(*points, ProjectionConfig());
-    }
-    const RangeImage* image = projected ? &projected->image : nullptr;
-    auto score = addScan(pred_tally, schema, i, *gt, scan.pair.pred_path, image);
-    if (!score) return score.error();
-    scan.score = *score;
-    if (with_baseline) {
-      auto base = addScan(base_tally, schema, i, *gt, scan.baseline_path, image);
-      if (!base) return base.error();
-      scan.baseline_score = *base;
-    }
-    if (progress) progress(i + 1, session.scans_.size());
+    session.scans_[i].score = prediction->scan_scores[i];
   }
-  session.prediction_ = finish(pred_tally, with_border);
-  if (with_baseline) session.baseline_ = finish(base_tally, with_border);
+  session.prediction_ = modelOf(*prediction, schema);
+  if (with_baseline) {
+    auto baseline = evaluate(baseline_pairs, 1);
+    if (!baseline) return baseline.error();
+    for (std::size_t i = 0; i < session.scans_.size(); ++i) {
+      session.scans_[i].baseline_score = baseline->scan_scores[i];
+    }
+    session.baseline_ = modelOf(*baseline, schema);
+  }
   return session;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // A failure review: ground truth plus one prediction folder and optionally a baseline folder,
 // both in the benchmark layout that `lps eval` reads (PREDICTIONS/sequences/NN/predictions/).
-// Every figure comes from the metrics module (PanopticEvaluator, scoreScan, BorderIoUEvaluator)
-// the same way `lps eval` computes it, so the review and the command line agree to the bit.
+// Every figure comes from evaluateDataset (model/metrics/DatasetEvaluation.h), the evaluation
+// `lps eval` runs, so the review and the command line agree to the bit.
 // Per-point error maps are read on demand, one scan at a time.
 
 #include <atomic>

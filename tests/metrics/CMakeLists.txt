@@ -7,6 +7,7 @@ lps_add_gtest(test_metrics
     test_border_iou.cpp
     test_scan_scores.cpp
     test_benchmark_layout.cpp
+    test_dataset_evaluation.cpp
   LIBS lps_model LABELS unit data)
 
 # Runs the built `lps` binary.
