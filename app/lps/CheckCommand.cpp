@@ -108,15 +108,15 @@ int runCheck(const CheckOptions& o) {
 }  // namespace
 
 void addCheckCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<CheckOptions>();
-  ConsistencyOptions& c = options->checks;
-  CLI::App* cmd = app.add_subcommand(
-      "check",
+  const auto [cmd, options] = addSubcommand<CheckOptions>(
+      app, run, "check",
       "Consistency checks of labels: instance ids vs thing/stuff classes, instances over several "
       "classes, in distant pieces or too small, isolated labelled points, unlabelled share, "
       "label files that do not fit their scan, unknown raw ids, and in sequences instance ids "
       "changing class and class flicker between registered scans. Exit 0 clean, 1 problems "
-      "found, 2 bad input");
+      "found, 2 bad input",
+      runCheck);
+  ConsistencyOptions& c = options->checks;
   cmd->add_option("dataset", options->dataset,
                   "DATASET with sequences/NN/{velodyne,labels}/ (or one sequence folder)")
       ->required();
@@ -152,11 +152,10 @@ void addCheckCommand(CLI::App& app, Runner& run) {
                   "class_flicker: static points each scan needs in a voxel")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: counts per kind and `problems`, each with scan, kind, "
                 "points (a count), instance, class (raw id), point_indices");
-  cmd->callback([options, &run] { run = [options] { return runCheck(*options); }; });
 }
 
 }  // namespace lps::cli

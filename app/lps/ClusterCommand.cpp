@@ -137,11 +137,11 @@ int runCluster(const ClusterOptions& o) {
 }  // namespace
 
 void addClusterCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<ClusterOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "cluster",
+  const auto [cmd, options] = addSubcommand<ClusterOptions>(
+      app, run, "cluster",
       "Object candidates: non-ground points joined on a voxel grid, scored by the share of "
-      "labelled thing instances one cluster matches with IoU > 0.5");
+      "labelled thing instances one cluster matches with IoU > 0.5",
+      runCluster);
   addAssistInputOptions(
       cmd, options->input, options->sequences, options->out,
       "Write OUT/sequences/NN/clusters/NNNNNN.label (cluster as instance id, 0 = none)");
@@ -150,12 +150,11 @@ void addClusterCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--min-points", options->min_points,
                   "Smallest labelled instance that is scored (default 50)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: clusters, ms_per_scan (one thread, ground + clusters), "
                 "per_scan (points of each cluster, by id) and, with labels, thing_recall, "
                 "over_segmented, under_segmented, per class");
-  cmd->callback([options, &run] { run = [options] { return runCluster(*options); }; });
 }
 
 }  // namespace lps::cli

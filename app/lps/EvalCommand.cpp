@@ -276,9 +276,9 @@ int runEval(const EvalOptions& o) {
 }  // namespace
 
 void addEvalCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<EvalOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "eval", "Panoptic quality of predictions against ground truth (SemanticKITTI benchmark)");
+  const auto [cmd, options] = addSubcommand<EvalOptions>(
+      app, run, "eval",
+      "Panoptic quality of predictions against ground truth (SemanticKITTI benchmark)", runEval);
   cmd->add_option("--dataset", options->dataset,
                   "DATASET with sequences/NN/labels/*.label (required unless --merge-tallies)");
   cmd->add_option("--predictions", options->predictions,
@@ -286,7 +286,7 @@ void addEvalCommand(CLI::App& app, Runner& run) {
                   "--merge-tallies)");
   cmd->add_option("--sequences", options->sequences,
                   "Comma-separated sequences, e.g. 08 (default: all with labels/)");
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_option("--min-points", options->min_points,
                   "Smallest unmatched segment counted as FP/FN (50 SemanticKITTI, 15 nuScenes)");
   cmd->add_flag("--json", options->json, "Print one JSON object (fractions 0..1)");
@@ -301,7 +301,6 @@ void addEvalCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--merge-tallies", options->merge_tallies,
                   "Figures of --tallies-out files of every shard, combined exactly")
       ->expected(1, -1);
-  cmd->callback([options, &run] { run = [options] { return runEval(*options); }; });
 }
 
 }  // namespace lps::cli

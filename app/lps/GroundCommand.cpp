@@ -108,11 +108,11 @@ int runGround(const GroundOptions& o) {
 }  // namespace
 
 void addGroundCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<GroundOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "ground",
+  const auto [cmd, options] = addSubcommand<GroundOptions>(
+      app, run, "ground",
       "Ground points by region-wise plane fitting (Patchwork++-like), scored against labelled "
-      "ground (road, parking, sidewalk, other-ground, terrain, lane-marking; vegetation unscored)");
+      "ground (road, parking, sidewalk, other-ground, terrain, lane-marking; vegetation unscored)",
+      runGround);
   addAssistInputOptions(
       cmd, options->input, options->sequences, options->out,
       "Write OUT/sequences/NN/ground/NNNNNN.label (49 other-ground = ground, 0 = rest)");
@@ -122,7 +122,6 @@ void addGroundCommand(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: scans, ground_points, ms_per_scan (one thread, "
                 "segmentation only) and, with labels, precision, recall, f1");
-  cmd->callback([options, &run] { run = [options] { return runGround(*options); }; });
 }
 
 }  // namespace lps::cli

@@ -44,8 +44,8 @@ void printText(const ScanSummary& s) {
   if (!s.has_labels) return;
   std::cout << "instances           " << s.instances << "\nclasses\n";
   for (const auto& [name, count] : s.class_counts) {
-    std::cout << "  " << name << std::string(name.size() < 20 ? 20 - name.size() : 1, ' ')
-              << count << "\n";
+    std::cout << "  " << name << std::string(name.size() < 20 ? 20 - name.size() : 1, ' ') << count
+              << "\n";
   }
   for (const auto& [id, count] : s.unknown_ids) {
     std::cout << "  unknown id " << id << ": " << count << "\n";
@@ -73,11 +73,10 @@ int runInfo(const InfoOptions& o) {
 }  // namespace
 
 void addInfoCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<InfoOptions>();
-  CLI::App* cmd = app.add_subcommand("info", "Points, rows, hidden points and classes of a scan");
+  const auto [cmd, options] = addSubcommand<InfoOptions>(
+      app, run, "info", "Points, rows, hidden points and classes of a scan", runInfo);
   options->input.addOptions(*cmd);
   cmd->add_flag("--json", options->json, "Print one JSON object");
-  cmd->callback([options, &run] { run = [options] { return runInfo(*options); }; });
 }
 
 }  // namespace lps::cli

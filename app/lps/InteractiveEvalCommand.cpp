@@ -103,11 +103,11 @@ int runInteractiveEval(const InteractiveEvalOptions& o) {
 }  // namespace
 
 void addInteractiveEvalCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<InteractiveEvalOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "interactive-eval",
+  const auto [cmd, options] = addSubcommand<InteractiveEvalOptions>(
+      app, run, "interactive-eval",
       "Measure click-to-segment with the click robot on every labelled thing instance: IoU "
-      "after 1, 3, 5 clicks and NoC@80/85/90");
+      "after 1, 3, 5 clicks and NoC@80/85/90",
+      runInteractiveEval);
   cmd->add_option("--dataset", options->dataset, "DATASET with sequences/NN/ (or one sequence)")
       ->required();
   cmd->add_option("--sequences", options->sequences,
@@ -126,12 +126,11 @@ void addInteractiveEvalCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--region-penalty", options->graph.region_penalty,
                   "Edge cost, metres, between ground and not ground")
       ->check(CLI::Range(0.0, 100.0));
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: iou_at_1, iou_at_3, iou_at_5, noc_80, noc_85, noc_90, "
                 "instances, ms_per_click, max_ms_per_click over all thing instances and per class "
                 "under classes; scans, graph_ms_per_scan");
-  cmd->callback([options, &run] { run = [options] { return runInteractiveEval(*options); }; });
 }
 
 }  // namespace lps::cli

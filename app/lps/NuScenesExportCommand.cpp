@@ -123,21 +123,20 @@ int runNuScenesExport(const NuScenesExportOptions& o) {
 }  // namespace
 
 void addNuScenesExportCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<NuScenesExportOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "nuscenes-export", "Predictions to the nuScenes panoptic challenge format (.npz per scan)");
+  const auto [cmd, options] = addSubcommand<NuScenesExportOptions>(
+      app, run, "nuscenes-export",
+      "Predictions to the nuScenes panoptic challenge format (.npz per scan)", runNuScenesExport);
   cmd->add_option("--predictions", options->predictions,
                   "PREDICTIONS folder: sequences/SCENE/predictions/FRAME.label")
       ->required();
   cmd->add_option("--out", options->out, "Results folder (panoptic/SPLIT/, SPLIT/)")->required();
   cmd->add_option("--split", options->split, "Evaluation set: train, val or test")
       ->check(CLI::IsMember({"train", "val", "test"}));
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: nuScenes)");
+  addSchemaOption(cmd, options->schema_path, "nuScenes");
   cmd->add_flag("--use-camera", options->use_camera, "submission.json: camera input was used");
   cmd->add_flag("--use-radar", options->use_radar, "submission.json: radar input was used");
   cmd->add_flag("--use-map", options->use_map, "submission.json: map data was used");
   cmd->add_flag("--use-external", options->use_external, "submission.json: external data was used");
-  cmd->callback([options, &run] { run = [options] { return runNuScenesExport(*options); }; });
 }
 
 }  // namespace lps::cli

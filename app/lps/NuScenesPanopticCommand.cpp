@@ -74,9 +74,9 @@ int runNuScenesPanoptic(const NuScenesPanopticOptions& o) {
 }  // namespace
 
 void addNuScenesPanopticCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<NuScenesPanopticOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "nuscenes-panoptic", "Panoptic ground truth of a nuScenes scan from lidarseg and 3D boxes");
+  const auto [cmd, options] = addSubcommand<NuScenesPanopticOptions>(
+      app, run, "nuscenes-panoptic",
+      "Panoptic ground truth of a nuScenes scan from lidarseg and 3D boxes", runNuScenesPanoptic);
   cmd->add_option("--scan", options->scan_path, "nuScenes .pcd.bin scan")->required();
   CLI::Option* lidarseg =
       cmd->add_option("--lidarseg", options->lidarseg_path, "Its _lidarseg.bin labels");
@@ -93,8 +93,7 @@ void addNuScenesPanopticCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--min-points", options->min_points,
                   "Instances with fewer points are dropped (default 15)")
       ->check(CLI::Range(1, 1 << 30));
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: nuScenes)");
-  cmd->callback([options, &run] { run = [options] { return runNuScenesPanoptic(*options); }; });
+  addSchemaOption(cmd, options->schema_path, "nuScenes");
 }
 
 }  // namespace lps::cli

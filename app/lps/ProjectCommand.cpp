@@ -55,15 +55,14 @@ int runProject(const ProjectOptions& o) {
 }  // namespace
 
 void addProjectCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<ProjectOptions>();
-  CLI::App* cmd = app.add_subcommand("project", "Write the colourised range image as PNG");
+  const auto [cmd, options] = addSubcommand<ProjectOptions>(
+      app, run, "project", "Write the colourised range image as PNG", runProject);
   options->input.addOptions(*cmd);
   cmd->add_option("--channel", options->channel, "What to colour")
       ->check(CLI::IsMember({"range", "intensity", "label", "instance"}));
   cmd->add_option("--out", options->out_path, "Output PNG")->required();
   cmd->add_option("--row-scale", options->row_scale, "Stretch each row to N pixels")
       ->check(CLI::Range(1, 32));
-  cmd->callback([options, &run] { run = [options] { return runProject(*options); }; });
 }
 
 }  // namespace lps::cli

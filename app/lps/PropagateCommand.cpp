@@ -181,11 +181,11 @@ int runPropagate(const PropagateOptions& o) {
 }  // namespace
 
 void addPropagateCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<PropagateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "propagate",
+  const auto [cmd, options] = addSubcommand<PropagateOptions>(
+      app, run, "propagate",
       "Carry a labelled scan's labels to other scans of its sequence (nearest point after "
-      "registration by poses or ICP; moving objects are left out)");
+      "registration by poses or ICP; moving objects are left out)",
+      runPropagate);
   cmd->add_option("--dataset", options->dataset, "DATASET with sequences/NN/ (or one sequence)")
       ->required();
   cmd->add_option("--from", options->from, "Labelled source scan, SEQUENCE/FRAME (00/000000)")
@@ -204,12 +204,11 @@ void addPropagateCommand(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--plain", options->plain,
                 "Carry every label, moving objects too (the plain nearest neighbour)");
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: per target scan registration, carried_share, "
                 "moving_points, moved_instances, timings, and with labels accuracy, miou, "
                 "class_iou; with ICP and poses icp_translation_error_m, icp_rotation_error_deg");
-  cmd->callback([options, &run] { run = [options] { return runPropagate(*options); }; });
 }
 
 }  // namespace lps::cli

@@ -111,9 +111,9 @@ int runSimulate(const SimulateOptions& o) {
 }  // namespace
 
 void addSimulateCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "simulate", "Write synthetic HDL-64E sequences with panoptic labels (SemanticKITTI layout)");
+  const auto [cmd, options] = addSubcommand<SimulateOptions>(
+      app, run, "simulate",
+      "Write synthetic HDL-64E sequences with panoptic labels (SemanticKITTI layout)", runSimulate);
   cmd->add_option("--out", options->out, "Dataset folder (gets sequences/NN/...)")->required();
   cmd->add_option("--sequences", options->sequences, "Sequence numbers, e.g. 00,01");
   cmd->add_option("--scans", options->scans, "Scans per sequence")->check(CLI::Range(1, 100000));
@@ -128,11 +128,10 @@ void addSimulateCommand(CLI::App& app, Runner& run) {
                 "Keep each point in the frame of its own firing");
   cmd->add_option("--street", options->street,
                   "Street kind: any (drawn per sequence), residential, avenue, country");
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json, "Print one JSON object");
   cmd->add_option("--preview", options->preview_path,
                   "Also write a 3D view of the first scan (PNG, coloured by class)");
-  cmd->callback([options, &run] { run = [options] { return runSimulate(*options); }; });
 }
 
 }  // namespace lps::cli

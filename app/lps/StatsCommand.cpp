@@ -106,11 +106,11 @@ int runStats(const StatsOptions& o) {
 }  // namespace
 
 void addStatsCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<StatsOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "stats",
+  const auto [cmd, options] = addSubcommand<StatsOptions>(
+      app, run, "stats",
       "Class shares, range / remission / height per class, instances and per-row return rate "
-      "of a labelled dataset, optionally compared with another");
+      "of a labelled dataset, optionally compared with another",
+      runStats);
   cmd->add_option("dataset", options->dataset,
                   "DATASET with sequences/NN/{velodyne,labels}/ (or one sequence folder)")
       ->required();
@@ -125,9 +125,8 @@ void addStatsCommand(CLI::App& app, Runner& run) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--plot", options->plot_path,
                   "Also write a PNG: class shares as bars, return rate per row as curves");
-  cmd->add_option("--schema", options->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json, "Print one JSON object (shares as fractions 0..1)");
-  cmd->callback([options, &run] { run = [options] { return runStats(*options); }; });
 }
 
 }  // namespace lps::cli

@@ -208,12 +208,12 @@ int runStatus(StatusOptions o) {
 }  // namespace
 
 void addStatusCommand(CLI::App& app, Runner& run) {
-  auto options = std::make_shared<StatusOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "status",
+  const auto [cmd, options] = addSubcommand<StatusOptions>(
+      app, run, "status",
       "Review progress from the project database (DATASET/lps-project.sqlite): per sequence "
       "and per person, and changes of state, assignee and reviewer. Annotators set todo, "
-      "in_progress, labelled, in_review; reviewers any state, and only they approved/rejected");
+      "in_progress, labelled, in_review; reviewers any state, and only they approved/rejected",
+      runStatus);
   cmd->add_option("dataset", options->dataset,
                   "DATASET with sequences/NN/velodyne/ (or one sequence folder)")
       ->required();
@@ -232,7 +232,6 @@ void addStatusCommand(CLI::App& app, Runner& run) {
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: `scans` (scan, status, assignee, reviewer, "
                 "seconds_spent, comments), `sequences` and `people` (counts per state)");
-  cmd->callback([options, &run] { run = [options] { return runStatus(*options); }; });
 }
 
 }  // namespace lps::cli

@@ -38,12 +38,11 @@ int runCheckHeldOut(const CheckHeldOutOptions& o) {
 }  // namespace
 
 void addCheckHeldOutCommand(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<CheckHeldOutOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "check-held-out", "Fail when a dataset holds a validation scan (same points, any format)");
+  const auto [cmd, o] = addSubcommand<CheckHeldOutOptions>(
+      app, run, "check-held-out",
+      "Fail when a dataset holds a validation scan (same points, any format)", runCheckHeldOut);
   cmd->add_option("--dataset", o->dataset, "SemanticKITTI-layout dataset to check")->required();
   cmd->add_option("--held-out", o->held_out, "Validation dataset (every scan of it)")->required();
-  cmd->callback([o, &run] { run = [o] { return runCheckHeldOut(*o); }; });
 }
 
 }  // namespace lps::cli

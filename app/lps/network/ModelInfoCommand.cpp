@@ -71,11 +71,10 @@ int runModelInfo(const ModelInfoOptions& o) {
 }  // namespace
 
 void addModelInfoCommand(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<ModelInfoOptions>();
-  CLI::App* cmd = app.add_subcommand("model-info", "Architecture and parameters of a model file");
+  const auto [cmd, o] = addSubcommand<ModelInfoOptions>(
+      app, run, "model-info", "Architecture and parameters of a model file", runModelInfo);
   cmd->add_option("model", o->model, "Weights file (.h5)")->required();
   cmd->add_flag("--json", o->json, "Print one JSON object");
-  cmd->callback([o, &run] { run = [o] { return runModelInfo(*o); }; });
 }
 
 }  // namespace lps::cli

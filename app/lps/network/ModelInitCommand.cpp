@@ -31,14 +31,13 @@ int runModelInit(const ModelInitOptions& o) {
 }  // namespace
 
 void addModelInitCommand(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<ModelInitOptions>();
-  CLI::App* cmd = app.add_subcommand("model-init", "Write a randomly initialised model");
+  const auto [cmd, o] = addSubcommand<ModelInitOptions>(
+      app, run, "model-init", "Write a randomly initialised model", runModelInit);
   cmd->add_option("--preset", o->preset, "lite (CPU default) or b5 (paper scale)")
       ->check(CLI::IsMember({"lite", "b5"}));
   cmd->add_option("--out", o->out, "Weights file to write (.h5)")->required();
   cmd->add_option("--seed", o->seed, "Random seed (default 0)");
-  cmd->add_option("--schema", o->schema_path, "Label schema YAML (default: SemanticKITTI)");
-  cmd->callback([o, &run] { run = [o] { return runModelInit(*o); }; });
+  addSchemaOption(cmd, o->schema_path);
 }
 
 }  // namespace lps::cli

@@ -236,8 +236,8 @@ int runPredict(const PredictOptions& o) {
 }  // namespace
 
 void addPredictCommand(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<PredictOptions>();
-  CLI::App* cmd = app.add_subcommand("predict", "Panoptic predictions of a model over a dataset");
+  const auto [cmd, o] = addSubcommand<PredictOptions>(
+      app, run, "predict", "Panoptic predictions of a model over a dataset", runPredict);
   cmd->add_option("--model", o->model, "Weights file (.h5)")->required();
   cmd->add_option("--dataset", o->dataset, "DATASET (with sequences/) or one sequence folder")
       ->required();
@@ -245,10 +245,9 @@ void addPredictCommand(CLI::App& app, Runner& run) {
                   "Comma-separated sequences, e.g. 00,08 (default: all)");
   cmd->add_option("--out", o->out, "Output folder PREDDIR")->required();
   cmd->add_option("--threads", o->threads, "CPU threads for the network (default 1)");
-  cmd->add_option("--schema", o->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, o->schema_path);
   cmd->add_flag("--json", o->json, "Print timings as one JSON object");
   o->batch.addOptions(*cmd, /*resumable=*/true);
-  cmd->callback([o, &run] { run = [o] { return runPredict(*o); }; });
 }
 
 }  // namespace lps::cli

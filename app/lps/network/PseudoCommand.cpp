@@ -365,9 +365,9 @@ int runGenerate(GenerateCliOptions o) {
 }
 
 void addSearch(CLI::App& parent, Runner& run) {
-  auto o = std::make_shared<SearchCliOptions>();
-  CLI::App* cmd = parent.add_subcommand(
-      "search", "Grid-search the control parameters: max (TP - FP) / TP subject to PQ >= cutoff");
+  const auto [cmd, o] = addSubcommand<SearchCliOptions>(
+      parent, run, "search",
+      "Grid-search the control parameters: max (TP - FP) / TP subject to PQ >= cutoff", runSearch);
   cmd->add_option("--model", o->search.model,
                   "Trained model .h5 (the pseudo-label generator; required unless "
                   "--merge-tallies)");
@@ -383,7 +383,7 @@ void addSearch(CLI::App& parent, Runner& run) {
   cmd->add_option("--min-points", o->search.min_points, "Smallest FP/FN segment (points)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->search.threads, "CPU threads")->check(CLI::Range(1, 256));
-  cmd->add_option("--schema", o->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, o->schema_path);
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   o->batch.addOptions(*cmd, /*resumable=*/false);
   cmd->add_option("--tallies-out", o->tallies_out,
@@ -391,14 +391,13 @@ void addSearch(CLI::App& parent, Runner& run) {
   cmd->add_option("--merge-tallies", o->merge_tallies,
                   "CSV and best params from every shard's --tallies-out (same --grid)")
       ->expected(1, -1);
-  cmd->callback([o, &run] { run = [o] { return runSearch(*o); }; });
 }
 
 void addGenerate(CLI::App& parent, Runner& run) {
-  auto o = std::make_shared<GenerateCliOptions>();
+  const auto [cmd, o] = addSubcommand<GenerateCliOptions>(
+      parent, run, "generate", "Write regularised pseudo labels, candidate tables and a manifest",
+      runGenerate);
   auto& g = o->generate;
-  CLI::App* cmd = parent.add_subcommand(
-      "generate", "Write regularised pseudo labels, candidate tables and a manifest");
   cmd->add_option("--model", g.model, "Trained model .h5")->required();
   cmd->add_option("--params", g.params_path,
                   "Params YAML from `pseudo search` (default: defaults)");
@@ -409,12 +408,11 @@ void addGenerate(CLI::App& parent, Runner& run) {
   cmd->add_option("--p-limit", o->p_limit, "Drop instances with fewer points (0 = keep all)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", g.threads, "CPU threads")->check(CLI::Range(1, 256));
-  cmd->add_option("--schema", o->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, o->schema_path);
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   o->batch.addOptions(*cmd, /*resumable=*/true);
   cmd->add_flag("--merge", o->merge_only,
                 "Only assemble candidates.csv and manifest.json from complete scans");
-  cmd->callback([o, &run] { run = [o] { return runGenerate(*o); }; });
 }
 
 }  // namespace

@@ -65,9 +65,9 @@ int runTrain(TrainCliOptions o) {
 }  // namespace
 
 void addTrainCommand(CLI::App& app, Runner& run) {
-  auto o = std::make_shared<TrainCliOptions>();
+  const auto [cmd, o] = addSubcommand<TrainCliOptions>(
+      app, run, "train", "Train EfficientLPS (SGD, paper schedule)", runTrain);
   auto& t = o->training;
-  CLI::App* cmd = app.add_subcommand("train", "Train EfficientLPS (SGD, paper schedule)");
   cmd->add_option("--preset", t.preset, "Architecture preset")
       ->check(CLI::IsMember({"lite", "b5"}));
   cmd->add_option("--architecture", o->architecture_path,
@@ -113,12 +113,11 @@ void addTrainCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--checkpoint-every", t.checkpoint_every, "Steps between checkpoints");
   cmd->add_option("--log-every", t.log_every, "Steps between log lines");
   cmd->add_option("--max-val-scans", t.max_validation_scans, "Validation scans used");
-  cmd->add_option("--schema", o->schema_path, "Label schema YAML (default: SemanticKITTI)");
+  addSchemaOption(cmd, o->schema_path);
   cmd->add_flag("--no-semantic-loss", o->no_semantic, "Ablation: drop L_semantic");
   cmd->add_flag("--no-instance-loss", o->no_instance, "Ablation: drop L_instance");
   cmd->add_flag("--no-refine-loss", o->no_refine, "Ablation: drop the periphery loss");
   cmd->add_flag("--no-augment", o->no_augment, "Train without 3D augmentation");
-  cmd->callback([o, &run] { run = [o] { return runTrain(*o); }; });
 }
 
 }  // namespace lps::cli
