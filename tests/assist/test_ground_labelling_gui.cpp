@@ -30,22 +30,35 @@ namespace fs = std::filesystem;
 const char* kScan0 = "semantickitti/sequences/00/velodyne/000000.bin";
 const char* kLabels0 = "semantickitti/sequences/00/labels/000000.label";
 
-// A dataset holding scan 0 without labels: every point starts unlabelled.
-std::unique_ptr<MainWindow> openUnlabelledScan(const test::TempDir& dir) {
-  fs::create_directories(dir.file("sequences/00/velodyne"));
-  fs::copy_file(test::sharedData(kScan0), dir.file("sequences/00/velodyne/000000.bin"));
-  auto window = std::make_unique<MainWindow>(
-      test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
-  window->resize(1200, 800);
-  window->show();
-  EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
-  QApplication::setActiveWindow(window.get());
-  QSignalSpy shown(window.get(), &MainWindow::scanShown);
-  EXPECT_TRUE(window->openPath(QString::fromStdString(dir.path())));
-  EXPECT_TRUE(test::waitForScan(*window, shown, 0));
-  EXPECT_TRUE(QTest::qWaitFor([&] { return window->editing()->document() != nullptr; }, 30000));
-  return window;
-}
+// Each test: the window showing a dataset that holds scan 0 without labels, so that every point
+// starts unlabelled, with the scan's document open.
+class UnlabelledScanWindow : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    LPS_REQUIRE_DISPLAY();
+    LPS_REQUIRE_SHARED_DATA();
+    fs::create_directories(dir_.file("sequences/00/velodyne"));
+    fs::copy_file(test::sharedData(kScan0), dir_.file("sequences/00/velodyne/000000.bin"));
+    window_ = std::make_unique<MainWindow>(test::studioSchema(),
+                                           StudioOptions().useSettings(false).errorDialogs(false));
+    window_->resize(1200, 800);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    QApplication::setActiveWindow(window_.get());
+    QSignalSpy shown(window_.get(), &MainWindow::scanShown);
+    ASSERT_TRUE(window_->openPath(QString::fromStdString(dir_.path())));
+    ASSERT_TRUE(test::waitForScan(*window_, shown, 0));
+    ASSERT_TRUE(QTest::qWaitFor([&] { return window_->editing()->document() != nullptr; }, 30000));
+    doc_ = window_->editing()->document();
+  }
+
+  test::TempDir dir_;
+  std::unique_ptr<MainWindow> window_;
+  AnnotationDocument* doc_ = nullptr;
+};
+
+using GroundLabellingWindow = UnlabelledScanWindow;
+using ClusterPickingWindow = UnlabelledScanWindow;
 
 std::vector<uint8_t> groundOfScan0() {
   auto scan = readPointCloud(test::sharedData(kScan0));
@@ -53,17 +66,13 @@ std::vector<uint8_t> groundOfScan0() {
   return scan ? segmentGround(*scan).is_ground : std::vector<uint8_t>();
 }
 
-TEST(GroundLabellingWindow, GLabelsTheGroundWithThePaletteClassInOneUndoStep) {
-  LPS_REQUIRE_DISPLAY();
-  LPS_REQUIRE_SHARED_DATA();
-  test::TempDir dir;
-  auto window = openUnlabelledScan(dir);
-  AnnotationDocument* doc = window->editing()->document();
-  ASSERT_NE(doc, nullptr);
+TEST_F(GroundLabellingWindow, GLabelsTheGroundWithThePaletteClassInOneUndoStep) {
+  MainWindow* window = window_.get();
+  AnnotationDocument* doc = doc_;
   const std::vector<uint8_t> ground = groundOfScan0();
   ASSERT_EQ(ground.size(), doc->size());
   window->editing()->setCurrentClass(72);  // terrain
-  QTest::keyClick(window.get(), Qt::Key_G);
+  QTest::keyClick(window, Qt::Key_G);
   ASSERT_TRUE(QTest::qWaitFor([&] { return doc->canUndo(); }, 10000));
   std::size_t labelled = 0;
   for (std::size_t i = 0; i < doc->size(); ++i) {
@@ -77,14 +86,10 @@ TEST(GroundLabellingWindow, GLabelsTheGroundWithThePaletteClassInOneUndoStep) {
   for (std::size_t i = 0; i < doc->size(); ++i) ASSERT_EQ(doc->labels().raw(i), 0u);
 }
 
-TEST(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) {
-  LPS_REQUIRE_DISPLAY();
-  LPS_REQUIRE_SHARED_DATA();
-  test::TempDir dir;
-  auto window = openUnlabelledScan(dir);
-  AnnotationDocument* doc = window->editing()->document();
-  ASSERT_NE(doc, nullptr);
-  GroundLabelling* tool = GroundLabelling::of(window.get());
+TEST_F(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) {
+  MainWindow* window = window_.get();
+  AnnotationDocument* doc = doc_;
+  GroundLabelling* tool = GroundLabelling::of(window);
   ASSERT_NE(tool, nullptr);
 
   window->editing()->setCurrentClass(10);  // car: not a ground class
@@ -98,7 +103,7 @@ TEST(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) 
   ASSERT_TRUE(truth) << truth.message();
   ASSERT_TRUE(window->attachPrediction(0, *truth, {}));
   doc = window->editing()->document();
-  QTest::keyClick(window.get(), Qt::Key_G, Qt::ShiftModifier);
+  QTest::keyClick(window, Qt::Key_G, Qt::ShiftModifier);
   ASSERT_TRUE(QTest::qWaitFor([&] { return doc->canUndo(); }, 10000));
   const std::vector<uint8_t> ground = groundOfScan0();
   std::size_t kept = 0;
@@ -115,20 +120,10 @@ TEST(GroundLabellingWindow, ShiftGSplitsByThePredictionAndAThingClassIsRefused) 
   EXPECT_EQ(doc->undoName(), "Label ground (prediction)");
 }
 
-}  // namespace
-}  // namespace lps
-
-namespace lps {
-namespace {
-
-TEST(ClusterPickingWindow, HoverPreviewsTheClusterAndAClickMakesItAnInstance) {
-  LPS_REQUIRE_DISPLAY();
-  LPS_REQUIRE_SHARED_DATA();
-  test::TempDir dir;
-  auto window = openUnlabelledScan(dir);
-  AnnotationDocument* doc = window->editing()->document();
-  ASSERT_NE(doc, nullptr);
-  ClusterPicking* tool = ClusterPicking::of(window.get());
+TEST_F(ClusterPickingWindow, HoverPreviewsTheClusterAndAClickMakesItAnInstance) {
+  MainWindow* window = window_.get();
+  AnnotationDocument* doc = doc_;
+  ClusterPicking* tool = ClusterPicking::of(window);
   ASSERT_NE(tool, nullptr);
 
   // Independently: the clusters of the scan, and a pixel whose closest point is a large car.
@@ -153,7 +148,7 @@ TEST(ClusterPickingWindow, HoverPreviewsTheClusterAndAClickMakesItAnInstance) {
     if (clusters.cluster_of_point[i] == id) expected.push_back(static_cast<uint32_t>(i));
   }
 
-  QTest::keyClick(window.get(), Qt::Key_C);
+  QTest::keyClick(window, Qt::Key_C);
   ASSERT_TRUE(QTest::qWaitFor([&] { return tool->isActive(); }, 5000));
   window->selection()->hoverPixel(pixel);
   EXPECT_EQ(tool->preview(), expected);
