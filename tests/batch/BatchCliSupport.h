@@ -18,9 +18,12 @@
 #include <thread>
 #include <vector>
 
+#include "inference/ModelFile.h"
+#include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "tests/support/RunCommand.h"
 #include "tests/support/ScanFiles.h"
+#include "tests/support/TinyArchitecture.h"
 
 extern char** environ;
 
@@ -70,6 +73,21 @@ inline std::size_t expectShardWroteItsScans(const std::string& out,
 }
 
 inline CommandResult lps(const std::string& args) { return runCommand(lpsBinary() + " " + args); }
+
+// What the batch suites run on: a simulated dataset of sequences 00 and 03, two scans each, at
+// DATASET and a tiny random-weight model (seed 7) at MODEL. False, with the failure reported,
+// when either could not be made.
+inline bool makeSimulatedDatasetAndTinyModel(const std::string& dataset, const std::string& model) {
+  const CommandResult sim =
+      lps("simulate --out " + dataset + " --sequences 00,03 --scans 2 --seed 4");
+  EXPECT_EQ(sim.exit_code, 0) << sim.err;
+  auto schema = LabelSchema::load(defaultSchemaPath());
+  EXPECT_TRUE(schema) << schema.message();
+  if (sim.exit_code != 0 || !schema) return false;
+  const Status made = inference::createRandomModel(tinyArchitecture(), *schema, 7, model);
+  EXPECT_TRUE(made) << made.message();
+  return made.isOk();
+}
 
 inline bool haveMpirun() {
   const std::string mpirun = LPS_TEST_MPIRUN;

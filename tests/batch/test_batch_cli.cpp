@@ -34,13 +34,7 @@ class BatchCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<test::TempDir>();
-    const test::CommandResult sim =
-        lps("simulate --out " + dataset() + " --sequences 00,03 --scans 2 --seed 4");
-    ASSERT_EQ(sim.exit_code, 0) << sim.err;
-    auto schema = LabelSchema::load(defaultSchemaPath());
-    ASSERT_TRUE(schema) << schema.message();
-    const Status made = inference::createRandomModel(test::tinyArchitecture(), *schema, 7, model());
-    ASSERT_TRUE(made) << made.message();
+    ASSERT_TRUE(test::makeSimulatedDatasetAndTinyModel(dataset(), model()));
     const test::CommandResult single = lps(predictArgs(reference()));
     ASSERT_EQ(single.exit_code, 0) << single.err;
     reference_files_ = new FileSet(filesUnder(reference()));

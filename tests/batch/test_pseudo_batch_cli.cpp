@@ -48,13 +48,7 @@ class PseudoBatchCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<test::TempDir>();
-    const test::CommandResult sim =
-        lps("simulate --out " + dataset() + " --sequences 00,03 --scans 2 --seed 4");
-    ASSERT_EQ(sim.exit_code, 0) << sim.err;
-    auto schema = LabelSchema::load(defaultSchemaPath());
-    ASSERT_TRUE(schema) << schema.message();
-    const Status made = inference::createRandomModel(test::tinyArchitecture(), *schema, 7, model());
-    ASSERT_TRUE(made) << made.message();
+    ASSERT_TRUE(test::makeSimulatedDatasetAndTinyModel(dataset(), model()));
     // Settings that let a random model's detections through, and one that does not.
     // (Axes not named keep the default grid's values.)
     std::ofstream(grid()) << "confidence_threshold: [0.0, 0.5]\noverlap_threshold: 1.0\n"
