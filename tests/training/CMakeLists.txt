@@ -2,8 +2,8 @@ if(TARGET lps_inference)
   lps_add_gtest(test_training_losses SOURCES test_losses.cpp test_instance_targets.cpp
     LIBS lps_inference LABELS unit)
   lps_add_gtest(test_trainer SOURCES test_trainer.cpp LIBS lps_inference LABELS unit data)
-  # Trains a tiny model to memorise one scan: about 5 minutes alone (see test_overfit.cpp); the
-  # timeout leaves room for a machine that runs other work beside it.
+  # Trains a tiny model to memorise one scan: about 2 minutes of CPU alone (see test_overfit.cpp);
+  # the timeout leaves room for a 2-core machine that runs other work beside it.
   lps_add_gtest(test_trainer_overfit SOURCES test_overfit.cpp LIBS lps_inference
     LABELS slow PROPERTIES TIMEOUT 900)
   lps_add_gtest(test_bundled_model SOURCES test_bundled_model.cpp LIBS lps_inference

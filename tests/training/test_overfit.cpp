@@ -15,9 +15,12 @@
 // and the kNN back-projection gets a 1-pixel window (at 16 x 128 its 5 x 5 window reaches metres
 // sideways and would measure the kNN, which has its own tests, instead of the network).
 //
-// Measured here (1 thread, 800 steps, 5 min 15 s): 19-class validation PQ 0.62 / 0.71 / 0.68 /
-// 0.71 at steps 200 / 400 / 600 / 800; PQ over the 15 counted classes 0.924 (stuff 0.91-1.0,
-// things 0.75-1.0: a car is 1-35 points at 16 x 128).
+// Kept to about 2 minutes of CPU (issue 21): 320 steps at lr 0.15, one validation at the end, so
+// the model tested is the last one. Measured on the 2-core machine under load average 13 (user +
+// sys of /usr/bin/time -v; wall time there is 18 min): 133 s, PQ over the 12 counted classes
+// 0.905 (things 0.64-0.78, stuff 0.89-1.0). The margin is thin; nearby runs on the same machine:
+// lr 0.1 x 320 steps 0.883, lr 0.1 x 280 steps 0.890, lr 0.05 x 280 steps 0.871; the former
+// 800 steps at lr 0.05 gave 0.924 in 294 s. With lr 0 it fails (PQ 0, loss stays at 10.9).
 
 #include <gtest/gtest.h>
 
@@ -121,11 +124,11 @@ TEST(TrainerOverfit, TinyModelLearnsToSegmentOneSimulatedScan) {
   o.train_sequences = {"00"};
   o.val_sequences = {"00"};
   o.out = dir.file("m.h5");
-  o.iterations = 800;
-  o.validate_every = 200;
+  o.iterations = 320;
+  o.validate_every = o.iterations;  // once, at the end: the model tested is the last one
   o.threads = 1;
   o.batch_size = 1;
-  o.learning_rate = 0.05;
+  o.learning_rate = 0.15;
   o.warmup_iterations = 20;
   o.augment = false;
   o.log_every = 100000;
