@@ -22,7 +22,7 @@ constexpr std::array<SurfaceMaterial, static_cast<std::size_t>(Material::kCount)
     {0.31f, 0.04f, 0.09f, 0.03f, 0.05f, 0.25f, 0.25f, 0.02f},  // foliage: porous
     {0.27f, 0.03f, 0.07f, 0.01f, 0.01f, 0.f, 0.f, 0.04f},      // bark
     {0.24f, 0.05f, 0.08f, 0.01f, 0.f, 0.f, 0.f, 0.25f},        // pole metal
-    {0.40f, 0.25f, 0.10f, 0.01f, 0.f, 0.f, 0.f, 0.02f},        // sign face (some retroreflective)
+    {0.34f, 0.25f, 0.10f, 0.01f, 0.f, 0.f, 0.f, 0.02f},        // sign face (some retroreflective)
     {0.20f, 0.08f, 0.06f, 0.02f, 0.f, 0.f, 0.f, 0.4f},         // car paint: often black
     {0.06f, 0.02f, 0.03f, 0.50f, 0.f, 0.f, 0.f, 0.8f},         // car glass
     {0.06f, 0.02f, 0.03f, 0.02f, 0.f, 0.f, 0.f, 0.6f},         // tyre
