@@ -20,11 +20,7 @@ struct LidarSensorModel {
   double azimuth_step_degrees = 0.18;
   // Share of the firings half way between two kept ones that a file keeps as well: in
   // SemanticKITTI 00/000000, row 40 holds 2,155 points, 388 of them half a step from the last.
-  double kept_half_step_share = 0.06;
-  // ... and where the firing before it gave no return, more often: in 00/000000 those half
-  // steps mostly fill columns the kept firings left empty (row 38: 2,154 points over 1,981 of
-  // 2,048 columns, only 173 columns hit twice), so they stand in for the lost firing.
-  double kept_half_step_after_miss_share = 0.8;
+  double kept_half_step_share = 0.1;
   double mount_height = 1.73;  // metres above the ground
   double min_range = 1.0;
   double max_range = 80.0;
@@ -76,10 +72,6 @@ struct LidarSensorModel {
   }
   LidarSensorModel& keptHalfStepShare(double v) {
     kept_half_step_share = v;
-    return *this;
-  }
-  LidarSensorModel& keptHalfStepAfterMissShare(double v) {
-    kept_half_step_after_miss_share = v;
     return *this;
   }
   LidarSensorModel& mountHeight(double v) {

@@ -82,19 +82,11 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
     const double azimuth_offset = calibration.uniform() * step;
     const double e = elevations[beam] * kDegree;
     const double ce = std::cos(e), se = std::sin(e);
-    // Half steps: the real files keep the firing between two kept ones now and then, most
-    // often where the kept one before it gave nothing.
-    bool last_returned = true;
+    // Half steps: the real files keep the firing between two kept ones now and then.
     for (int j = 0; j < 2 * firings; ++j) {
       const double yaw = azimuth_offset + 0.5 * j * step;
       if (yaw >= 360.0) break;
-      if (j % 2 == 1) {
-        const double keep = last_returned ? sensor.kept_half_step_share
-                                          : sensor.kept_half_step_after_miss_share;
-        if (!(rng.uniform() < keep)) continue;
-      } else {
-        last_returned = false;
-      }
+      if (j % 2 == 1 && !(rng.uniform() < sensor.kept_half_step_share)) continue;
       const double blocked = sensor.bodyBlockedShare(static_cast<int>(beam), elevations[beam], yaw);
       if (blocked >= 1.0) continue;
       // Firing time: the head starts facing backwards, faces forward half a period later.
@@ -178,7 +170,6 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
       out.scan.points.push_back(p);
       out.labels.values().push_back(hit.label);
       out.beams.push_back(static_cast<uint8_t>(beam));
-      last_returned = true;
     }
   }
   return out;
