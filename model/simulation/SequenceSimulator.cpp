@@ -83,15 +83,6 @@ Eigen::Matrix4d simulatedVeloToCamera() {
 SequenceSimulator::SequenceSimulator(const SequenceSimulationOptions& options, int number)
     : options_(options), sequence_seed_(combineSeeds(options.seed, static_cast<uint64_t>(number))) {
   StreetSceneOptions scene = options_.scene;
-  if (scene.kind == StreetKind::kAny) {
-    // KITTI's odometry drives are mostly residential streets, then avenues and roads out of
-    // town: every four consecutive sequences take the kinds half, a quarter and a quarter, so
-    // that a dataset of a few sequences has the mix (one draw per street swung the class
-    // shares of 10 x 20 scans by a factor of two between seeds).
-    constexpr StreetKind kCycle[4] = {StreetKind::kResidential, StreetKind::kAvenue,
-                                      StreetKind::kResidential, StreetKind::kCountryRoad};
-    scene.streetKind(kCycle[(static_cast<uint64_t>(number) + options.seed) % 4]);
-  }
   const double duration = options_.scans / options_.sensor.rotation_hz;
   scene.routeLength(std::max(1.0, options_.ego_speed * duration)).egoSpeed(options_.ego_speed);
   scene_ = std::make_shared<const SimulatedScene>(generateStreetScene(sequence_seed_, scene));

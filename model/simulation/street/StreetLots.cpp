@@ -21,9 +21,9 @@ BlockKind StreetBuilder::chooseBlockKind() {
              : pick < 0.85 ? BlockKind::kWoodland
                            : BlockKind::kHouses;
     default:
-      return pick < 0.85   ? BlockKind::kHouses
-             : pick < 0.9  ? BlockKind::kCarPark
-             : pick < 0.96 ? BlockKind::kWoodland
+      return pick < 0.82   ? BlockKind::kHouses
+             : pick < 0.88 ? BlockKind::kCarPark
+             : pick < 0.95 ? BlockKind::kWoodland
                            : BlockKind::kTownCentre;
   }
 }
@@ -192,7 +192,7 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
   for (const auto& [a, b] : {std::pair<double, double>{u0 + 0.2, gate},
                              std::pair<double, double>{gate + 1.5, u1 - 0.2}}) {
     if (b - a < 0.5) continue;
-    if (pick < 0.25) {
+    if (pick < 0.3) {
       addHedge(f, a, b, v + 0.3);
     } else if (pick < 0.82) {
       addFence(f, a, b, v + 0.1);
@@ -205,7 +205,7 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
 void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double max_depth,
                                 bool town) {
   const double setback = town ? (rng_.chance(0.6) ? rng_.uniform(0.0, 0.8) : rng_.uniform(1.5, 4.0))
-                              : rng_.uniform(1.5, 3.5);
+                              : rng_.uniform(1.5, 4.5);
   if (setback >= 1.5) {
     paintFront(f, u0, u1, 0.0, setback,
                rng_.chance(town ? 0.3 : 0.7) ? GroundKind::kTerrain : GroundKind::kOtherGround);
@@ -220,8 +220,8 @@ void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double 
   } else {
     paintFront(f, u0, u1, 0.0, setback + 0.01, GroundKind::kOtherGround);
   }
-  const double g0 = rng_.chance(0.7) ? 0.0 : rng_.uniform(0.8, 2.5);
-  const double g1 = rng_.chance(0.7) ? 0.0 : rng_.uniform(0.8, 2.5);
+  const double g0 = rng_.chance(0.6) ? 0.0 : rng_.uniform(0.8, 2.5);
+  const double g1 = rng_.chance(0.6) ? 0.0 : rng_.uniform(0.8, 2.5);
   const double depth = rng_.uniform(9.0, std::max(9.5, max_depth - setback + 2.0));
   const double height = town ? rng_.uniform(8.0, 21.0) : rng_.uniform(6.0, 13.0);
   addBuilding(f, u0 + g0, u1 - g1, setback, setback + depth, height);
