@@ -104,31 +104,46 @@ std::vector<std::size_t> ReviewSession::worstFirst() const {
   return rankWorstFirst(scores);
 }
 
-Result<PointErrorMap> ReviewSession::errorMap(std::size_t index) const {
-  if (index >= scans_.size()) return badInput("review: no scan " + std::to_string(index));
-  const ReviewedScan& scan = scans_[index];
+namespace {
+
+// A review scan's labels read again: ground truth, prediction and (when the review has one) the
+// baseline, each checked against the ground truth's point count.
+struct ReviewLabels {
+  PanopticLabels gt, pred;
+  std::optional<PanopticLabels> baseline;
+};
+
+Result<ReviewLabels> readReviewLabels(const std::vector<ReviewedScan>& scans, std::size_t index,
+                                      bool with_baseline) {
+  if (index >= scans.size()) return badInput("review: no scan " + std::to_string(index));
+  const ReviewedScan& scan = scans[index];
   auto gt = readLabelFile(scan.pair.gt_path);
   if (!gt) return gt.error();
   auto pred = readLabelFile(scan.pair.pred_path, gt->size());
   if (!pred) return pred.error();
-  std::optional<PanopticLabels> baseline;
-  if (!scan.baseline_path.empty()) {
-    auto b = readLabelFile(scan.baseline_path, gt->size());
+  ReviewLabels labels{std::move(gt.value()), std::move(pred.value()), std::nullopt};
+  if (with_baseline && !scan.baseline_path.empty()) {
+    auto b = readLabelFile(scan.baseline_path, labels.gt.size());
     if (!b) return b.error();
-    baseline = std::move(b.value());
+    labels.baseline = std::move(b.value());
   }
-  return classifyPointErrors(*gt, *pred, baseline ? &*baseline : nullptr, schema_);
+  return labels;
+}
+
+}  // namespace
+
+Result<PointErrorMap> ReviewSession::errorMap(std::size_t index) const {
+  auto labels = readReviewLabels(scans_, index, true);
+  if (!labels) return labels.error();
+  return classifyPointErrors(labels->gt, labels->pred,
+                             labels->baseline ? &*labels->baseline : nullptr, schema_);
 }
 
 Result<std::vector<int32_t>> ReviewSession::confusionCellPoints(std::size_t index, int row,
                                                                 int column) const {
-  if (index >= scans_.size()) return badInput("review: no scan " + std::to_string(index));
-  const ReviewedScan& scan = scans_[index];
-  auto gt = readLabelFile(scan.pair.gt_path);
-  if (!gt) return gt.error();
-  auto pred = readLabelFile(scan.pair.pred_path, gt->size());
-  if (!pred) return pred.error();
-  return pointsOfConfusionCell(schema_, *gt, *pred, row, column);
+  auto labels = readReviewLabels(scans_, index, false);
+  if (!labels) return labels.error();
+  return pointsOfConfusionCell(schema_, labels->gt, labels->pred, row, column);
 }
 
 }  // namespace lps
