@@ -98,7 +98,8 @@ void ClickSegmenting::setActive(bool on) {
 
 void ClickSegmenting::prepare() {
   const ViewedScanPtr scan = window_->currentScan();
-  if (!scan) return;
+  if (!scan || prepared_for_.lock() == scan) return;
+  prepared_for_ = scan;
   ClickGraphKey key{scan->entry.scan_path, {}};
   if (scan->hasPrediction()) {
     const LabelSchema& schema = window_->schema();
@@ -122,7 +123,7 @@ void ClickSegmenting::onViewClick(int32_t point) {
 void ClickSegmenting::click(int32_t point, bool positive) {
   const ViewedScanPtr& scan = window_->currentScan();
   if (!scan || point < 0 || static_cast<std::size_t>(point) >= scan->pointCount()) return;
-  prepare();  // a prediction attached since asks for another graph
+  prepare();  // a prediction attached since (a new scan object) asks for another graph
   session_->add(Click{static_cast<uint32_t>(point), positive});
   showStatus();
 }

@@ -12,8 +12,10 @@
 // the scan has a prediction, its classes are regions of the graph beside the ground.
 
 #include <QObject>
+#include <memory>
 #include <vector>
 
+#include "model/viewing/ViewedScan.h"
 #include "widgets/assist/ClickSelection.h"
 
 class QAction;
@@ -57,6 +59,9 @@ class ClickSegmenting : public QObject {
   QAction* tool_ = nullptr;
   QAction* commit_ = nullptr;
   QAction* commit_to_active_ = nullptr;
+  // The scan (with or without a prediction) whose graph was last asked for: a click on the same
+  // one needs no new graph key (a key holds one class per point).
+  std::weak_ptr<const ViewedScan> prepared_for_;
 };
 
 }  // namespace lps
