@@ -26,6 +26,22 @@
 namespace lps {
 namespace {
 
+// Two clean scans of sequence 00 in `dir` and an empty project database beside them; returns
+// the database's path.
+std::string twoScansWithDatabase(const test::TempDir& dir) {
+  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  EXPECT_TRUE(ProjectDatabase::open(db_path).isOk());
+  return db_path;
+}
+
+// A workflow_probe process that takes `scan`'s lock as `user` and holds it until killed (it
+// prints "acquired" once it has it).
+std::vector<std::string> holdLockCommand(const std::string& db_path, const std::string& scan,
+                                         const std::string& user) {
+  return {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, scan, user};
+}
+
 std::optional<ScanLock> holderOf(const std::string& db_path, const std::string& scan) {
   auto db = ProjectDatabase::open(db_path);
   EXPECT_TRUE(db.isOk()) << db.message();
@@ -50,8 +66,7 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
     ASSERT_TRUE(db->setState("00/000002", ReviewState::kRejected, "rita", ProjectRole::kReviewer));
     ASSERT_TRUE(db->addComment({0, "00/000002", "rita", "pole", 0, {1, 2}, std::nullopt}));
   }
-  test::ChildProcess alice(
-      {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, "00/000001", "alice"});
+  test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
 
   auto window = test::openStudio(dir.path(), StudioOptions());
@@ -160,11 +175,8 @@ TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
   LPS_REQUIRE_DISPLAY();
   ::setenv("LPS_USER", "rita", 1);
   test::TempDir dir;
-  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
-  test::ChildProcess alice(
-      {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, "00/000001", "alice"});
+  const std::string db_path = twoScansWithDatabase(dir);
+  test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
   // An autosave journal of scan 1 from an earlier session: not replayed while alice holds it.
   const std::string label_path = dir.path() + "/sequences/00/labels/000001.label";
@@ -246,11 +258,8 @@ TEST(ProjectReview, LockOfAKilledProcessOnThisHostIsTakenOverAtOnce) {
   LPS_REQUIRE_DISPLAY();
   ::setenv("LPS_USER", "rita", 1);
   test::TempDir dir;
-  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
-  test::ChildProcess alice(
-      {test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path, "00/000001", "alice"});
+  const std::string db_path = twoScansWithDatabase(dir);
+  test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
   const pid_t alice_pid = alice.pid();
   alice.kill(SIGKILL);
@@ -274,9 +283,7 @@ TEST(ProjectReview, CommentsKeepAndRestoreTheSelectionAndTheCamera) {
   LPS_REQUIRE_DISPLAY();
   ::setenv("LPS_USER", "rita", 1);
   test::TempDir dir;
-  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  const std::string db_path = twoScansWithDatabase(dir);
   auto window = test::openStudio(dir.path(), StudioOptions());
   ProjectReview* review = ProjectReview::of(window.get());
   PointCloudView* view = window->cloudView();
@@ -410,9 +417,7 @@ TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
 TEST(ProjectReview, TwoStudioProcessesShareADatasetAndAKilledOnesLockIsTakenOver) {
   LPS_REQUIRE_DISPLAY();
   test::TempDir dir;
-  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  const std::string db_path = twoScansWithDatabase(dir);
   // The application keeps its settings in the temporary folder, not the user's.
   ::setenv("XDG_CONFIG_HOME", dir.file("config").c_str(), 1);
   ::setenv("LPS_USER", "alice", 1);
