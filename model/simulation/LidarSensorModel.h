@@ -18,9 +18,13 @@ struct LidarSensorModel {
   double lower_step_degrees = 0.495;            // beams 32-63
   double beam_elevation_jitter_degrees = 0.05;  // per-laser calibration offsets
   double azimuth_step_degrees = 0.18;
-  // Share of the firings half way between two kept ones that a file keeps as well: in
-  // SemanticKITTI 00/000000, row 40 holds 2,155 points, 388 of them half a step from the last.
-  double kept_half_step_share = 0.1;
+  // Share of the firings half way between two kept ones that a file keeps as well, measured from
+  // the yaw gaps within the rows of five scans of the real run (semantickitti_seq00_run frames
+  // 10, 30, ..., 90): after a firing with a return 8.1% (pairs of half-step gaps, 43,756 among
+  // 540,000 full steps), after one without 63% (5,929 gaps of 1.5 steps against 3,408 of 2).
+  // Keeping them after misses is what keeps real upper rows 86-97% full.
+  double kept_half_step_share = 0.081;
+  double kept_half_step_after_miss_share = 0.63;
   double mount_height = 1.73;  // metres above the ground
   double min_range = 1.0;
   double max_range = 80.0;
@@ -72,6 +76,10 @@ struct LidarSensorModel {
   }
   LidarSensorModel& keptHalfStepShare(double v) {
     kept_half_step_share = v;
+    return *this;
+  }
+  LidarSensorModel& keptHalfStepAfterMissShare(double v) {
+    kept_half_step_after_miss_share = v;
     return *this;
   }
   LidarSensorModel& mountHeight(double v) {

@@ -82,11 +82,22 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
     const double azimuth_offset = calibration.uniform() * step;
     const double e = elevations[beam] * kDegree;
     const double ce = std::cos(e), se = std::sin(e);
-    // Half steps: the real files keep the firing between two kept ones now and then.
+    // Half steps: the real files keep the firing between two kept ones now and then, and mostly
+    // when the kept one gave no return.
+    std::size_t points_before_full_step = out.scan.points.size();
+    double last_seen_yaw = -1.0;  // of this beam's latest point
     for (int j = 0; j < 2 * firings; ++j) {
       const double yaw = azimuth_offset + 0.5 * j * step;
       if (yaw >= 360.0) break;
-      if (j % 2 == 1 && !(rng.uniform() < sensor.kept_half_step_share)) continue;
+      const bool half_step = j % 2 == 1;
+      if (half_step) {
+        const bool after_miss = out.scan.points.size() == points_before_full_step;
+        const double keep = after_miss ? sensor.kept_half_step_after_miss_share
+                                       : sensor.kept_half_step_share;
+        if (!(rng.uniform() < keep)) continue;
+      } else {
+        points_before_full_step = out.scan.points.size();
+      }
       const double blocked = sensor.bodyBlockedShare(static_cast<int>(beam), elevations[beam], yaw);
       if (blocked >= 1.0) continue;
       // Firing time: the head starts facing backwards, faces forward half a period later.
@@ -152,6 +163,10 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
       // is unfolded; KITTI files have none there either.
       const double seen = yawDegrees(local.x(), local.y());
       if ((yaw < 90.0 && seen > 270.0) || (yaw > 270.0 && seen < 90.0)) continue;
+      // A half step that motion correction moved behind the point before it would break the
+      // row's yaw order, which real files keep.
+      if (half_step && seen <= last_seen_yaw) continue;
+      last_seen_yaw = seen;
       const double cos_incidence = std::abs(hit.normal.dot(ray.direction));
       const double remission =
           kRemissionGain * hit.reflectivity * (0.75 + 0.25 * cos_incidence) * (1.0 - 0.15 * far) +

@@ -107,6 +107,63 @@ TEST(LidarSweep, MotionCorrectionPutsEveryPointInTheMidSweepFrame) {
   EXPECT_GT(raw, 1.5);  // up to 2 m of ego travel between the first and last firing
 }
 
+// Gaps between neighbouring points of one row, in azimuth steps, counted the way the sensor
+// model's half-step shares were measured on the real run: a half-step gap pair is a half step
+// kept after a return, a 1.5-step gap one kept after a miss, a 2-step gap a miss without one.
+struct RowGaps {
+  int half = 0, full = 0, one_and_a_half = 0, two = 0;
+  int backwards = 0;  // a point at a smaller yaw than the one before it
+};
+
+RowGaps rowGaps(const SimulatedScan& s, int first_beam, int last_beam, double step) {
+  RowGaps g;
+  for (int beam = first_beam; beam <= last_beam; ++beam) {
+    double previous = -1.0;
+    for (std::size_t i = 0; i < s.scan.size(); ++i) {
+      if (s.beams[i] != beam) continue;
+      const LidarPoint& p = s.scan.points[i];
+      double yaw = std::atan2(p.y, p.x) * 180.0 / 3.14159265358979323846;
+      if (yaw < 0) yaw += 360.0;
+      if (previous >= 0) {
+        const double gap = (yaw - previous) / step;
+        if (gap <= 0.0) {
+          ++g.backwards;
+        } else if (gap < 0.75) {
+          ++g.half;
+        } else if (gap < 1.25) {
+          ++g.full;
+        } else if (gap < 1.75) {
+          ++g.one_and_a_half;
+        } else if (gap < 2.25) {
+          ++g.two;
+        }
+      }
+      previous = yaw;
+    }
+  }
+  return g;
+}
+
+TEST(LidarSweep, KeepsHalfStepsMostlyAfterAFiringWithoutReturn) {
+  // Flat ground only: the lower beams hit it at 5-15 m, a tenth of their firings lost at random.
+  const SimulatedScene scene = openField();
+  const RayCaster caster(scene.primitivesAt(0.0), &scene.ground);
+  const LidarSensorModel sensor = LidarSensorModel().dropoutProbability(0.1);
+  const SimulatedScan s = simulateSweep(caster, sensor, GroundPose(), SweepOptions(), 5);
+  const RowGaps g = rowGaps(s, 40, 55, sensor.azimuth_step_degrees);
+  ASSERT_GT(g.one_and_a_half + g.two, 2000);
+  // A miss is followed by its half step at the after-miss share (0.63, from the real run).
+  const double after_miss = static_cast<double>(g.one_and_a_half) / (g.one_and_a_half + g.two);
+  EXPECT_NEAR(after_miss, sensor.kept_half_step_after_miss_share, 0.03);
+  // A return by its half step at the base share (0.081): two half gaps for each one kept, less
+  // the one that follows each half step kept after a miss.
+  const double kept_after_return = 0.5 * (g.half - g.one_and_a_half);
+  EXPECT_NEAR(kept_after_return / (g.full + kept_after_return), sensor.kept_half_step_share,
+              0.015);
+  // Every row still runs in yaw order.
+  EXPECT_EQ(g.backwards, 0);
+}
+
 TEST(LidarSweep, IntensityOrderFollowsMaterials) {
   SimulatedScene scene = openField();
   scene.ground.paint(-100, -0.1, 100, 0.1, GroundKind::kLaneMarking);
