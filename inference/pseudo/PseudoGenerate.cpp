@@ -12,6 +12,8 @@
 #include "inference/pseudo/ControlParameterTable.h"
 #include "inference/pseudo/PseudoLabelGenerator.h"
 #include "inference/pseudo/Sha256.h"
+#include "model/assist/GroundConsistency.h"
+#include "model/assist/GroundSegmentation.h"
 #include "model/batch/OutputCompleteness.h"
 #include "model/curation/PointConfidenceFile.h"
 #include "model/io/AtomicFile.h"
@@ -65,6 +67,7 @@ nlohmann::json countsJson(const PseudoLabelCounts& c) {
           {"points_unlabelled_by_network", c.points_unlabelled_by_network},
           {"points_dropped_below_softmax", c.points_below_softmax},
           {"points_dropped_in_small_instances", c.points_in_small_instances},
+          {"points_dropped_off_their_ground", c.points_off_their_ground},
           {"instances_kept", c.instances_kept},
           {"instances_dropped_below_p_limit", c.instances_below_p_limit},
           {"instances_dropped_below_softmax", c.instances_below_softmax}};
@@ -78,12 +81,13 @@ std::vector<int64_t*> countFields(PseudoLabelCounts& c) {
           &c.points_unlabelled_by_network,
           &c.points_below_softmax,
           &c.points_in_small_instances,
+          &c.points_off_their_ground,
           &c.instances_kept,
           &c.instances_below_p_limit,
           &c.instances_below_softmax};
 }
 
-constexpr const char* kScanFileMagic = "# lps-pseudo-scan 1 ";
+constexpr const char* kScanFileMagic = "# lps-pseudo-scan 2 ";
 
 std::string scanFileText(const std::string& key, const std::string& frame,
                          const RegularisedLabels& regularised, const LabelSchema& schema) {
@@ -188,7 +192,9 @@ std::string pseudoSettingsKey(const PseudoGenerateOptions& o, const std::string&
                                    {"p_limit", o.p_limit},
                                    {"knn", knnJson(o.knn)},
                                    {"schema", schema.name()}};
-  return sha256Hex(settings.dump());
+  nlohmann::json keyed = settings;
+  if (o.ground_consistent) keyed["ground_consistent"] = true;  // older sets keep their key
+  return sha256Hex(keyed.dump());
 }
 
 const std::vector<std::string>& candidateTableColumns() {
@@ -234,8 +240,16 @@ Status labelScan(const PseudoLabelGenerator& generator, const PseudoGenerateOpti
   in.instances = &prediction.instances;
   in.pixel_of_point = &cached->pixelOfPoint();
   in.image_width = cached->imageWidth();
-  const RegularisedLabels regularised =
+  RegularisedLabels regularised =
       regularisePseudoLabels(in, o.controls.softmax_threshold, o.p_limit);
+  if (o.ground_consistent) {
+    const GroundSegmentation ground = segmentGround(cached->scan());
+    auto dropped = dropGroundInconsistentLabels(regularised.labels, ground.is_ground);
+    if (!dropped) return dropped.error();
+    const auto count = static_cast<int64_t>(*dropped);
+    regularised.counts.points_off_their_ground += count;
+    regularised.counts.points_labelled -= count;
+  }
   const ScanFiles files = filesOf(folder, entry.frame);
   if (auto s = writeLabelFile(files.labels.string(), regularised.labels); !s) return s;
   // The network's own labels and per-point confidence, so that curation can move the

@@ -42,6 +42,9 @@ struct PseudoGenerateOptions {
   bool force = false;  // redo complete scans too
   bool label = true;   // false: only assemble tables and manifest (no network)
   bool merge = true;   // assemble them when every scan of the list is complete
+  // Drop labels that disagree with the scan's ground segmentation (ground classes off the
+  // ground, other classes on it; model/assist/GroundConsistency.h).
+  bool ground_consistent = false;
 };
 
 struct SequencePseudoLabels {

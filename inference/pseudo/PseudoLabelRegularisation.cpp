@@ -25,6 +25,7 @@ void PseudoLabelCounts::add(const PseudoLabelCounts& o) {
   points_unlabelled_by_network += o.points_unlabelled_by_network;
   points_below_softmax += o.points_below_softmax;
   points_in_small_instances += o.points_in_small_instances;
+  points_off_their_ground += o.points_off_their_ground;
   instances_kept += o.instances_kept;
   instances_below_p_limit += o.instances_below_p_limit;
   instances_below_softmax += o.instances_below_softmax;

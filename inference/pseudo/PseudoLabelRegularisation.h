@@ -39,6 +39,7 @@ struct PseudoLabelCounts {
   int64_t points_unlabelled_by_network = 0;  // already 0 in the prediction
   int64_t points_below_softmax = 0;
   int64_t points_in_small_instances = 0;  // dropped with their instance (P_limit)
+  int64_t points_off_their_ground = 0;    // dropped by the ground check (GroundConsistency.h)
   int64_t instances_kept = 0;
   int64_t instances_below_p_limit = 0;
   int64_t instances_below_softmax = 0;  // every point below the softmax threshold

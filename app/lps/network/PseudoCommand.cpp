@@ -264,6 +264,7 @@ void printGenerateSummary(const GenerateCliOptions& o, const PseudoGenerateRepor
         {"points_labelled", c.points_labelled},
         {"points_dropped_below_softmax", c.points_below_softmax},
         {"points_dropped_in_small_instances", c.points_in_small_instances},
+        {"points_dropped_off_their_ground", c.points_off_their_ground},
         {"instances_kept", c.instances_kept},
         {"instances_dropped_below_p_limit", c.instances_below_p_limit},
         {"instances_dropped_below_softmax", c.instances_below_softmax},
@@ -283,7 +284,8 @@ void printGenerateSummary(const GenerateCliOptions& o, const PseudoGenerateRepor
   }
   std::cout << "the set: " << c.scans << " scans, " << c.points_labelled << " of " << c.points
             << " points labelled (" << c.points_below_softmax << " below the softmax threshold, "
-            << c.points_in_small_instances << " in instances under P_limit); instances kept "
+            << c.points_in_small_instances << " in instances under P_limit, "
+            << c.points_off_their_ground << " off their ground); instances kept "
             << c.instances_kept << ", dropped " << c.instances_below_p_limit << " (P_limit) and "
             << c.instances_below_softmax << " (softmax)\nmanifest " << report.manifest_path << "\n";
 }
@@ -408,6 +410,9 @@ void addGenerate(CLI::App& parent, Runner& run) {
   cmd->add_option("--p-limit", o->p_limit, "Drop instances with fewer points (0 = keep all)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", g.threads, "CPU threads")->check(CLI::Range(1, 256));
+  cmd->add_flag("--ground-consistent", g.ground_consistent,
+                "Drop labels the scan's ground segmentation contradicts (ground classes off the "
+                "ground, other classes on it)");
   addSchemaOption(cmd, o->schema_path);
   cmd->add_flag("--json", o->json, "Print the summary as JSON");
   o->batch.addOptions(*cmd, /*resumable=*/true);
