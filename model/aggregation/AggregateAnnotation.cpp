@@ -25,11 +25,16 @@ Result<AggregateAnnotation> AggregateAnnotation::open(const SequenceAggregate& a
       if (!read) return read.error();
       labels = std::move(*read);
     }
+    const PanopticLabels read = labels;
     auto doc = AnnotationDocument::create(aggregate.sharedScan(s), std::move(labels), schema,
                                           entry.label_path);
     if (!doc) return doc.error();
+    // The file may have been saved again between reading it and stamping it in create: the
+    // stamp must be of what was read, so that the save's on-disk check sees that write.
+    if (!entry.label_path.empty()) doc->noteLabelsWereRead(read);
     group.documents_.push_back(std::make_shared<AnnotationDocument>(std::move(*doc)));
   }
+  group.read_only_.assign(group.documents_.size(), std::string());
   return group;
 }
 
@@ -64,6 +69,18 @@ Status AggregateAnnotation::shareDocuments(AnnotationRegistry& registry) {
   return Status::ok();
 }
 
+void AggregateAnnotation::setScanReadOnly(std::size_t scan, std::string reason) {
+  read_only_[scan] = std::move(reason);
+}
+
+std::vector<std::size_t> AggregateAnnotation::readOnlyScans() const {
+  std::vector<std::size_t> scans;
+  for (std::size_t s = 0; s < read_only_.size(); ++s) {
+    if (isScanReadOnly(s)) scans.push_back(s);
+  }
+  return scans;
+}
+
 // --- group steps ---------------------------------------------------------------------------
 
 Status AggregateAnnotation::applyToScans(const std::string& name,
@@ -75,8 +92,15 @@ Status AggregateAnnotation::applyToScans(const std::string& name,
       documents_[it->scan]->undo();
     }
   };
+  std::optional<std::size_t> skipped;  // the first read-only scan the edit had points in
+  bool editable_points = false;
   for (std::size_t s = 0; s < by_scan.size() && s < documents_.size(); ++s) {
     if (by_scan[s].empty()) continue;
+    if (isScanReadOnly(s)) {
+      if (!skipped) skipped = s;
+      continue;
+    }
+    editable_points = true;
     AnnotationDocument& doc = *documents_[s];
     const std::size_t before = doc.history().position();
     doc.beginStroke();
@@ -91,6 +115,10 @@ Status AggregateAnnotation::applyToScans(const std::string& name,
       return badInput("scan " + aggregate_->entry(s).frame + ": " + status.message());
     }
     if (stepped) step.scans.push_back({s, doc.history().position()});
+  }
+  if (!editable_points && skipped) {
+    return badInput("scan " + aggregate_->entry(*skipped).frame +
+                    " is read-only in this window: " + read_only_[*skipped]);
   }
   if (step.scans.empty()) return Status::ok();
   steps_.resize(position_);
@@ -309,7 +337,10 @@ Result<std::size_t> AggregateAnnotation::save() {
   std::size_t saved = 0;
   std::string problems;
   for (std::size_t s : dirtyScans()) {
-    if (auto status = documents_[s]->save(); !status) {
+    if (isScanReadOnly(s)) {
+      problems += (problems.empty() ? "" : "; ") + documents_[s]->labelPath() +
+                  " is read-only in this window (" + read_only_[s] + ")";
+    } else if (auto status = documents_[s]->save(); !status) {
       problems += (problems.empty() ? "" : "; ") + status.message();
     } else {
       ++saved;

@@ -7,6 +7,9 @@
 // Instance ids in the aggregate are sequence ids: new ones are unused by every thing class in
 // every scan of the window, so one id names one object through the window.
 //
+// Scans may be read-only (setScanReadOnly: another process holds their lock): an edit changes the
+// other scans' points only.
+//
 // The documents may be shared with other windows (shareDocuments): their edits are the scans'
 // edits here at once. Undo refuses (and changes nothing) when a scan's history no longer matches
 // the group step, e.g. after the main window undid or edited that scan.
@@ -43,6 +46,14 @@ class AggregateAnnotation {
   // dropped for it) and shares the others. Only before the first edit; on the UI thread.
   Status shareDocuments(AnnotationRegistry& registry);
   const LabelSchema& schema() const { return schema_; }
+
+  // A scan this window may not change (another process holds its lock; `reason` says who):
+  // edits skip its points, as they skip points the edit filters hide, and save never writes it.
+  void setScanReadOnly(std::size_t scan, std::string reason);
+  bool isScanReadOnly(std::size_t scan) const { return !read_only_[scan].empty(); }
+  const std::string& readOnlyReason(std::size_t scan) const { return read_only_[scan]; }
+  std::vector<std::size_t> readOnlyScans() const;
+
   uint32_t labelOf(uint32_t aggregate_index) const;
   // Labels of every aggregate point, aggregate order (for colouring the view).
   std::vector<uint32_t> aggregateLabels() const;
@@ -80,8 +91,9 @@ class AggregateAnnotation {
   // --- saving ---------------------------------------------------------------------------------
   bool isDirty() const;
   std::vector<std::size_t> dirtyScans() const;
-  // Saves every dirty scan; returns how many were written. On a failure the other scans are
-  // still saved and the error names every file that was not.
+  // Saves every dirty scan; returns how many were written. A read-only scan is never written,
+  // nor a label file that changed on disk since it was read (AnnotationDocument::save). On a
+  // failure the other scans are still saved and the error names every file that was not.
   Result<std::size_t> save();
 
  private:
@@ -108,6 +120,7 @@ class AggregateAnnotation {
   const SequenceAggregate* aggregate_ = nullptr;
   LabelSchema schema_;
   std::vector<std::shared_ptr<AnnotationDocument>> documents_;
+  std::vector<std::string> read_only_;  // per scan: why it is read-only, empty when editable
   std::vector<GroupStep> steps_;
   std::size_t position_ = 0;
   uint64_t revision_ = 0;

@@ -271,5 +271,73 @@ TEST_F(AggregateEditing, RejectedEditChangesNothingAndMakesNoStep) {
   expectLabelsOriginal();
 }
 
+// A scan another process holds: a stroke over every scan changes the others' points exactly as
+// without the lock and none of that scan's, save writes the others and never its file, and an
+// edit whose points all lie in it is refused naming it (and makes no step).
+TEST_F(AggregateEditing, ReadOnlyScanIsSkippedByEditsAndNeverWritten) {
+  constexpr std::size_t kHeld = 1;
+  group_->setScanReadOnly(kHeld, "held by alice on host-a (pid 7)");
+  EXPECT_EQ(group_->readOnlyScans(), (std::vector<std::size_t>{kHeld}));
+  const Box3 box{{4.0, -4.0, -3.0}, {14.0, 4.0, 0.5}};
+  const auto expected = expectedInBox(box);
+  ASSERT_FALSE(expected[kHeld].empty()) << "the box should cover points of the held scan";
+
+  ASSERT_TRUE(group_->assignClass(aggregateInBox(box), 72));  // terrain
+  for (std::size_t s = 0; s < aggregate_->scanCount(); ++s) {
+    const PanopticLabels& labels = group_->document(s).labels();
+    for (uint32_t i = 0; i < labels.size(); ++i) {
+      const bool edited = s != kHeld && expected[s].count(i);
+      ASSERT_EQ(labels.raw(i), edited ? PanopticLabels::compose(72, 0) : original_[s].raw(i))
+          << "scan " << s << " point " << i;
+    }
+  }
+  EXPECT_FALSE(group_->document(kHeld).isDirty());
+  EXPECT_EQ(group_->dirtyScans().size(), aggregate_->scanCount() - 1);
+
+  auto saved = group_->save();
+  ASSERT_TRUE(saved) << saved.message();
+  EXPECT_EQ(*saved, aggregate_->scanCount() - 1);
+  for (std::size_t s = 0; s < aggregate_->scanCount(); ++s) {
+    if (s == kHeld) {
+      EXPECT_EQ(test::readWholeFileForTest(sim.labelPath(kFirst + s)), original_bytes_[s]);
+    } else {
+      EXPECT_EQ(*readLabelFile(sim.labelPath(kFirst + s)), group_->document(s).labels()) << s;
+    }
+  }
+
+  // Points of the held scan only: refused with its name and holder, nothing changes.
+  const uint32_t first_of_held = aggregate_->aggregateIndex(kHeld, 0);
+  const uint64_t revision = group_->revision();
+  const Status only_held = group_->assignClass({first_of_held, first_of_held + 1}, 40);
+  ASSERT_FALSE(only_held);
+  EXPECT_NE(only_held.message().find("is read-only in this window: held by alice"),
+            std::string::npos)
+      << only_held.message();
+  EXPECT_EQ(group_->revision(), revision);
+  EXPECT_EQ(group_->document(kHeld).labels(), original_[kHeld]);
+}
+
+// The on-disk check applies to every file of the window: a label file another program saved
+// after the window read it is not overwritten (the edit stays unsaved), the others are saved.
+TEST_F(AggregateEditing, SaveLeavesAFileChangedOnDiskSinceItWasRead) {
+  const auto selection = aggregateInBox({{4.0, -4.0, -3.0}, {14.0, 4.0, 0.5}});
+  ASSERT_TRUE(group_->assignClass(selection, 72));
+  PanopticLabels theirs = original_[2];
+  theirs.set(0, PanopticLabels::compose(48, 0));
+  ASSERT_TRUE(writeLabelFile(sim.labelPath(kFirst + 2), theirs));
+  const std::string their_bytes = test::readWholeFileForTest(sim.labelPath(kFirst + 2));
+
+  auto saved = group_->save();
+  ASSERT_FALSE(saved);
+  EXPECT_NE(saved.message().find(sim.labelPath(kFirst + 2) + ": the label file changed on disk"),
+            std::string::npos)
+      << saved.message();
+  EXPECT_EQ(test::readWholeFileForTest(sim.labelPath(kFirst + 2)), their_bytes);
+  EXPECT_EQ(group_->dirtyScans(), (std::vector<std::size_t>{2}));
+  for (std::size_t s : {0u, 1u, 3u}) {
+    EXPECT_EQ(*readLabelFile(sim.labelPath(kFirst + s)), group_->document(s).labels()) << s;
+  }
+}
+
 }  // namespace
 }  // namespace lps

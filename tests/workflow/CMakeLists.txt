@@ -26,7 +26,7 @@ endif()
 add_executable(workflow_probe workflow_probe.cpp)
 target_link_libraries(workflow_probe PRIVATE lps_model)
 lps_add_gtest(test_project_database
-  SOURCES test_project_database.cpp test_database_processes.cpp
+  SOURCES test_project_database.cpp test_database_processes.cpp test_held_scan_locks.cpp
   LIBS lps_model LABELS unit)
 add_dependencies(test_project_database workflow_probe)
 

@@ -3,12 +3,15 @@
 // second real process (workflow_probe) holds the scan's lock, the takeover of a killed holder's
 // lock, next scan to do, and comments that keep and restore a point selection and a camera.
 
+#include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <cstdlib>
+#include <set>
 
 #include "model/workflow/ProjectDatabase.h"
 #include "model/workflow/ScanLocks.h"
+#include "tests/support/ScanFiles.h"
 #include "tests/widgets/StudioDatasets.h"
 #include "tests/workflow/ChildProcess.h"
 #include "tests/workflow/DatasetFiles.h"
@@ -409,6 +412,86 @@ TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
   EXPECT_EQ(bar->value(), 1);
   EXPECT_EQ(navigator->sequenceProgressText("00"), "approved 1 of 3, labelled 2");
   EXPECT_EQ(navigator->reviewText(1), "labelled");
+}
+
+// The aggregation window (Ctrl+Shift+A) over scans 0-2 while a second real process (alice)
+// holds scan 1: the window takes the other two scans' locks under the main window's identity
+// (scan 0, which the main window holds, without a deadlock), names scan 1 and alice as
+// read-only, a box over every drawn point edits and saves scans 0 and 2 only (scan 1's file
+// keeps its bytes), and closing it gives back its locks but not the main window's.
+TEST(ProjectReview, AggregationWindowLeavesAScanAnotherProcessHoldsAlone) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00",
+                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  const auto label_path = [&](int frame) {
+    return dir.path() + "/sequences/00/labels/" + test::frameName(frame) + ".label";
+  };
+  const std::string held_bytes = test::readWholeFileForTest(label_path(1));
+  test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
+  ASSERT_EQ(alice.readLine(), "acquired");
+
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_EQ(aggregate->aggregate()->scanCount(), 3u);
+  const std::string alice_name =
+      "alice on " + currentIdentity().host + " (pid " + std::to_string(alice.pid()) + ")";
+  EXPECT_NE(aggregate->readOnlyText().toStdString().find("00/000001 (held by " + alice_name + ")"),
+            std::string::npos)
+      << aggregate->readOnlyText().toStdString();
+  EXPECT_EQ(aggregate->lockedScans(), (std::vector<std::string>{"00/000000", "00/000002"}));
+  for (const char* scan : {"00/000000", "00/000002"}) {
+    auto holder = holderOf(db_path, scan);
+    EXPECT_TRUE(holder) << scan;
+    if (!holder) continue;
+    EXPECT_EQ(holder->owner.user, "rita") << scan;
+    EXPECT_EQ(holder->owner.pid, static_cast<int64_t>(::getpid())) << scan;
+  }
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "alice");
+
+  // A box over the whole view, through all depths: every drawn point of the three scans.
+  QApplication::sendPostedEvents();
+  QApplication::processEvents();
+  aggregate->view()->renderNow();
+  aggregate->setVisibleOnly(false);
+  aggregate->setCurrentClass(72);  // terrain
+  const QRect box(2, 2, aggregate->view()->width() - 4, aggregate->view()->height() - 4);
+  const auto drawn = aggregate->displayPointsInBox(QRectF(box.topLeft(), box.bottomRight()));
+  const auto under = aggregate->aggregate()->splitByScan(aggregate->displaySubset().expand(drawn));
+  for (std::size_t s = 0; s < 3; ++s) ASSERT_FALSE(under[s].empty()) << "scan " << s;
+  EXPECT_EQ(aggregate->preview(drawn).scans, 2u) << "the stroke counts the held scan out";
+  QSignalSpy edited(aggregate, &AggregateWindow::edited);
+  test::dragAggregateBox(*aggregate, box);
+  ASSERT_EQ(edited.count(), 1) << aggregate->statusLabel()->text().toStdString();
+  auto saved = aggregate->save();
+  ASSERT_TRUE(saved) << saved.message();
+  EXPECT_EQ(*saved, 2u);
+
+  EXPECT_EQ(test::readWholeFileForTest(label_path(1)), held_bytes) << "alice's scan was written";
+  const test::PlantedScan original = test::cleanScene();
+  for (int s : {0, 2}) {
+    auto on_disk = readLabelFile(label_path(s));
+    ASSERT_TRUE(on_disk) << on_disk.message();
+    const std::set<uint32_t> covered(under[s].begin(), under[s].end());
+    for (uint32_t i = 0; i < on_disk->size(); ++i) {
+      ASSERT_EQ(on_disk->raw(i),
+                covered.count(i) ? PanopticLabels::compose(72, 0) : original.labels.raw(i))
+          << "scan " << s << " point " << i;
+    }
+  }
+
+  // Closed: its locks go; the main window's scan 0 stays locked until the main window leaves it.
+  aggregate->close();
+  QTRY_VERIFY_WITH_TIMEOUT(!holderOf(db_path, "00/000002"), 5000);
+  ASSERT_TRUE(holderOf(db_path, "00/000000"));
+  EXPECT_EQ(holderOf(db_path, "00/000000")->owner.pid, static_cast<int64_t>(::getpid()));
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "alice");
+  window.reset();
+  EXPECT_FALSE(holderOf(db_path, "00/000000"));
 }
 
 // Two real lps-studio processes: the built application (as alice) shows scan 1 and holds it;

@@ -10,11 +10,13 @@
 #include <QToolBar>
 #include <QtConcurrent>
 #include <algorithm>
+#include <filesystem>
 #include <set>
 
 #include "model/viewing/DrawnShape.h"
 #include "model/viewing/ScreenSelection.h"
 #include "model/viewing/ViewedScan.h"
+#include "model/workflow/DatasetConsistency.h"
 #include "widgets/aggregation/AggregateClickSegmenting.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
@@ -73,6 +75,19 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
           onSharedChange(label_path);
         });
   }
+  heartbeat_ = new QTimer(this);
+  heartbeat_->setInterval(static_cast<int>(kDefaultHeartbeatMs));
+  connect(heartbeat_, &QTimer::timeout, this, &AggregateWindow::heartbeatLocks);
+  banner_ = new QToolBar(tr("Read-only scans"), this);
+  banner_->setObjectName("aggregate-read-only");
+  banner_->setMovable(false);
+  banner_label_ = new QLabel(banner_);
+  banner_label_->setStyleSheet("QLabel { background: #f6d155; padding: 4px; }");
+  banner_label_->setWordWrap(true);
+  banner_->addWidget(banner_label_);
+  addToolBarBreak(Qt::TopToolBarArea);
+  addToolBar(Qt::TopToolBarArea, banner_);
+  banner_->hide();
   resize(1200, 800);
   updateActions();
 }
@@ -137,10 +152,13 @@ AggregateWindow::StrokePreview AggregateWindow::preview(
     const std::vector<uint32_t>& display_points) const {
   StrokePreview out;
   if (!annotation_ || display_points.empty()) return out;
-  const std::vector<uint32_t> points = subset_.expand(display_points);
-  out.points = points.size();
   std::set<std::size_t> scans;
-  for (uint32_t p : points) scans.insert(aggregate_->locate(p).scan);
+  for (uint32_t p : subset_.expand(display_points)) {
+    const std::size_t scan = aggregate_->locate(p).scan;
+    if (annotation_->isScanReadOnly(scan)) continue;  // a stroke leaves its points alone
+    scans.insert(scan);
+    ++out.points;
+  }
   out.scans = scans.size();
   return out;
 }
@@ -213,6 +231,7 @@ void AggregateWindow::connectBrush() {
 
 AggregateWindow::~AggregateWindow() {
   watcher_.waitForFinished();
+  releaseLocks();
   if (options_.registry) options_.registry->removeListener(registry_listener_);
 }
 
@@ -341,6 +360,7 @@ void AggregateWindow::createClassActions(QToolBar* bar) {
 void AggregateWindow::openWindow(const QString& dataset_root, const QString& sequence,
                                  std::size_t first, std::size_t last) {
   if (watcher_.isRunning()) return;
+  dataset_root_ = dataset_root;
   status_->setText(tr("Loading scans %1-%2 of sequence %3...").arg(first).arg(last).arg(sequence));
   // The camera is set now: a turn the user makes while the scans load is kept when they arrive.
   view_->applyCameraPreset(CameraPreset::kBirdsEye);
@@ -376,6 +396,7 @@ void AggregateWindow::onLoaded() {
     emit loaded(false, result->error);
     return;
   }
+  releaseLocks();  // of the window shown before
   annotation_.reset();
   aggregate_ = std::move(result->aggregate);
   annotation_ = std::move(result->annotation);
@@ -392,6 +413,7 @@ void AggregateWindow::onLoaded() {
       return;
     }
   }
+  const QString lock_notes = lockScans();
   view_->setScan(result->display);
   recolour();
   const RegisteredWindow& window = aggregate_->window();
@@ -402,7 +424,7 @@ void AggregateWindow::onLoaded() {
                               .arg(aggregate_->size())
                               .arg(subset_.voxelCount());
   setWindowTitle(tr("Aggregated scans - %1").arg(message));
-  status_->setText(message);
+  status_->setText(lock_notes.isEmpty() ? message : message + " - " + lock_notes);
   updateActions();
   emit loaded(true, message);
 }
@@ -560,8 +582,113 @@ void AggregateWindow::updateActions() {
   instance_moving_->setEnabled(ready && picked_instance_ != 0);
 }
 
+QString AggregateWindow::lockScans() {
+  const std::size_t count = aggregate_->scanCount();
+  scan_names_.assign(count, std::string());
+  holds_lock_.assign(count, false);
+  for (std::size_t s = 0; s < count; ++s) scan_names_[s] = scanName(aggregate_->entry(s));
+  locks_ = options_.locks;
+  const std::string db_path = ProjectDatabase::defaultPath(dataset_root_.toStdString());
+  if (!locks_ && std::filesystem::exists(db_path)) {
+    // A window of its own (no main window's locks to share): as the main window does, only a
+    // dataset that has a database gets one; viewing never creates it.
+    auto db = ProjectDatabase::open(db_path);
+    if (!db) {
+      return tr("project database: %1 (scan locks are off)")
+          .arg(QString::fromStdString(db.message()));
+    }
+    locks_ = std::make_shared<HeldScanLocks>(std::make_shared<ProjectDatabase>(std::move(*db)),
+                                             currentIdentity());
+  }
+  if (!locks_) return {};
+  QStringList notes;
+  for (std::size_t s = 0; s < count; ++s) {
+    auto attempt = locks_->acquire(scan_names_[s]);
+    if (!attempt) {
+      // As in the main window: a database error leaves the scan editable and says so.
+      notes << QString::fromStdString(attempt.message());
+    } else if (!attempt->acquired) {
+      annotation_->setScanReadOnly(s, "held by " + describeLockOwner(attempt->holder->owner));
+    } else {
+      holds_lock_[s] = true;
+      if (attempt->taken_over) {
+        notes << tr("took over the lock of %1 from %2 (%3)")
+                     .arg(QString::fromStdString(scan_names_[s]),
+                          QString::fromStdString(describeLockOwner(attempt->taken_over->owner)),
+                          QString::fromStdString(attempt->takeover_reason));
+      }
+    }
+  }
+  if (std::find(holds_lock_.begin(), holds_lock_.end(), true) != holds_lock_.end()) {
+    heartbeat_->start();
+  }
+  showReadOnlyBanner();
+  return notes.join("; ");
+}
+
+void AggregateWindow::heartbeatLocks() {
+  if (!locks_ || !annotation_) return;
+  bool lost = false;
+  for (std::size_t s = 0; s < holds_lock_.size(); ++s) {
+    if (!holds_lock_[s]) continue;
+    if (Status beat = locks_->heartbeat(scan_names_[s]); !beat) {
+      // Taken over while this window was silent: its edits here can no longer be saved.
+      locks_->release(scan_names_[s]);
+      holds_lock_[s] = false;
+      annotation_->setScanReadOnly(s, beat.message());
+      lost = true;
+    }
+  }
+  if (!lost) return;
+  showReadOnlyBanner();
+  updateActions();
+  recolour();
+}
+
+void AggregateWindow::releaseLocks() {
+  heartbeat_->stop();
+  if (locks_) {
+    for (std::size_t s = 0; s < holds_lock_.size(); ++s) {
+      if (holds_lock_[s]) locks_->release(scan_names_[s]);
+    }
+  }
+  holds_lock_.assign(holds_lock_.size(), false);
+  locks_.reset();
+}
+
+std::vector<std::string> AggregateWindow::lockedScans() const {
+  std::vector<std::string> scans;
+  for (std::size_t s = 0; s < holds_lock_.size(); ++s) {
+    if (holds_lock_[s]) scans.push_back(scan_names_[s]);
+  }
+  return scans;
+}
+
+void AggregateWindow::showReadOnlyBanner() {
+  QStringList held;
+  if (annotation_) {
+    for (std::size_t s : annotation_->readOnlyScans()) {
+      held << tr("%1 (%2)").arg(QString::fromStdString(scanName(aggregate_->entry(s))),
+                                QString::fromStdString(annotation_->readOnlyReason(s)));
+    }
+  }
+  banner_label_->setText(
+      held.isEmpty() ? QString()
+                     : tr("Read-only here: %1. Strokes and tools leave their points alone and "
+                          "Save does not write them.")
+                           .arg(held.join(", ")));
+  banner_->setVisible(!held.isEmpty());
+}
+
+QString AggregateWindow::readOnlyText() const {
+  return banner_->isHidden() ? QString() : banner_label_->text();
+}
+
 void AggregateWindow::closeEvent(QCloseEvent* event) {
-  if (!annotation_ || !annotation_->isDirty()) return event->accept();
+  if (!annotation_ || !annotation_->isDirty()) {
+    releaseLocks();
+    return event->accept();
+  }
   QString answer = options_.unsaved_answer;
   if (answer.isEmpty()) {
     const auto button = QMessageBox::question(
@@ -585,6 +712,7 @@ void AggregateWindow::closeEvent(QCloseEvent* event) {
       return event->ignore();
     }
   }
+  releaseLocks();
   event->accept();
 }
 

@@ -11,8 +11,13 @@
 // "propagate class" and "instance moving".
 // With a registry the scans' documents are shared with the main window (an edit here is at once
 // an edit there; see model/annotation/AnnotationRegistry.h for undo across windows).
-// Saving writes each edited scan's .label atomically. Loading runs off the UI thread. Esc and
-// Ctrl+W close the window.
+// Saving writes each edited scan's .label atomically, never over a file that changed on disk
+// since it was read. Loading runs off the UI thread. Esc and Ctrl+W close the window.
+// Scan locks (model/workflow/HeldScanLocks.h): with a project database beside the dataset the
+// window takes the lock of every scan it loads, under the main window's identity and counts when
+// it shares them, beats their heartbeats while open and gives them back on closing. A scan
+// another process holds stays read-only here: strokes and tools skip its points, a banner names
+// it and its holder, and Save never writes it.
 
 #include <QComboBox>
 #include <QFutureWatcher>
@@ -30,6 +35,7 @@
 #include "model/aggregation/VoxelDisplaySubset.h"
 #include "model/schema/LabelSchema.h"
 #include "model/viewing/ScreenSelection.h"
+#include "model/workflow/HeldScanLocks.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/AnnotationController.h"
 
@@ -47,6 +53,13 @@ struct AggregateWindowOptions {
   std::shared_ptr<AnnotationRegistry> registry;
   // The class strokes start with (the main palette's); 0 = the first class of the palette.
   uint32_t start_class = 0;
+  // The locks of this process (the main window's ProjectReview::scanLocks); null: the window
+  // opens the dataset's project database itself when there is one.
+  std::shared_ptr<HeldScanLocks> locks;
+  AggregateWindowOptions& scanLocks(std::shared_ptr<HeldScanLocks> v) {
+    locks = std::move(v);
+    return *this;
+  }
   AggregateWindowOptions& registryToShare(std::shared_ptr<AnnotationRegistry> v) {
     registry = std::move(v);
     return *this;
@@ -126,6 +139,10 @@ class AggregateWindow : public QMainWindow {
   Result<std::size_t> linkInstances();
   QAction* closeAction() const { return close_; }  // Ctrl+W, Esc
   QLabel* statusLabel() const { return status_; }
+  // The read-only banner's text (which scans another process holds, and who); empty when none.
+  QString readOnlyText() const;
+  // "NN/NNNNNN" of the scans whose locks this window holds.
+  std::vector<std::string> lockedScans() const;
 
  signals:
   void loaded(bool ok, QString message);
@@ -156,6 +173,12 @@ class AggregateWindow : public QMainWindow {
   void onSharedChange(const std::string& label_path);
   // Recolours and refreshes the actions after a model change; `status` passes through.
   Status afterEdit(Status status);
+  // Takes the lock of every scan of the loaded window; scans held elsewhere become read-only.
+  // Returns what the user should know (takeovers, a database error), empty when nothing.
+  QString lockScans();
+  void heartbeatLocks();
+  void releaseLocks();
+  void showReadOnlyBanner();
 
   LabelSchema schema_;
   AggregateWindowOptions options_;
@@ -185,6 +208,13 @@ class AggregateWindow : public QMainWindow {
   std::vector<uint8_t> stroke_eligible_;
   int registry_listener_ = 0;
   QTimer* shared_recolour_ = nullptr;
+  QString dataset_root_;
+  std::shared_ptr<HeldScanLocks> locks_;
+  std::vector<std::string> scan_names_;  // per window scan, "NN/NNNNNN"
+  std::vector<bool> holds_lock_;         // per window scan
+  QTimer* heartbeat_ = nullptr;
+  QToolBar* banner_ = nullptr;
+  QLabel* banner_label_ = nullptr;
 
   QFutureWatcher<std::shared_ptr<Loaded>> watcher_;
   std::unique_ptr<SequenceAggregate> aggregate_;

@@ -8,6 +8,7 @@
 #include "widgets/aggregation/AggregateWindow.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/studio/MainWindow.h"
+#include "widgets/workflow/ProjectReview.h"
 
 namespace lps {
 namespace {
@@ -38,10 +39,13 @@ void openAggregate(MainWindow* window) {
       &ok);
   if (!ok) return;
   const ScanRange range = windowStartingAt(index, static_cast<std::size_t>(size), count);
-  // The main window's documents are shared, and strokes start with its palette's class.
+  // The main window's documents and scan locks are shared (one lock row per scan of this
+  // process, counted per window), and strokes start with its palette's class.
+  ProjectReview* review = ProjectReview::of(window);
   auto* aggregate = new AggregateWindow(window->schema(),
                                         AggregateWindowOptions()
                                             .registryToShare(window->registry())
+                                            .scanLocks(review ? review->scanLocks() : nullptr)
                                             .startClass(window->palette()->currentClass()),
                                         window);
   aggregate->setObjectName("AggregateWindow");

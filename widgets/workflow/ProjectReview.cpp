@@ -113,7 +113,21 @@ ProjectReview* ProjectReview::of(MainWindow* window) {
   return window->findChild<ProjectReview*>("ProjectReview");
 }
 
-void ProjectReview::setUser(const std::string& user) { me_ = currentIdentity(user); }
+void ProjectReview::setUser(const std::string& user) {
+  leaveScan();  // released under the old name; the next scan shown is locked under the new one
+  me_ = currentIdentity(user);
+  if (db_) locks_ = std::make_shared<HeldScanLocks>(db_, me_, stale_after_ms_);
+}
+
+void ProjectReview::setStaleAfterMs(int64_t ms) {
+  stale_after_ms_ = ms;
+  if (locks_) locks_->setStaleAfterMs(ms);
+}
+
+std::shared_ptr<HeldScanLocks> ProjectReview::scanLocks() {
+  ensureDatabase(false);
+  return locks_;
+}
 
 QString ProjectReview::bannerText() const {
   return banner_label_ && banner_ && !banner_->isHidden() ? banner_label_->text() : QString();
@@ -133,9 +147,10 @@ void ProjectReview::reportError(const QString& message) {
 bool ProjectReview::ensureDatabase(bool create) {
   const ScanCatalogue* catalogue = window_->catalogue();
   if (!catalogue || !catalogue->isDataset()) return false;
-  if (db_for_ == catalogue->path() && (db_ || !create)) return db_.has_value();
+  if (db_for_ == catalogue->path() && (db_ || !create)) return db_ != nullptr;
   leaveScan();
   db_.reset();
+  locks_.reset();
   db_for_ = catalogue->path();
   // Only a dataset that has a database gets one on opening: viewing never writes beside the
   // data; the first review action creates it.
@@ -146,7 +161,8 @@ bool ProjectReview::ensureDatabase(bool create) {
     reportError(QString::fromStdString(db.message()) + tr(" (review state and locks are off)"));
     return false;
   }
-  db_.emplace(std::move(*db));
+  db_ = std::make_shared<ProjectDatabase>(std::move(*db));
+  locks_ = std::make_shared<HeldScanLocks>(db_, me_, stale_after_ms_);
   return true;
 }
 
@@ -157,7 +173,7 @@ void ProjectReview::leaveScan() {
     const std::string& scan = shown_scan_;
     const double seconds = shown_since_.isValid() ? shown_since_.elapsed() / 1000.0 : 0.0;
     if (seconds > 0.0) db_->addTimeSpent(scan, me_.user, seconds);
-    releaseScanLock(*db_, scan, me_);
+    locks_->release(scan);
   }
   holds_lock_ = false;
   shown_ = -1;
@@ -168,7 +184,7 @@ void ProjectReview::lockScan(int index) {
   read_only_reason_.clear();
   shown_scan_ = scanName(index);
   const std::string& scan = shown_scan_;
-  auto attempt = acquireScanLock(*db_, scan, me_, stale_after_ms_);
+  auto attempt = locks_->acquire(scan);
   if (!attempt) {
     reportError(QString::fromStdString(attempt.message()));
   } else if (!attempt->acquired) {
@@ -198,7 +214,8 @@ void ProjectReview::lockScan(int index) {
 void ProjectReview::heartbeat() {
   if (!db_ || shown_ < 0 || !holds_lock_) return;
   refreshColumns();  // states another process set since
-  if (auto s = heartbeatScanLock(*db_, shown_scan_, me_); !s) {
+  if (auto s = locks_->heartbeat(shown_scan_); !s) {
+    locks_->release(shown_scan_);  // this window's hold; the row is someone else's now
     holds_lock_ = false;
     heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());

@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "model/workflow/HeldScanLocks.h"
 #include "model/workflow/ProjectDatabase.h"
 #include "model/workflow/ReviewQueue.h"
 #include "model/workflow/ScanLocks.h"
@@ -42,7 +43,11 @@ class ProjectReview : public QObject {
 
   // Who acts (default: $LPS_USER or the login name) and when a silent lock counts as stale.
   void setUser(const std::string& user);
-  void setStaleAfterMs(int64_t ms) { stale_after_ms_ = ms; }
+  void setStaleAfterMs(int64_t ms);
+  // The scan locks this process holds in the open dataset's database, for other windows of the
+  // process that edit its scans (aggregation): one count per holder, one row per scan. Null
+  // without a database.
+  std::shared_ptr<HeldScanLocks> scanLocks();
 
   bool approveCurrent(const QString& comment);
   // Rejects with the comment, the current point selection and the 3D view's camera.
@@ -58,7 +63,7 @@ class ProjectReview : public QObject {
   // Shows the next scan needing `work`; false when there is none.
   bool showNext(ReviewWork work);
 
-  bool hasDatabase() const { return db_.has_value(); }
+  bool hasDatabase() const { return db_ != nullptr; }
   bool isReadOnly() const { return !read_only_reason_.isEmpty(); }
   QString bannerText() const;
   QString lastError() const { return last_error_; }
@@ -83,7 +88,8 @@ class ProjectReview : public QObject {
   void reportError(const QString& message);
 
   MainWindow* window_;
-  std::optional<ProjectDatabase> db_;
+  std::shared_ptr<ProjectDatabase> db_;
+  std::shared_ptr<HeldScanLocks> locks_;  // on db_
   std::string db_for_;  // the catalogue path db_ (or the last failure) belongs to
   UserIdentity me_;
   int64_t stale_after_ms_ = kDefaultStaleLockMs;

@@ -1,0 +1,103 @@
+// The counted scan locks of one process (model/workflow/HeldScanLocks): the main window and the
+// aggregated window of one studio share one lock row per scan, which goes only with the last
+// holder; another identity is refused meanwhile; a lock taken over is not counted and its old
+// holder's release leaves the new holder's row alone.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "model/workflow/HeldScanLocks.h"
+#include "model/workflow/ProjectDatabase.h"
+#include "tests/support/TestData.h"
+
+namespace lps {
+namespace {
+
+std::shared_ptr<ProjectDatabase> openShared(const std::string& path, WorkflowClock clock = {}) {
+  ProjectDatabaseOptions options;
+  if (clock) options.withClock(std::move(clock));
+  auto db = ProjectDatabase::open(path, options);
+  EXPECT_TRUE(db.isOk()) << db.message();
+  return std::make_shared<ProjectDatabase>(std::move(db).value());
+}
+
+std::optional<ScanLock> holderOf(const std::string& path, const std::string& scan) {
+  auto db = ProjectDatabase::open(path);
+  EXPECT_TRUE(db.isOk()) << db.message();
+  auto holder = scanLockHolder(*db, scan);
+  EXPECT_TRUE(holder.isOk()) << holder.message();
+  return holder.isOk() ? *holder : std::nullopt;
+}
+
+// Another annotator on another host: its pid is never checked, only its heartbeat.
+UserIdentity bobElsewhere() { return {"bob", "host-b", 4242}; }
+
+TEST(HeldScanLocks, TwoHoldersOfOneProcessShareOneRowReleasedWithTheLast) {
+  test::TempDir dir;
+  const std::string path = dir.file("lps-project.sqlite");
+  HeldScanLocks mine(openShared(path), currentIdentity("rita"));
+  HeldScanLocks bob(openShared(path), bobElsewhere());
+
+  auto main_window = mine.acquire("00/000001");
+  ASSERT_TRUE(main_window.isOk()) << main_window.message();
+  EXPECT_TRUE(main_window->acquired);
+  auto aggregation = mine.acquire("00/000001");  // the same process again: no deadlock
+  ASSERT_TRUE(aggregation.isOk());
+  EXPECT_TRUE(aggregation->acquired);
+  EXPECT_FALSE(aggregation->taken_over);
+  EXPECT_EQ(mine.holds("00/000001"), 2);
+  EXPECT_EQ(mine.heldScans(), (std::vector<std::string>{"00/000001"}));
+
+  auto refused = bob.acquire("00/000001");
+  ASSERT_TRUE(refused.isOk());
+  EXPECT_FALSE(refused->acquired);
+  EXPECT_EQ(refused->holder->owner.user, "rita");
+  EXPECT_EQ(bob.holds("00/000001"), 0);
+
+  // The first holder lets go: the row stays, with this process's pid.
+  ASSERT_TRUE(mine.release("00/000001"));
+  EXPECT_EQ(mine.holds("00/000001"), 1);
+  ASSERT_TRUE(holderOf(path, "00/000001"));
+  EXPECT_EQ(holderOf(path, "00/000001")->owner.pid, static_cast<int64_t>(::getpid()));
+  EXPECT_TRUE(mine.heartbeat("00/000001"));
+  EXPECT_FALSE(bob.acquire("00/000001")->acquired);
+
+  // The last one: the row goes and bob gets the scan.
+  ASSERT_TRUE(mine.release("00/000001"));
+  EXPECT_EQ(mine.holds("00/000001"), 0);
+  EXPECT_FALSE(holderOf(path, "00/000001"));
+  EXPECT_TRUE(bob.acquire("00/000001")->acquired);
+  // A release of a scan this process does not hold leaves bob's row alone.
+  ASSERT_TRUE(mine.release("00/000001"));
+  EXPECT_EQ(holderOf(path, "00/000001")->owner.user, "bob");
+}
+
+TEST(HeldScanLocks, ALockTakenOverIsNotCountedAndTheOldHoldersReleaseKeepsTheNewRow) {
+  test::TempDir dir;
+  const std::string path = dir.file("lps-project.sqlite");
+  auto now = std::make_shared<int64_t>(1'700'000'000'000);
+  const WorkflowClock clock = [now] { return *now; };
+  HeldScanLocks bob(openShared(path, clock), bobElsewhere());
+  HeldScanLocks mine(openShared(path, clock), currentIdentity("rita"));
+
+  ASSERT_TRUE(bob.acquire("00/000003")->acquired);
+  *now += kDefaultStaleLockMs + 1000;  // bob's drive went away: silent past the timeout
+  auto taken = mine.acquire("00/000003");
+  ASSERT_TRUE(taken.isOk());
+  ASSERT_TRUE(taken->acquired);
+  ASSERT_TRUE(taken->taken_over);
+  EXPECT_EQ(taken->takeover_reason, "silent for 61 s");
+
+  // bob's process comes back: its heartbeat says so, a new acquire is refused and not counted.
+  const Status beat = bob.heartbeat("00/000003");
+  ASSERT_FALSE(beat);
+  EXPECT_NE(beat.message().find("the lock is no longer yours"), std::string::npos);
+  EXPECT_FALSE(bob.acquire("00/000003")->acquired);
+  EXPECT_EQ(bob.holds("00/000003"), 1);  // its old hold, until it lets go
+  ASSERT_TRUE(bob.release("00/000003"));
+  EXPECT_EQ(bob.holds("00/000003"), 0);
+  EXPECT_EQ(holderOf(path, "00/000003")->owner.user, "rita");
+}
+
+}  // namespace
+}  // namespace lps
