@@ -333,14 +333,18 @@ std::vector<std::size_t> AggregateAnnotation::dirtyScans() const {
   return scans;
 }
 
-Result<std::size_t> AggregateAnnotation::save() {
+Result<std::size_t> AggregateAnnotation::save(const std::vector<std::size_t>& overwrite) {
   std::size_t saved = 0;
   std::string problems;
   for (std::size_t s : dirtyScans()) {
+    const bool replace = std::find(overwrite.begin(), overwrite.end(), s) != overwrite.end();
     if (isScanReadOnly(s)) {
       problems += (problems.empty() ? "" : "; ") + documents_[s]->labelPath() +
                   " is read-only in this window (" + read_only_[s] + ")";
-    } else if (auto status = documents_[s]->save(); !status) {
+    } else if (auto status = documents_[s]->save(replace
+                                                     ? AnnotationDocument::OnDiskChange::kOverwrite
+                                                     : AnnotationDocument::OnDiskChange::kRefuse);
+               !status) {
       problems += (problems.empty() ? "" : "; ") + status.message();
     } else {
       ++saved;
@@ -350,6 +354,23 @@ Result<std::size_t> AggregateAnnotation::save() {
     return badInput("saved " + std::to_string(saved) + " scans, not saved: " + problems);
   }
   return saved;
+}
+
+Result<std::vector<std::size_t>> AggregateAnnotation::scansChangedOnDisk() const {
+  std::vector<std::size_t> changed;
+  for (std::size_t s : dirtyScans()) {
+    if (isScanReadOnly(s)) continue;
+    auto differs = documents_[s]->labelFileChangedOnDisk();
+    if (!differs) return differs.error();
+    if (*differs) changed.push_back(s);
+  }
+  return changed;
+}
+
+Result<std::string> AggregateAnnotation::saveCopy(std::size_t scan) const {
+  const std::string path = mineCopyPath(documents_[scan]->labelPath());
+  if (auto s = writeLabelFile(path, documents_[scan]->labels()); !s) return s.error();
+  return path;
 }
 
 }  // namespace lps

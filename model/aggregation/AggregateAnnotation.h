@@ -94,7 +94,14 @@ class AggregateAnnotation {
   // Saves every dirty scan; returns how many were written. A read-only scan is never written,
   // nor a label file that changed on disk since it was read (AnnotationDocument::save). On a
   // failure the other scans are still saved and the error names every file that was not.
-  Result<std::size_t> save();
+  // Scans in `overwrite` replace their label file even when it changed on disk (the user said
+  // so).
+  Result<std::size_t> save(const std::vector<std::size_t>& overwrite = {});
+  // Dirty editable scans whose label file changed on disk since it was read or last written.
+  Result<std::vector<std::size_t>> scansChangedOnDisk() const;
+  // Writes the scan's labels to mineCopyPath of its label file (atomic); the scan stays dirty and
+  // bound to its own file, which may be shared with other windows. Returns the copy's path.
+  Result<std::string> saveCopy(std::size_t scan) const;
 
  private:
   struct ScanStep {

@@ -31,4 +31,8 @@ LabelFileStamp stampOfLabels(const PanopticLabels& labels);
 // too coarsely to tell two quick writes apart.
 Result<bool> labelFileChangedSince(const std::string& path, const LabelFileStamp& stamp);
 
+// Where edits go when their label file changed on disk and the user keeps both:
+// NNNNNN.label -> NNNNNN.mine.label beside it.
+std::string mineCopyPath(const std::string& label_path);
+
 }  // namespace lps

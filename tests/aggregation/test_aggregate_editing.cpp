@@ -337,6 +337,22 @@ TEST_F(AggregateEditing, SaveLeavesAFileChangedOnDiskSinceItWasRead) {
   for (std::size_t s : {0u, 1u, 3u}) {
     EXPECT_EQ(*readLabelFile(sim.labelPath(kFirst + s)), group_->document(s).labels()) << s;
   }
+  EXPECT_EQ(*group_->scansChangedOnDisk(), (std::vector<std::size_t>{2}));
+
+  // Keeping both: a copy beside theirs, the scan still unsaved and bound to its own file.
+  auto copy = group_->saveCopy(2);
+  ASSERT_TRUE(copy) << copy.message();
+  const std::string frame = aggregate_->entry(2).frame;
+  EXPECT_EQ(*copy, sim.folder() + "/labels/" + frame + ".mine.label");
+  EXPECT_EQ(*readLabelFile(*copy), group_->document(2).labels());
+  EXPECT_EQ(group_->document(2).labelPath(), sim.labelPath(kFirst + 2));
+  EXPECT_EQ(test::readWholeFileForTest(sim.labelPath(kFirst + 2)), their_bytes);
+  // Overwriting, as the user asked: replaced.
+  auto overwritten = group_->save({2});
+  ASSERT_TRUE(overwritten) << overwritten.message();
+  EXPECT_EQ(*overwritten, 1u);
+  EXPECT_EQ(*readLabelFile(sim.labelPath(kFirst + 2)), group_->document(2).labels());
+  EXPECT_FALSE(group_->isDirty());
 }
 
 }  // namespace

@@ -134,6 +134,46 @@ TEST_F(AggregateWindowTest, BoxStrokeAssignsClassInEveryScanAndSavesEachLabelFil
   }
 }
 
+// A label file saved by someone else after the window read it: with the answer "copy" the save
+// writes the others, leaves that file as they wrote it and puts this window's labels for it in
+// NNNNNN.mine.label beside it.
+TEST_F(AggregateWindowTest, SaveKeepsAFileChangedOnDiskAndCopiesTheEditsBesideIt) {
+  window_ = std::make_unique<AggregateWindow>(
+      test::studioSchema(),
+      AggregateWindowOptions().unsavedAnswer("discard").diskChangeAnswer("copy"));
+  window_->resize(900, 700);
+  window_->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+  QSignalSpy loaded(window_.get(), &AggregateWindow::loaded);
+  window_->openWindow(QString::fromStdString(sim.root()), "00", 0, kScans - 1);
+  ASSERT_TRUE(loaded.wait(60000));
+  ASSERT_TRUE(loaded.front().at(0).toBool());
+  // Every drawn point: every point of every scan becomes terrain.
+  std::vector<uint32_t> drawn(window_->displaySubset().voxelCount());
+  for (uint32_t v = 0; v < drawn.size(); ++v) drawn[v] = v;
+  window_->setCurrentClass(72);
+  ASSERT_TRUE(window_->applyToDisplayPoints(drawn, StrokeMode::kAssignClass));
+
+  PanopticLabels theirs = original_[1];
+  theirs.set(0, PanopticLabels::compose(48, 0));
+  ASSERT_TRUE(writeLabelFile(sim.labelPath(1), theirs));
+  const std::string their_bytes = test::readWholeFileForTest(sim.labelPath(1));
+  auto saved = window_->save();
+  ASSERT_FALSE(saved);
+  EXPECT_NE(saved.message().find("saved to " + sim.folder() + "/labels/000001.mine.label"),
+            std::string::npos)
+      << saved.message();
+  EXPECT_EQ(test::readWholeFileForTest(sim.labelPath(1)), their_bytes);
+  auto copy = readLabelFile(sim.folder() + "/labels/000001.mine.label");
+  ASSERT_TRUE(copy) << copy.message();
+  EXPECT_EQ(copy->raw(0), PanopticLabels::compose(72, 0));
+  for (std::size_t s : {0u, 2u, 3u, 4u}) {
+    auto on_disk = readLabelFile(sim.labelPath(s));
+    ASSERT_TRUE(on_disk);
+    EXPECT_EQ(on_disk->raw(0), PanopticLabels::compose(72, 0)) << "scan " << s;
+  }
+}
+
 TEST_F(AggregateWindowTest, ShiftBoxMakesOneInstanceAcrossScans) {
   const QRect box(300, 250, 300, 200);
   const auto expected = pointsUnder(box);

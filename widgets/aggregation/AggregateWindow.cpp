@@ -6,6 +6,7 @@
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QtConcurrent>
@@ -541,10 +542,50 @@ Status AggregateWindow::moveInHistory(bool forward) {
   return afterEdit(forward ? annotation_->redo() : annotation_->undo());
 }
 
+QString AggregateWindow::askAboutDiskChanges(const std::vector<std::size_t>& scans) {
+  if (!options_.disk_change_answer.isEmpty()) return options_.disk_change_answer;
+  QStringList names;
+  for (std::size_t s : scans) {
+    names << QString::fromStdString(annotation_->document(s).labelPath());
+  }
+  QMessageBox box(QMessageBox::Warning, tr("Label files changed on disk"),
+                  tr("%1 changed on disk since this window read them (another annotator, window "
+                     "or program saved them). Saving now would replace those labels.")
+                      .arg(names.join(", ")),
+                  QMessageBox::Cancel, this);
+  QPushButton* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
+  QPushButton* copy = box.addButton(tr("Save copies (.mine.label)"), QMessageBox::ActionRole);
+  box.setDefaultButton(copy);
+  box.exec();
+  return box.clickedButton() == overwrite ? "overwrite"
+         : box.clickedButton() == copy    ? "copy"
+                                          : "cancel";
+}
+
 Result<std::size_t> AggregateWindow::save() {
   if (!annotation_) return badInput("no scans are aggregated");
   const std::vector<std::size_t> dirty = annotation_->dirtyScans();
-  auto saved = annotation_->save();
+  auto changed = annotation_->scansChangedOnDisk();
+  if (!changed) return changed.error();
+  std::vector<std::size_t> overwrite;
+  QStringList copies;
+  if (!changed->empty()) {
+    const QString answer = askAboutDiskChanges(*changed);
+    if (answer == "overwrite") overwrite = *changed;
+    if (answer == "copy") {
+      for (std::size_t s : *changed) {
+        auto copy = annotation_->saveCopy(s);
+        if (!copy) return copy.error();
+        copies << QString::fromStdString(*copy);
+      }
+    }
+  }
+  auto saved = annotation_->save(overwrite);
+  if (!copies.isEmpty() && !saved) {
+    // The changed files were refused as expected; say where their edits went.
+    saved = badInput(saved.message() + "; the edits of those scans were saved to " +
+                     copies.join(", ").toStdString());
+  }
   updateActions();
   // The scans that were dirty and are clean now were written (all of them unless one failed).
   const std::vector<std::size_t> still_dirty = annotation_->dirtyScans();

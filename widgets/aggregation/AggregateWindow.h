@@ -49,6 +49,13 @@ struct AggregateWindowOptions {
   // Answer to "save changes?" on close ("save", "discard", "cancel"; empty = ask). Discard
   // undoes this window's edits (the documents may be shared).
   QString unsaved_answer;
+  // Answer to "label files changed on disk since they were read" at a save ("overwrite",
+  // "copy": write NNNNNN.mine.label beside them, "cancel": leave them unsaved; empty = ask).
+  QString disk_change_answer;
+  AggregateWindowOptions& diskChangeAnswer(const QString& v) {
+    disk_change_answer = v;
+    return *this;
+  }
   // Documents shared with other windows; null: this window's own.
   std::shared_ptr<AnnotationRegistry> registry;
   // The class strokes start with (the main palette's); 0 = the first class of the palette.
@@ -135,6 +142,8 @@ class AggregateWindow : public QMainWindow {
   Status markPickedInstanceMoving(bool moving);
   Status undo();
   Status redo();
+  // Writes every edited scan it may write. Label files changed on disk since they were read
+  // are replaced, copied beside or left as the user answers (never silently overwritten).
   Result<std::size_t> save();
   Result<std::size_t> linkInstances();
   QAction* closeAction() const { return close_; }  // Ctrl+W, Esc
@@ -179,6 +188,8 @@ class AggregateWindow : public QMainWindow {
   void heartbeatLocks();
   void releaseLocks();
   void showReadOnlyBanner();
+  // "overwrite", "copy" or "cancel" for these changed label files.
+  QString askAboutDiskChanges(const std::vector<std::size_t>& scans);
 
   LabelSchema schema_;
   AggregateWindowOptions options_;

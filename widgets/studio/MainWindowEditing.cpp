@@ -8,7 +8,6 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <atomic>
@@ -528,8 +527,7 @@ bool MainWindow::saveLabels() {
       return true;
     }
     if (answer == "copy") {
-      QString copy = path;
-      copy.replace(QRegularExpression("\\.label$"), ".mine.label");
+      const QString copy = QString::fromStdString(mineCopyPath(path.toStdString()));
       if (!editing_->saveAs(copy.toStdString())) return false;
       status_->setWarning(tr("%1 changed on disk: the edits were saved to %2").arg(path, copy));
       return true;
