@@ -84,7 +84,6 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
   banner_->setMovable(false);
   banner_label_ = new QLabel(banner_);
   banner_label_->setStyleSheet("QLabel { background: #f6d155; padding: 4px; }");
-  banner_label_->setWordWrap(true);
   banner_->addWidget(banner_label_);
   addToolBarBreak(Qt::TopToolBarArea);
   addToolBar(Qt::TopToolBarArea, banner_);
