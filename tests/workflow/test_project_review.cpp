@@ -414,6 +414,60 @@ TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
   EXPECT_EQ(navigator->reviewText(1), "labelled");
 }
 
+// Review -> Mark scan as (the annotator's states) and Review -> Your name...: the states are set
+// as annotator (an approved scan refuses them), and a new name takes the scan on screen's lock
+// and signs what follows.
+TEST(ProjectReview, AnnotatorMarksTheScanAndSetsTheirName) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  const std::string db_path = twoScansWithDatabase(dir);
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  ASSERT_TRUE(review->markCurrent(ReviewState::kInProgress)) << review->lastError().toStdString();
+  ASSERT_TRUE(review->markCurrent(ReviewState::kInReview)) << review->lastError().toStdString();
+  EXPECT_EQ(window->navigator()->reviewText(0), "in review");
+  {
+    auto db = ProjectDatabase::open(db_path);
+    ASSERT_TRUE(db.isOk());
+    EXPECT_EQ(db->review("00/000000")->state, ReviewState::kInReview);
+    auto events = db->events("00/000000");
+    ASSERT_EQ(events->size(), 2u);
+    EXPECT_EQ(events->back().user, "rita");
+    EXPECT_EQ(events->back().detail, "in_progress -> in_review");
+  }
+  ASSERT_TRUE(review->approveCurrent(""));
+  EXPECT_FALSE(review->markCurrent(ReviewState::kLabelled));
+  EXPECT_NE(review->lastError().toStdString().find("approved"), std::string::npos)
+      << review->lastError().toStdString();
+  EXPECT_EQ(window->navigator()->reviewText(0), "approved");
+
+  // The menu's dialog answered with a name: the lock of the scan on screen is bob's now.
+  auto* name = window->findChild<QAction*>("ReviewUserNameAction");
+  ASSERT_NE(name, nullptr);
+  QTimer answer;
+  answer.setInterval(10);
+  QObject::connect(&answer, &QTimer::timeout, [&answer] {
+    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    dialog->setTextValue("bob");
+    dialog->accept();
+    answer.stop();
+  });
+  answer.start();
+  name->trigger();
+  EXPECT_EQ(review->userName(), "bob");
+  EXPECT_FALSE(review->isReadOnly());
+  auto holder = holderOf(db_path, "00/000000");
+  ASSERT_TRUE(holder);
+  EXPECT_EQ(holder->owner.user, "bob");
+  EXPECT_EQ(holder->owner.pid, static_cast<int64_t>(::getpid()));
+  ASSERT_TRUE(review->commentCurrent("checked"));
+  auto db = ProjectDatabase::open(db_path);
+  ASSERT_TRUE(db.isOk());
+  EXPECT_EQ(db->comments("00/000000")->back().author, "bob");
+}
+
 // The aggregation window (Ctrl+Shift+A) over scans 0-2 while a second real process (alice)
 // holds scan 1: the window takes the other two scans' locks under the main window's identity
 // (scan 0, which the main window holds, without a deadlock), names scan 1 and alice as

@@ -76,6 +76,22 @@ ProjectReview* ProjectReview::install(MainWindow* window) {
         {}, &ok);
     if (ok) review->commentCurrent(text);
   });
+  QMenu* mark = menu->addMenu(tr("&Mark scan as"));
+  for (ReviewState state : {ReviewState::kToDo, ReviewState::kInProgress, ReviewState::kLabelled,
+                            ReviewState::kInReview}) {
+    QAction* action = mark->addAction(reviewStateLabel(state));
+    connect(action, &QAction::triggered, review, [review, state] { review->markCurrent(state); });
+  }
+  QAction* name = menu->addAction(tr("Your &name..."));
+  name->setObjectName("ReviewUserNameAction");
+  connect(name, &QAction::triggered, review, [review, window] {
+    bool ok = false;
+    const QString text =
+        QInputDialog::getText(window, tr("Your name"),
+                              tr("Name on locks, states and comments (default: the login name):"),
+                              QLineEdit::Normal, review->userName(), &ok);
+    if (ok && !text.trimmed().isEmpty()) review->setUser(text.trimmed().toStdString());
+  });
   menu->addAction(review->comments_dock_->toggleViewAction());
   QAction* next_todo = menu->addAction(tr("Next scan to &do"));
   next_todo->setShortcut(QKeySequence(QObject::tr("Ctrl+Alt+D")));
@@ -114,9 +130,15 @@ ProjectReview* ProjectReview::of(MainWindow* window) {
 }
 
 void ProjectReview::setUser(const std::string& user) {
-  leaveScan();  // released under the old name; the next scan shown is locked under the new one
+  leaveScan();  // released under the old name, taken again under the new one
   me_ = currentIdentity(user);
-  if (db_) locks_ = std::make_shared<HeldScanLocks>(db_, me_, stale_after_ms_);
+  if (!db_) return;
+  // Other windows keep the locks they hold under the old name until they close.
+  locks_ = std::make_shared<HeldScanLocks>(db_, me_, stale_after_ms_);
+  const int index = window_->currentIndex();
+  if (index < 0) return;
+  shown_ = index;
+  lockScan(index);
 }
 
 void ProjectReview::setStaleAfterMs(int64_t ms) {
@@ -326,7 +348,7 @@ std::vector<uint32_t> ProjectReview::selectedPoints() const {
   return points;
 }
 
-bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
+bool ProjectReview::setVerdict(ReviewState state, const QString& comment, ProjectRole role) {
   const int shown = window_->currentIndex();
   if (!ensureDatabase(true) || shown < 0) return false;
   if (shown_ != shown) onScanShown(shown);  // a database made just now: lock the scan first
@@ -338,8 +360,8 @@ bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
     points = selectedPoints();
     camera = window_->cloudView()->currentCamera();
   }
-  const Status s = db_->setState(scan, state, me_.user, ProjectRole::kReviewer,
-                                 comment.toStdString(), points, camera);
+  const Status s =
+      db_->setState(scan, state, me_.user, role, comment.toStdString(), points, camera);
   if (!s) {
     reportError(QString::fromStdString(s.message()));
     return false;
@@ -410,11 +432,15 @@ bool ProjectReview::setReviewerOf(const std::vector<std::size_t>& indices,
 }
 
 bool ProjectReview::approveCurrent(const QString& comment) {
-  return setVerdict(ReviewState::kApproved, comment);
+  return setVerdict(ReviewState::kApproved, comment, ProjectRole::kReviewer);
 }
 
 bool ProjectReview::rejectCurrent(const QString& comment) {
-  return setVerdict(ReviewState::kRejected, comment);
+  return setVerdict(ReviewState::kRejected, comment, ProjectRole::kReviewer);
+}
+
+bool ProjectReview::markCurrent(ReviewState state, const QString& comment) {
+  return setVerdict(state, comment, ProjectRole::kAnnotator);
 }
 
 bool ProjectReview::showNext(ReviewWork work) {

@@ -8,7 +8,7 @@
 // assigns the scans selected in the navigator (context menu), and adds Review -> Approve /
 // Reject / Comment (with the current selection and camera) and next scan to do / to review. Opening
 // a dataset uses DATASET/lps-project.sqlite only when it exists; the first review action creates
-// it. A database error is shown once; the labels are never touched by it.
+// it. Review -> Mark scan as sets the annotator's states; Review -> Your name... the user name. A database error is shown once; the labels are never touched by it.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -49,6 +49,13 @@ class ProjectReview : public QObject {
   // without a database.
   std::shared_ptr<HeldScanLocks> scanLocks();
 
+  // The annotator's states of the scan on screen (to do, in progress, labelled, in review),
+  // acting as annotator; an approved scan refuses them (model/workflow/ReviewState.h).
+  bool markCurrent(ReviewState state, const QString& comment = {});
+  // The name locks, events and comments carry from now on (Review -> Your name...); the scan on
+  // screen is locked again under it.
+  QString userName() const { return QString::fromStdString(me_.user); }
+
   bool approveCurrent(const QString& comment);
   // Rejects with the comment, the current point selection and the 3D view's camera.
   bool rejectCurrent(const QString& comment);
@@ -80,7 +87,7 @@ class ProjectReview : public QObject {
   void heartbeat();
   void refreshColumns();
   void showComments(int index);
-  bool setVerdict(ReviewState state, const QString& comment);
+  bool setVerdict(ReviewState state, const QString& comment, ProjectRole role);
   bool setPerson(const std::vector<std::size_t>& indices, const QString& name, bool reviewer);
   // The selection and camera a comment written now keeps.
   std::vector<uint32_t> selectedPoints() const;
