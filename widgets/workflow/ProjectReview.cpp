@@ -76,6 +76,22 @@ ProjectReview* ProjectReview::install(MainWindow* window) {
         {}, &ok);
     if (ok) review->commentCurrent(text);
   });
+  QMenu* mark = menu->addMenu(tr("&Mark scan as"));
+  for (ReviewState state : {ReviewState::kToDo, ReviewState::kInProgress, ReviewState::kLabelled,
+                            ReviewState::kInReview}) {
+    QAction* action = mark->addAction(reviewStateLabel(state));
+    connect(action, &QAction::triggered, review, [review, state] { review->markCurrent(state); });
+  }
+  QAction* name = menu->addAction(tr("Your &name..."));
+  name->setObjectName("ReviewUserNameAction");
+  connect(name, &QAction::triggered, review, [review, window] {
+    bool ok = false;
+    const QString text =
+        QInputDialog::getText(window, tr("Your name"),
+                              tr("Name on locks, states and comments (default: the login name):"),
+                              QLineEdit::Normal, review->userName(), &ok);
+    if (ok && !text.trimmed().isEmpty()) review->setUser(text.trimmed().toStdString());
+  });
   menu->addAction(review->comments_dock_->toggleViewAction());
   QAction* next_todo = menu->addAction(tr("Next scan to &do"));
   next_todo->setShortcut(QKeySequence(QObject::tr("Ctrl+Alt+D")));
@@ -113,7 +129,27 @@ ProjectReview* ProjectReview::of(MainWindow* window) {
   return window->findChild<ProjectReview*>("ProjectReview");
 }
 
-void ProjectReview::setUser(const std::string& user) { me_ = currentIdentity(user); }
+void ProjectReview::setUser(const std::string& user) {
+  leaveScan();  // released under the old name, taken again under the new one
+  me_ = currentIdentity(user);
+  if (!db_) return;
+  // Other windows keep the locks they hold under the old name until they close.
+  locks_ = std::make_shared<HeldScanLocks>(db_, me_, stale_after_ms_);
+  const int index = window_->currentIndex();
+  if (index < 0) return;
+  shown_ = index;
+  lockScan(index);
+}
+
+void ProjectReview::setStaleAfterMs(int64_t ms) {
+  stale_after_ms_ = ms;
+  if (locks_) locks_->setStaleAfterMs(ms);
+}
+
+std::shared_ptr<HeldScanLocks> ProjectReview::scanLocks() {
+  ensureDatabase(false);
+  return locks_;
+}
 
 QString ProjectReview::bannerText() const {
   return banner_label_ && banner_ && !banner_->isHidden() ? banner_label_->text() : QString();
@@ -133,9 +169,10 @@ void ProjectReview::reportError(const QString& message) {
 bool ProjectReview::ensureDatabase(bool create) {
   const ScanCatalogue* catalogue = window_->catalogue();
   if (!catalogue || !catalogue->isDataset()) return false;
-  if (db_for_ == catalogue->path() && (db_ || !create)) return db_.has_value();
+  if (db_for_ == catalogue->path() && (db_ || !create)) return db_ != nullptr;
   leaveScan();
   db_.reset();
+  locks_.reset();
   db_for_ = catalogue->path();
   // Only a dataset that has a database gets one on opening: viewing never writes beside the
   // data; the first review action creates it.
@@ -146,7 +183,8 @@ bool ProjectReview::ensureDatabase(bool create) {
     reportError(QString::fromStdString(db.message()) + tr(" (review state and locks are off)"));
     return false;
   }
-  db_.emplace(std::move(*db));
+  db_ = std::make_shared<ProjectDatabase>(std::move(*db));
+  locks_ = std::make_shared<HeldScanLocks>(db_, me_, stale_after_ms_);
   return true;
 }
 
@@ -157,7 +195,7 @@ void ProjectReview::leaveScan() {
     const std::string& scan = shown_scan_;
     const double seconds = shown_since_.isValid() ? shown_since_.elapsed() / 1000.0 : 0.0;
     if (seconds > 0.0) db_->addTimeSpent(scan, me_.user, seconds);
-    releaseScanLock(*db_, scan, me_);
+    locks_->release(scan);
   }
   holds_lock_ = false;
   shown_ = -1;
@@ -168,7 +206,7 @@ void ProjectReview::lockScan(int index) {
   read_only_reason_.clear();
   shown_scan_ = scanName(index);
   const std::string& scan = shown_scan_;
-  auto attempt = acquireScanLock(*db_, scan, me_, stale_after_ms_);
+  auto attempt = locks_->acquire(scan);
   if (!attempt) {
     reportError(QString::fromStdString(attempt.message()));
   } else if (!attempt->acquired) {
@@ -198,7 +236,8 @@ void ProjectReview::lockScan(int index) {
 void ProjectReview::heartbeat() {
   if (!db_ || shown_ < 0 || !holds_lock_) return;
   refreshColumns();  // states another process set since
-  if (auto s = heartbeatScanLock(*db_, shown_scan_, me_); !s) {
+  if (auto s = locks_->heartbeat(shown_scan_); !s) {
+    locks_->release(shown_scan_);  // this window's hold; the row is someone else's now
     holds_lock_ = false;
     heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());
@@ -309,7 +348,7 @@ std::vector<uint32_t> ProjectReview::selectedPoints() const {
   return points;
 }
 
-bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
+bool ProjectReview::setVerdict(ReviewState state, const QString& comment, ProjectRole role) {
   const int shown = window_->currentIndex();
   if (!ensureDatabase(true) || shown < 0) return false;
   if (shown_ != shown) onScanShown(shown);  // a database made just now: lock the scan first
@@ -321,8 +360,8 @@ bool ProjectReview::setVerdict(ReviewState state, const QString& comment) {
     points = selectedPoints();
     camera = window_->cloudView()->currentCamera();
   }
-  const Status s = db_->setState(scan, state, me_.user, ProjectRole::kReviewer,
-                                 comment.toStdString(), points, camera);
+  const Status s =
+      db_->setState(scan, state, me_.user, role, comment.toStdString(), points, camera);
   if (!s) {
     reportError(QString::fromStdString(s.message()));
     return false;
@@ -393,11 +432,15 @@ bool ProjectReview::setReviewerOf(const std::vector<std::size_t>& indices,
 }
 
 bool ProjectReview::approveCurrent(const QString& comment) {
-  return setVerdict(ReviewState::kApproved, comment);
+  return setVerdict(ReviewState::kApproved, comment, ProjectRole::kReviewer);
 }
 
 bool ProjectReview::rejectCurrent(const QString& comment) {
-  return setVerdict(ReviewState::kRejected, comment);
+  return setVerdict(ReviewState::kRejected, comment, ProjectRole::kReviewer);
+}
+
+bool ProjectReview::markCurrent(ReviewState state, const QString& comment) {
+  return setVerdict(state, comment, ProjectRole::kAnnotator);
 }
 
 bool ProjectReview::showNext(ReviewWork work) {

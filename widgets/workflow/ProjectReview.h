@@ -8,7 +8,7 @@
 // assigns the scans selected in the navigator (context menu), and adds Review -> Approve /
 // Reject / Comment (with the current selection and camera) and next scan to do / to review. Opening
 // a dataset uses DATASET/lps-project.sqlite only when it exists; the first review action creates
-// it. A database error is shown once; the labels are never touched by it.
+// it. Review -> Mark scan as sets the annotator's states; Review -> Your name... the user name. A database error is shown once; the labels are never touched by it.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "model/workflow/HeldScanLocks.h"
 #include "model/workflow/ProjectDatabase.h"
 #include "model/workflow/ReviewQueue.h"
 #include "model/workflow/ScanLocks.h"
@@ -42,7 +43,18 @@ class ProjectReview : public QObject {
 
   // Who acts (default: $LPS_USER or the login name) and when a silent lock counts as stale.
   void setUser(const std::string& user);
-  void setStaleAfterMs(int64_t ms) { stale_after_ms_ = ms; }
+  void setStaleAfterMs(int64_t ms);
+  // The scan locks this process holds in the open dataset's database, for other windows of the
+  // process that edit its scans (aggregation): one count per holder, one row per scan. Null
+  // without a database.
+  std::shared_ptr<HeldScanLocks> scanLocks();
+
+  // The annotator's states of the scan on screen (to do, in progress, labelled, in review),
+  // acting as annotator; an approved scan refuses them (model/workflow/ReviewState.h).
+  bool markCurrent(ReviewState state, const QString& comment = {});
+  // The name locks, events and comments carry from now on (Review -> Your name...); the scan on
+  // screen is locked again under it.
+  QString userName() const { return QString::fromStdString(me_.user); }
 
   bool approveCurrent(const QString& comment);
   // Rejects with the comment, the current point selection and the 3D view's camera.
@@ -58,7 +70,7 @@ class ProjectReview : public QObject {
   // Shows the next scan needing `work`; false when there is none.
   bool showNext(ReviewWork work);
 
-  bool hasDatabase() const { return db_.has_value(); }
+  bool hasDatabase() const { return db_ != nullptr; }
   bool isReadOnly() const { return !read_only_reason_.isEmpty(); }
   QString bannerText() const;
   QString lastError() const { return last_error_; }
@@ -75,7 +87,7 @@ class ProjectReview : public QObject {
   void heartbeat();
   void refreshColumns();
   void showComments(int index);
-  bool setVerdict(ReviewState state, const QString& comment);
+  bool setVerdict(ReviewState state, const QString& comment, ProjectRole role);
   bool setPerson(const std::vector<std::size_t>& indices, const QString& name, bool reviewer);
   // The selection and camera a comment written now keeps.
   std::vector<uint32_t> selectedPoints() const;
@@ -83,7 +95,8 @@ class ProjectReview : public QObject {
   void reportError(const QString& message);
 
   MainWindow* window_;
-  std::optional<ProjectDatabase> db_;
+  std::shared_ptr<ProjectDatabase> db_;
+  std::shared_ptr<HeldScanLocks> locks_;  // on db_
   std::string db_for_;  // the catalogue path db_ (or the last failure) belongs to
   UserIdentity me_;
   int64_t stale_after_ms_ = kDefaultStaleLockMs;
