@@ -17,6 +17,8 @@
 #include "inference/pseudo/ControlGrid.h"
 #include "inference/pseudo/PseudoGenerate.h"
 #include "inference/pseudo/PseudoLabelGenerator.h"
+#include "model/assist/GroundScore.h"
+#include "model/assist/GroundSegmentation.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/PointCloudReaders.h"
@@ -371,6 +373,52 @@ TEST(PseudoGenerateCli, LabelsAnUnlabelledRealScanWithConsistentTableAndManifest
   auto linked = SemanticKittiDataset::loadScan(pseudo->allScans()[0]);
   ASSERT_TRUE(linked);
   EXPECT_EQ(linked->size(), scan->size());
+}
+
+TEST(PseudoGenerateCli, GroundConsistentDropsExactlyTheLabelsTheGroundContradicts) {
+  LPS_REQUIRE_SHARED_DATA();
+  const std::string source =
+      test::sharedData("kitti_raw/kitti_object/training/velodyne/000000.bin");
+  if (!fs::exists(source)) GTEST_SKIP() << "no KITTI raw scan at " << source;
+  test::TempDir dir;
+  const std::string model = tinyModel(dir);
+  const fs::path velodyne = fs::path(dir.file("raw")) / "sequences" / "00" / "velodyne";
+  fs::create_directories(velodyne);
+  fs::create_symlink(source, velodyne / "000000.bin");
+  auto scan = readKittiBin(source);
+  ASSERT_TRUE(scan);
+  const auto generate = [&](const std::string& out, const std::string& flag) {
+    const test::CommandResult r = test::runCommand(
+        test::lpsBinary() + " pseudo generate --model " + model + " --dataset " +
+        dir.file("raw") + " --out " + dir.file(out) + " --p-limit 0 --json " + flag);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto plain_summary = generate("plain", "");
+  const auto checked_summary = generate("checked", "--ground-consistent");
+  auto plain = readLabelFile(dir.file("plain") + "/sequences/00/labels/000000.label", scan->size());
+  auto checked =
+      readLabelFile(dir.file("checked") + "/sequences/00/labels/000000.label", scan->size());
+  ASSERT_TRUE(plain && checked);
+  // Point by point: the plain label, or 0 where its class and the ground mask disagree.
+  const GroundSegmentation ground = segmentGround(*scan);
+  int64_t contradicted = 0, labelled = 0;
+  for (std::size_t i = 0; i < scan->size(); ++i) {
+    const uint32_t semantic = plain->semantic(i);
+    const bool on_ground = ground.is_ground[i] != 0;
+    const bool disagrees = semantic != 0 && semantic != 70 && isGroundClass(semantic) != on_ground;
+    contradicted += disagrees;
+    ASSERT_EQ(checked->raw(i), disagrees ? 0u : plain->raw(i)) << "point " << i;
+    labelled += checked->raw(i) != 0;
+  }
+  EXPECT_GT(contradicted, 0) << "a random model should put some class on the wrong side";
+  EXPECT_EQ(checked_summary["points_dropped_off_their_ground"], contradicted);
+  EXPECT_EQ(checked_summary["points_labelled"], labelled);
+  EXPECT_EQ(plain_summary["points_dropped_off_their_ground"], 0);
+  EXPECT_EQ(plain_summary["points_labelled"].get<int64_t>() - contradicted, labelled);
+  const auto manifest =
+      nlohmann::json::parse(*readWholeFile(dir.file("checked") + "/manifest.json"));
+  EXPECT_EQ(manifest["counts"]["points_dropped_off_their_ground"], contradicted);
 }
 
 }  // namespace
