@@ -24,7 +24,7 @@ struct SimulateOptions {
   int threads = 1;
   double ego_speed = 8.0;
   double yaw_rate = 0.0;
-  bool no_motion_correction = false;
+  bool motion_correction = false;
   std::string street = "any";
   bool json = false;
   std::string schema_path;
@@ -72,7 +72,7 @@ int runSimulate(const SimulateOptions& o) {
           .setSeed(o.seed)
           .egoSpeed(o.ego_speed)
           .egoYawRate(o.yaw_rate)
-          .motionCorrection(!o.no_motion_correction);
+          .motionCorrection(o.motion_correction);
   const auto start = std::chrono::steady_clock::now();
   SequenceWriteStats total;
   for (std::size_t i = 0; i < sequences.size(); ++i) {
@@ -124,8 +124,9 @@ void addSimulateCommand(CLI::App& app, Runner& run) {
       ->check(CLI::Range(0.0, 40.0));
   cmd->add_option("--yaw-rate", options->yaw_rate, "Ego yaw rate in rad/s")
       ->check(CLI::Range(-1.0, 1.0));
-  cmd->add_flag("--no-motion-correction", options->no_motion_correction,
-                "Keep each point in the frame of its own firing");
+  cmd->add_flag("--motion-correction", options->motion_correction,
+                "Express every point in the mid-sweep frame (default: each in the frame of its "
+                "own firing, as real KITTI files are)");
   cmd->add_option("--street", options->street,
                   "Street kind: any (drawn per sequence), residential, avenue, country");
   addSchemaOption(cmd, options->schema_path);

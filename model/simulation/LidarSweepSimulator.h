@@ -27,8 +27,9 @@ struct GroundPose {
 struct SweepOptions {
   double speed = 0.0;     // ego speed during the sweep, m/s
   double yaw_rate = 0.0;  // rad/s
-  // Express every point in the sensor frame at the moment it faces forward (KITTI odometry's
-  // motion-corrected scans); false keeps each point in the frame of its own firing.
+  // Express every point in the sensor frame at the moment it faces forward; false keeps each
+  // point in the frame of its own firing, which is what real KITTI files look like (see
+  // SequenceSimulationOptions::motion_correction).
   bool motion_correction = true;
   SweepOptions& setSpeed(double v) {
     speed = v;

@@ -22,7 +22,12 @@ struct SequenceSimulationOptions {
   uint64_t seed = 1;
   double ego_speed = 8.0;     // m/s (29 km/h, a typical KITTI city drive)
   double ego_yaw_rate = 0.0;  // rad/s
-  bool motion_correction = true;
+  // Off by default: each point stays in the frame of its own firing, as in real KITTI files.
+  // Corrected points leave yaw gaps at depth edges (near points move more than far ones): rows
+  // 8-23 of simulated scans at 8 m/s had 164-1,038 gaps of over 0.7 degrees from a near point to
+  // a far one and 850-3,060 steps back in yaw, those of the real run (frames 30, 50, 80, about
+  // 10 m/s) 1-9 and 136-220; uncorrected scans have 1-8 and 0.
+  bool motion_correction = false;
   LidarSensorModel sensor;
   StreetSceneOptions scene;  // route length and ego speed are filled in from the above
 
