@@ -10,6 +10,7 @@
 #include "inference/NetworkInput.h"
 #include "inference/PanopticPostProcessing.h"
 #include "inference/StageClock.h"
+#include "inference/TorchThreads.h"
 #include "inference/fusion/PanopticFusion.h"
 #include "inference/weights/NetworkFile.h"
 #include "model/projection/ScanProjector.h"
@@ -62,23 +63,26 @@ Result<Predictor> Predictor::load(const std::string& weights_path, const LabelSc
   impl->options = options;
   impl->classes.things = impl->net.config.thing_classes;
   impl->classes.stuff = impl->net.config.stuffClasses();
+  useIntraOpThreads(options.threads);
   return Predictor(std::move(impl));
 }
 
 const EfficientLpsConfig& Predictor::config() const { return impl_->net.config; }
 const WeightsMetadata& Predictor::metadata() const { return impl_->net.metadata; }
-const PredictorOptions& Predictor::options() const { return impl_->options; }
+PredictorOptions Predictor::options() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->options;
+}
 void Predictor::setOptions(const PredictorOptions& options) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   impl_->options = options;
+  useIntraOpThreads(options.threads);
 }
 
 Result<Prediction> Predictor::predict(const Scan& scan) const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
   if (scan.size() == 0) return badInput("cannot predict an empty scan " + scan.source_path);
   const EfficientLpsConfig& cfg = impl_->net.config;
-  const PredictorOptions& opt = impl_->options;
-  torch::set_num_threads(std::max(1, opt.threads));
+  const PredictorOptions opt = options();  // a copy: setOptions may run meanwhile
   c10::InferenceMode inference_mode;
   Prediction result;
   auto clock = StageClock::now();

@@ -1,8 +1,9 @@
 #pragma once
 // The facade through which the app and the widgets run EfficientLPS (no torch include): load a
 // weights file, then predict(scan) -> per-point panoptic labels in the schema's raw ids, per-point
-// confidence, and the instance list. One Predictor may be shared by threads (calls are
-// serialised); run it off the UI thread.
+// confidence, and the instance list. One Predictor may be shared by threads: predict() calls
+// run concurrently (the network is only read), which is how batch prediction keeps two scans in
+// flight. Run it off the UI thread.
 
 #include <array>
 #include <cstdint>
@@ -23,7 +24,7 @@
 namespace lps::inference {
 
 struct PredictorOptions {
-  int threads = 1;                  // intra-op CPU threads used by predict()
+  int threads = 1;  // LibTorch intra-op threads, a process-wide setting applied by load/setOptions
   bool keep_image_outputs = false;  // fill Prediction::image for the GUI
   ControlParameters controls;
   KnnBackProjectionOptions knn;
@@ -90,7 +91,7 @@ class Predictor {
 
   const EfficientLpsConfig& config() const;
   const WeightsMetadata& metadata() const;
-  const PredictorOptions& options() const;
+  PredictorOptions options() const;
   void setOptions(const PredictorOptions& options);
 
  private:

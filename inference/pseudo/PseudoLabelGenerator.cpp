@@ -9,6 +9,7 @@
 
 #include "inference/NetworkInput.h"
 #include "inference/PanopticPostProcessing.h"
+#include "inference/TorchThreads.h"
 #include "inference/weights/NetworkFile.h"
 #include "model/projection/ScanProjector.h"
 
@@ -75,7 +76,7 @@ Prediction CachedScanInference::predict(const ControlParameters& controls,
                                         bool keep_image_outputs) {
   Impl& s = *impl_;
   PseudoLabelGeneratorState& g = *s.generator;
-  torch::set_num_threads(std::max(1, g.threads));
+  useIntraOpThreads(g.threads);
   c10::InferenceMode inference_mode;
   const EfficientLpsConfig& cfg = g.net.config;
   const InstanceHeadKey key = InstanceHeadKey::of(controls);
@@ -135,7 +136,7 @@ Result<CachedScanInference> PseudoLabelGenerator::prepare(const Scan& scan) cons
   if (scan.size() == 0) return badInput("cannot label an empty scan " + scan.source_path);
   PseudoLabelGeneratorState& g = *state_;
   const EfficientLpsConfig& cfg = g.net.config;
-  torch::set_num_threads(std::max(1, g.threads));
+  useIntraOpThreads(g.threads);
   c10::InferenceMode inference_mode;
   const auto start = std::chrono::steady_clock::now();
   auto s = std::make_unique<CachedScanInference::Impl>();

@@ -1,8 +1,9 @@
-# Sharded batch work: shard split, completeness checks, timing and tally exchange (test_batch),
+# Sharded batch work: shard split, completeness checks, timing and tally exchange, the ordered
+# pipeline (test_batch),
 # and the `lps` commands end to end, with mpirun when it is installed (test_batch_cli).
 lps_add_gtest(test_batch
   SOURCES test_shard_spec.cpp test_output_completeness.cpp test_scan_timings.cpp
-          test_panoptic_tally_file.cpp
+          test_panoptic_tally_file.cpp test_ordered_pipeline.cpp
   LIBS lps_model LABELS unit)
 
 # The CLI tests build a tiny random model (lps_inference) and run the built lps.

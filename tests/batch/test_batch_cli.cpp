@@ -89,6 +89,47 @@ TEST_F(BatchCli, ShardsCoverEveryScanOnceAndTogetherEqualOneProcess) {
   EXPECT_EQ(filesUnder(folder), referenceFiles());
 }
 
+TEST_F(BatchCli, TwoThreadsGiveTheBytesOfOneInTheSameOrder) {
+  // Two scans in flight (the default for --threads 2) and one scan with two operator threads
+  // write what one thread writes, and the log names the scans in list order.
+  for (const std::string& threads : {std::string("2"), std::string("2 --scans-in-flight 1")}) {
+    const std::string folder = out(threads == "2" ? "two_in_flight" : "two_intra_op");
+    const test::CommandResult r = lps(predictArgs(folder) + " --threads " + threads + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = parseJson(r);
+    EXPECT_EQ(j["scans"], kScans);
+    EXPECT_EQ(j["threads"], 2);
+    EXPECT_EQ(j["scans_in_flight"], threads == "2" ? 2 : 1);
+    EXPECT_EQ(j["intra_op_threads"], threads == "2" ? 1 : 2);
+    EXPECT_GT(j["cpu_ms_per_scan"].get<double>(), 0.0);
+    EXPECT_GT(j["scans_per_second"].get<double>(), 0.0);
+    if (threads == "2") {
+      EXPECT_EQ(filesUnder(folder), referenceFiles()) << "--threads " << threads;
+    } else {
+      // Two threads per operator may round the confidences differently; labels stay.
+      const FileSet files = filesUnder(folder);
+      ASSERT_EQ(files.size(), referenceFiles().size());
+      for (const auto& [name, bytes] : files) {
+        if (name.find("/predictions/") != std::string::npos) {
+          EXPECT_EQ(bytes, referenceFiles().at(name)) << name;
+        }
+      }
+    }
+    std::size_t at = 0, logged = 0;
+    for (const auto& [name, bytes] : referenceFiles()) {  // sorted: sequence, then frame
+      const auto slash = name.find("/predictions/");
+      if (slash == std::string::npos) continue;
+      const std::string sequence = fs::path(name.substr(0, slash)).filename().string();
+      const std::string frame = fs::path(name).stem().string();
+      const auto found = r.err.find("predict " + sequence + "/" + frame + " ", at);
+      ASSERT_NE(found, std::string::npos) << sequence << "/" << frame << " after offset " << at;
+      at = found;
+      ++logged;
+    }
+    EXPECT_EQ(logged, kScans);
+  }
+}
+
 TEST_F(BatchCli, KilledJobRerunCompletesTheSetWithoutTruncatedFiles) {
   const std::string folder = out("killed");
   // SIGKILL as soon as the first label file appears.

@@ -2,8 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <optional>
+#include <thread>
+#include <utility>
+
 #include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "inference/TorchThreads.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
@@ -105,6 +111,94 @@ TEST(Predictor, RefusesAModelMadeForAnotherSchema) {
   EXPECT_NE(other_class.message().find("class 9 is 'road', schema semantic-kitti has 'street'"),
             std::string::npos)
       << other_class.message();
+}
+
+// Same bits, not just the same values within a tolerance.
+template <class T>
+bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Predictor, ConcurrentCallsGiveTheBitsOfOneAtATime) {
+  // Batch prediction keeps two scans in flight on one Predictor: the bundled model on the three
+  // real scans, predicted one after the other and then from two threads at once (each thread
+  // its own scans, several rounds), must give identical labels, confidences and vote shares.
+  LPS_REQUIRE_SHARED_DATA();
+  auto schema = LabelSchema::load(defaultSchemaPath());
+  ASSERT_TRUE(schema);
+  auto predictor = Predictor::load(resourcePath("models/efficientlps-lite.h5"), *schema,
+                                   PredictorOptions().setThreads(1));
+  ASSERT_TRUE(predictor) << predictor.message();
+  EXPECT_EQ(intraOpThreads(), 1);
+  std::vector<Scan> scans;
+  for (const char* frame : {"000000", "000001", "000002"}) {
+    auto scan = readKittiBin(
+        test::sharedData(std::string("semantickitti/sequences/00/velodyne/") + frame + ".bin"));
+    ASSERT_TRUE(scan) << scan.message();
+    scans.push_back(std::move(*scan));
+  }
+  std::vector<Prediction> sequential;
+  for (const Scan& scan : scans) {
+    auto p = predictor->predict(scan);
+    ASSERT_TRUE(p) << p.message();
+    sequential.push_back(std::move(*p));
+  }
+  // Thread t predicts scans t, t+2, ... of a list that runs over the scans twice.
+  const std::size_t jobs = 2 * scans.size();
+  std::vector<std::optional<Prediction>> concurrent(jobs);
+  auto worker = [&](std::size_t first) {
+    for (std::size_t j = first; j < jobs; j += 2) {
+      auto p = predictor->predict(scans[j % scans.size()]);
+      if (p) concurrent[j] = std::move(*p);
+    }
+  };
+  std::thread other(worker, 1);
+  worker(0);
+  other.join();
+  for (std::size_t j = 0; j < jobs; ++j) {
+    ASSERT_TRUE(concurrent[j].has_value()) << "job " << j;
+    const Prediction& want = sequential[j % scans.size()];
+    EXPECT_EQ(concurrent[j]->labels, want.labels) << "job " << j;
+    EXPECT_TRUE(sameBytes(concurrent[j]->confidence, want.confidence)) << "job " << j;
+    EXPECT_TRUE(sameBytes(concurrent[j]->vote_share, want.vote_share)) << "job " << j;
+    EXPECT_EQ(concurrent[j]->instances.size(), want.instances.size()) << "job " << j;
+  }
+}
+
+TEST(Predictor, ThreadsAreAProcessSettingAppliedByLoadAndSetOptions) {
+  auto schema = LabelSchema::load(defaultSchemaPath());
+  ASSERT_TRUE(schema);
+  test::TempDir dir;
+  const std::string model = dir.file("lite.h5");
+  auto config = EfficientLpsConfig::lite();
+  config.setInputSize(64, 128).setProjection(64, 128);
+  ASSERT_TRUE(createRandomModel(config, *schema, 4, model));
+  auto predictor = Predictor::load(model, *schema, PredictorOptions().setThreads(2));
+  ASSERT_TRUE(predictor);
+  EXPECT_EQ(intraOpThreads(), 2);
+  predictor->setOptions(PredictorOptions().setThreads(1));
+  EXPECT_EQ(intraOpThreads(), 1);
+  EXPECT_EQ(predictor->options().threads, 1);
+  useIntraOpThreads(0);  // at least one
+  EXPECT_EQ(intraOpThreads(), 1);
+}
+
+TEST(PredictionThreads, OneScanInFlightPerThreadUnlessFewerScansOrFixed) {
+  auto split = [](int threads, std::size_t scans, int in_flight) {
+    const PredictionThreads t = splitPredictionThreads(threads, scans, in_flight);
+    return std::make_pair(t.scans_in_flight, t.intra_op);
+  };
+  using P = std::pair<int, int>;
+  EXPECT_EQ(split(1, 10, 0), P(1, 1));
+  EXPECT_EQ(split(2, 10, 0), P(2, 1));
+  EXPECT_EQ(split(4, 10, 0), P(4, 1));
+  EXPECT_EQ(split(2, 1, 0), P(1, 2));  // one scan: both threads on its operators
+  EXPECT_EQ(split(4, 2, 0), P(2, 2));
+  EXPECT_EQ(split(2, 10, 1), P(1, 2));  // fixed: one in flight, two intra-op threads
+  EXPECT_EQ(split(4, 10, 3), P(3, 1));
+  EXPECT_EQ(split(2, 10, 5), P(2, 1));  // never more in flight than threads
+  EXPECT_EQ(split(0, 10, 0), P(1, 1));
+  EXPECT_EQ(split(2, 0, 0), P(2, 1));  // unknown count: as for many
 }
 
 }  // namespace

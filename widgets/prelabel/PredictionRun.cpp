@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "inference/TorchThreads.h"
+#include "model/batch/OrderedPipeline.h"
 #include "model/prelabel/PredictionFiles.h"
 
 namespace lps {
@@ -64,44 +66,50 @@ void PredictionRun::work(std::string model_path, std::vector<PredictionJob> jobs
     emit finished(false, QString::fromStdString(predictor.message()));
     return;
   }
+  // A sequence keeps one scan in flight per thread; the files and signals still come in job
+  // order (runOrderedPipeline), so what the UI sees is as with one scan at a time.
+  const inference::PredictionThreads split =
+      inference::splitPredictionThreads(options_.threads, jobs.size());
+  inference::useIntraOpThreads(split.intra_op);
   const Clock::time_point begin = Clock::now();
-  for (int done = 0; done < total; ++done) {
-    if (cancel_) {
-      emit finished(true, QString());
-      return;
-    }
-    const PredictionJob& job = jobs[static_cast<std::size_t>(done)];
+  const auto produce = [&](std::size_t i) -> Result<std::shared_ptr<ScanPrediction>> {
+    const PredictionJob& job = jobs[i];
     std::shared_ptr<const Scan> scan = job.scan;
     if (!scan) {
       Result<Scan> read = SemanticKittiDataset::loadScan(job.entry);
-      if (!read) {
-        emit finished(false, QString::fromStdString(read.message()));
-        return;
-      }
+      if (!read) return read.error();
       scan = std::make_shared<const Scan>(std::move(read.value()));
     }
     Result<inference::Prediction> predicted = predictor.value()->predict(*scan);
-    if (!predicted) {
-      emit finished(false,
-                    QString::fromStdString(job.entry.scan_path + ": " + predicted.message()));
-      return;
-    }
+    if (!predicted) return badInput(job.entry.scan_path + ": " + predicted.message());
     auto result = std::make_shared<ScanPrediction>();
     result->labels = std::move(predicted->labels);
     result->confidence = std::move(predicted->confidence);
     result->vote_share = std::move(predicted->vote_share);
+    return result;
+  };
+  const auto consume = [&](std::size_t i, std::shared_ptr<ScanPrediction>&& result) -> Status {
+    const PredictionJob& job = jobs[i];
     if (write_files_) {
-      if (Status written = writePredictionFiles(job.entry, *result); !written) {
-        emit finished(false, QString::fromStdString(written.message()));
-        return;
-      }
+      if (Status written = writePredictionFiles(job.entry, *result); !written) return written;
     }
     emit scanPredicted(job.index, std::move(result));
+    const int done = static_cast<int>(i) + 1;
     const double elapsed = std::chrono::duration<double>(Clock::now() - begin).count();
-    emit progress(done + 1, total, elapsed / (done + 1) * (total - done - 1));
-    if (scan_done_hook_) scan_done_hook_(done + 1);
+    emit progress(done, total, elapsed / done * (total - done));
+    if (scan_done_hook_) scan_done_hook_(done);
+    return Status::ok();
+  };
+  auto end = runOrderedPipeline<std::shared_ptr<ScanPrediction>>(
+      jobs.size(), produce, consume,
+      OrderedPipelineOptions().setWorkers(split.scans_in_flight).setCancelled([this] {
+        return cancel_.load();
+      }));
+  if (!end) {
+    emit finished(false, QString::fromStdString(end.message()));
+    return;
   }
-  emit finished(false, QString());
+  emit finished(end->cancelled, QString());
 }
 
 }  // namespace lps

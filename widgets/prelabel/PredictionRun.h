@@ -1,7 +1,8 @@
 #pragma once
 // Runs the network over a list of scans off the UI thread: loads the model file once (kept for
-// the next run while the path stays the same), predicts scan after scan, reports progress with
-// an ETA and each scan's result, and stops between two scans when cancelled (a lite-model scan
+// the next run while the path stays the same), predicts the scans (a sequence with one scan in
+// flight per predictor thread, as `lps predict` does), reports progress with an ETA and each
+// scan's result in job order, and stops between two scans when cancelled (a lite-model scan
 // takes about 0.6 s, so a cancel is honoured well within a second).
 
 #include <QFuture>

@@ -2,7 +2,10 @@
 // PREDDIR/sequences/NN/predictions/NNNNNN.label that `lps eval` reads.
 // Batch use: --shard K/N (or the MPI rank under mpirun) does only part of the sorted scan list;
 // scans whose outputs are already complete are skipped unless --force; rank 0 gathers every
-// rank's per-scan timings for the summary.
+// rank's per-scan timings for the summary. Within a process, --threads N keeps N scans in flight
+// (reading, network and post-processing of one overlap with the others'), written in list order.
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
@@ -14,6 +17,8 @@
 #include "app/lps/ProcessGroup.h"
 #include "app/lps/Subcommands.h"
 #include "inference/Predictor.h"
+#include "inference/TorchThreads.h"
+#include "model/batch/OrderedPipeline.h"
 #include "model/batch/OutputCompleteness.h"
 #include "model/batch/ScanTimings.h"
 #include "model/io/AtomicFile.h"
@@ -32,6 +37,7 @@ struct PredictOptions {
   std::string out;
   std::string schema_path;
   int threads = 1;
+  int scans_in_flight = 0;  // 0: as splitPredictionThreads decides
   bool json = false;
   BatchShardOptions batch;
 };
@@ -87,41 +93,62 @@ struct PredictShardReport {
   std::vector<ScanTiming> timings;  // scans predicted in this run
 };
 
+// One scan's prediction on its way from a worker to the writer.
+struct PredictedScan {
+  inference::Prediction prediction;
+  ScanTiming timing;
+};
+
+Status writePrediction(const PredictOptions& o, const ScanEntry& entry,
+                       const inference::Prediction& prediction) {
+  const std::string sequence_dir = o.out + "/sequences/" + entry.sequence;
+  for (const char* sub : {"/predictions", "/confidence"}) {
+    if (Status s = ensureFolder(sequence_dir + sub); !s) return s;
+  }
+  const ScanOutputs files = outputsOf(o, entry);
+  if (Status s = writeConfidenceFile(files.confidence, prediction); !s) return s;
+  return writeLabelFile(files.labels, prediction.labels);
+}
+
+// Reading and prediction run on `scans_in_flight` workers; writing and the log lines follow in
+// list order on this thread, so the files and the log are those of a plain loop.
 Status predictShard(const PredictOptions& o, const inference::Predictor& predictor,
                     const std::vector<ScanEntry>& scans, const ShardSpec& shard,
-                    const std::string& prefix, PredictShardReport& report) {
+                    const std::string& prefix, int scans_in_flight, PredictShardReport& report) {
   const std::vector<std::size_t> positions = shardPositions(scans.size(), shard);
-  std::size_t done = 0;
-  for (std::size_t i : positions) {
-    const ScanEntry& entry = scans[i];
-    ++done;
-    if (!o.batch.force && outputsComplete(o, entry)) {
+  std::vector<std::size_t> todo;  // into positions
+  for (std::size_t k = 0; k < positions.size(); ++k) {
+    if (!o.batch.force && outputsComplete(o, scans[positions[k]])) {
       ++report.skipped;
-      continue;
+    } else {
+      todo.push_back(k);
     }
+  }
+  const auto produce = [&](std::size_t t) -> Result<PredictedScan> {
+    const ScanEntry& entry = scans[positions[todo[t]]];
     auto scan = SemanticKittiDataset::loadScan(entry);
     if (!scan) return scan.error();
     const auto start = Clock::now();
     auto prediction = predictor.predict(*scan);
     if (!prediction) return prediction.error();
-    const auto& t = prediction->timings;
-    report.timings.push_back(
-        {std::chrono::duration<double, std::milli>(Clock::now() - start).count(), t.projection_ms,
-         t.network_ms, t.fusion_ms, t.backprojection_ms});
-
-    const std::string sequence_dir = o.out + "/sequences/" + entry.sequence;
-    for (const char* sub : {"/predictions", "/confidence"}) {
-      if (Status s = ensureFolder(sequence_dir + sub); !s) return s;
-    }
-    const ScanOutputs files = outputsOf(o, entry);
-    if (Status s = writeConfidenceFile(files.confidence, *prediction); !s) return s;
-    if (Status s = writeLabelFile(files.labels, prediction->labels); !s) return s;
+    const auto& st = prediction->timings;
+    const ScanTiming timing{std::chrono::duration<double, std::milli>(Clock::now() - start).count(),
+                            st.projection_ms, st.network_ms, st.fusion_ms, st.backprojection_ms};
+    return PredictedScan{std::move(*prediction), timing};
+  };
+  const auto consume = [&](std::size_t t, PredictedScan&& done) -> Status {
+    const ScanEntry& entry = scans[positions[todo[t]]];
+    if (Status s = writePrediction(o, entry, done.prediction); !s) return s;
+    report.timings.push_back(done.timing);
     std::cerr << "lps: " << prefix << "predict " << entry.sequence << "/" << entry.frame << " ("
-              << done << "/" << positions.size() << ") "
-              << static_cast<int>(report.timings.back().total_ms) << " ms, "
-              << prediction->instances.size() << " instances\n";
-  }
-  return Status::ok();
+              << todo[t] + 1 << "/" << positions.size() << ") "
+              << static_cast<int>(done.timing.total_ms) << " ms, "
+              << done.prediction.instances.size() << " instances\n";
+    return Status::ok();
+  };
+  auto end = runOrderedPipeline<PredictedScan>(
+      todo.size(), produce, consume, OrderedPipelineOptions().setWorkers(scans_in_flight));
+  return end.status();
 }
 
 std::string encodeShardReport(const Status& status, const PredictShardReport& report) {
@@ -140,8 +167,22 @@ Status addShardReport(const std::string& who, const std::string& body, PredictSh
   return Status::ok();
 }
 
+// What this process spent: its thread split and CPU seconds (every thread, user and system).
+struct RunResources {
+  inference::PredictionThreads threads;
+  double cpu_seconds = 0;
+};
+
+double processCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 void printSummary(const PredictOptions& o, std::size_t scans_in_list, const ShardSpec& shard,
-                  int ranks, const PredictShardReport& all, double wall_seconds) {
+                  int ranks, const PredictShardReport& all, double wall_seconds,
+                  const RunResources& resources) {
   const TimingSummary t = summariseTimings(all.timings);
   const double per_second = wall_seconds > 0 ? t.scans / wall_seconds : 0.0;
   if (o.json) {
@@ -159,6 +200,13 @@ void printSummary(const PredictOptions& o, std::size_t scans_in_list, const Shar
     j["ms_network"] = t.network_mean_ms;
     j["ms_fusion"] = t.fusion_mean_ms;
     j["ms_backprojection"] = t.backprojection_mean_ms;
+    j["threads"] = o.threads;
+    j["scans_in_flight"] = resources.threads.scans_in_flight;
+    j["intra_op_threads"] = resources.threads.intra_op;
+    if (ranks == 1) {  // the CPU time of this process only
+      j["cpu_seconds"] = resources.cpu_seconds;
+      j["cpu_ms_per_scan"] = t.scans > 0 ? 1000.0 * resources.cpu_seconds / t.scans : 0.0;
+    }
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "scans               " << t.scans << " predicted, " << all.skipped
@@ -172,7 +220,13 @@ void printSummary(const PredictOptions& o, std::size_t scans_in_list, const Shar
               << "stages (mean ms)    projection " << t.projection_mean_ms << ", network "
               << t.network_mean_ms << ", fusion " << t.fusion_mean_ms << ", back-projection "
               << t.backprojection_mean_ms << "\n"
-              << "predictions in      " << o.out << "/sequences/NN/predictions\n";
+              << "threads             " << resources.threads.scans_in_flight
+              << " scans in flight x " << resources.threads.intra_op << " intra-op\n";
+    if (ranks == 1 && t.scans > 0) {
+      std::cout << "CPU time            " << 1000.0 * resources.cpu_seconds / t.scans
+                << " ms per scan (" << resources.cpu_seconds << " s in all)\n";
+    }
+    std::cout << "predictions in      " << o.out << "/sequences/NN/predictions\n";
   }
 }
 
@@ -185,16 +239,6 @@ int runPredict(const PredictOptions& o) {
   if (status && o.threads < 1) status = badInput("--threads must be at least 1");
   auto schema = loadSchema(o.schema_path);
   if (status && !schema) status = schema.error();
-  std::optional<inference::Predictor> predictor;
-  if (status) {
-    auto loaded = inference::Predictor::load(o.model, *schema,
-                                             inference::PredictorOptions().setThreads(o.threads));
-    if (loaded) {
-      predictor.emplace(std::move(*loaded));
-    } else {
-      status = loaded.error();
-    }
-  }
   std::vector<ScanEntry> scans;
   if (status) {
     auto dataset =
@@ -206,16 +250,36 @@ int runPredict(const PredictOptions& o) {
       status = dataset.error();
     }
   }
+  RunResources resources;
+  if (status && shard) {
+    resources.threads = inference::splitPredictionThreads(
+        o.threads, shardPositions(scans.size(), *shard).size(), o.scans_in_flight);
+  }
+  std::optional<inference::Predictor> predictor;
+  if (status) {
+    auto loaded = inference::Predictor::load(
+        o.model, *schema, inference::PredictorOptions().setThreads(resources.threads.intra_op));
+    if (loaded) {
+      predictor.emplace(std::move(*loaded));
+    } else {
+      status = loaded.error();
+    }
+  }
 
   group.barrier();  // the throughput clock starts when every rank has its model
   const auto start = Clock::now();
+  const double cpu_start = processCpuSeconds();
   PredictShardReport mine;
-  if (status) status = predictShard(o, *predictor, scans, *shard, rankPrefix(group), mine);
+  if (status) {
+    status = predictShard(o, *predictor, scans, *shard, rankPrefix(group),
+                          resources.threads.scans_in_flight, mine);
+  }
+  resources.cpu_seconds = processCpuSeconds() - cpu_start;
   if (!group.communicates()) {
     // Ranks from the environment without MPI: each reports its own part.
     if (!status) return fail(status.error());
     printSummary(o, scans.size(), *shard, 1, mine,
-                 std::chrono::duration<double>(Clock::now() - start).count());
+                 std::chrono::duration<double>(Clock::now() - start).count(), resources);
     return kSuccess;
   }
   const std::vector<std::string> reports = group.gatherOnRoot(encodeShardReport(status, mine));
@@ -229,7 +293,7 @@ int runPredict(const PredictOptions& o) {
         return addShardReport(who, body, all);
       });
   if (!combined) return fail(combined.error());
-  printSummary(o, scans.size(), *shard, group.size(), all, wall_seconds);
+  printSummary(o, scans.size(), *shard, group.size(), all, wall_seconds, resources);
   return kSuccess;
 }
 
@@ -244,7 +308,11 @@ void addPredictCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--sequences", o->sequences,
                   "Comma-separated sequences, e.g. 00,08 (default: all)");
   cmd->add_option("--out", o->out, "Output folder PREDDIR")->required();
-  cmd->add_option("--threads", o->threads, "CPU threads for the network (default 1)");
+  cmd->add_option("--threads", o->threads,
+                  "CPU threads (default 1); by default one scan in flight per thread");
+  cmd->add_option("--scans-in-flight", o->scans_in_flight,
+                  "Scans predicted at once (default: --threads); the threads left over go to "
+                  "each operator");
   addSchemaOption(cmd, o->schema_path);
   cmd->add_flag("--json", o->json, "Print timings as one JSON object");
   o->batch.addOptions(*cmd, /*resumable=*/true);
