@@ -351,6 +351,37 @@ TEST_F(PrelabelWindow, CancelStopsASequencePredictionBeforeTheNextScan) {
   EXPECT_TRUE(window_->currentScan()->hasPrediction());  // the layer follows the scan
 }
 
+TEST_F(PrelabelWindow, TwoThreadsPredictTwoScansAtOnceWithTheResultsOfOne) {
+  // Two predictor threads on a sequence: two scans in flight, one operator thread each. The
+  // results arrive in scan order and are, bit for bit, what one thread predicts.
+  prelabel_->run()->setPredictorOptions(
+      inference::PredictorOptions(prelabel_->run()->predictorOptions()).setThreads(2));
+  QSignalSpy predicted(prelabel_->run(), &PredictionRun::scanPredicted);
+  QSignalSpy finished(prelabel_, &Prelabelling::predictionFinished);
+  ASSERT_TRUE(prelabel_->predictSequence());
+  ASSERT_TRUE(finished.wait(120000));
+  ASSERT_EQ(finished.front().at(1).toString(), QString());
+  ASSERT_EQ(predicted.count(), kScans);
+  for (int k = 0; k < kScans; ++k) EXPECT_EQ(predicted.at(k).at(0).toInt(), k);
+  ASSERT_EQ(prelabel_->layer().size(), static_cast<std::size_t>(kScans));
+
+  auto one_thread = inference::Predictor::load(
+      modelPath(), window_->schema(),
+      inference::PredictorOptions(prelabel_->run()->predictorOptions()).setThreads(1));
+  ASSERT_TRUE(one_thread) << one_thread.message();
+  for (int k = 0; k < kScans; ++k) {
+    auto scan = SemanticKittiDataset::loadScan(window_->catalogue()->entry(k));
+    ASSERT_TRUE(scan);
+    auto expected = one_thread->predict(*scan);
+    ASSERT_TRUE(expected) << expected.message();
+    ScanPredictionPtr layer = prelabel_->layer().find(static_cast<std::size_t>(k));
+    ASSERT_NE(layer, nullptr) << "scan " << k;
+    EXPECT_EQ(layer->labels, expected->labels) << "scan " << k;
+    EXPECT_EQ(layer->confidence, expected->confidence) << "scan " << k;
+    EXPECT_EQ(layer->vote_share, expected->vote_share) << "scan " << k;
+  }
+}
+
 TEST_F(PrelabelWindow, AMissingModelIsReportedAndNothingRuns) {
   QSignalSpy errors(window_->errors(), &ErrorReporter::errorOccurred);
   prelabel_->setModelPath(QString::fromStdString(dir_->file("absent.h5")));
