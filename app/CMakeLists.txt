@@ -1,5 +1,5 @@
 add_library(lps_cli_support STATIC lps/CliSupport.cpp lps/ScanInput.cpp lps/ProcessGroup.cpp
-            lps/BatchSharding.cpp lps/StatsReport.cpp lps/AssistInput.cpp)
+            lps/BatchSharding.cpp lps/BatchMemory.cpp lps/StatsReport.cpp lps/AssistInput.cpp)
 target_link_libraries(lps_cli_support PUBLIC lps_model CLI11::CLI11 nlohmann_json::nlohmann_json)
 # MPI (Debian's OpenMPI): `mpirun -np N lps predict|eval ...` shards by rank and gathers figures
 # on rank 0 (lps/ProcessGroup.cpp). Without it --shard K/N still splits the work. VTK's config

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "app/lps/BatchMemory.h"
 #include "app/lps/BatchSharding.h"
 #include "app/lps/CliSupport.h"
 #include "app/lps/ProcessGroup.h"
@@ -231,6 +232,7 @@ void printSummary(const PredictOptions& o, std::size_t scans_in_list, const Shar
 }
 
 int runPredict(const PredictOptions& o) {
+  keepFreedMemoryForReuse();
   ProcessGroup group;
   // Every rank reaches the barrier and the gather, errors included, so none waits forever.
   Status status = Status::ok();
