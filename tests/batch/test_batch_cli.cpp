@@ -1,6 +1,7 @@
 // Sharded batch work end to end with the built `lps`: --shard covers every scan once and gives
 // the bytes of one process, mpirun -np 2 gives the same predictions and `lps eval` figures, a
-// killed job re-run completes the set, --force redoes, and eval tallies merge exactly.
+// killed job re-run completes the set, --force redoes, and eval tallies merge exactly; two scans
+// in flight (--threads 2) write the bytes of one thread and stop at a bad scan where it would.
 // A simulated dataset (lps simulate) and a tiny random-weight model keep it fast.
 
 #include <chrono>
@@ -127,6 +128,34 @@ TEST_F(BatchCli, TwoThreadsGiveTheBytesOfOneInTheSameOrder) {
       ++logged;
     }
     EXPECT_EQ(logged, kScans);
+  }
+}
+
+TEST_F(BatchCli, WithTwoScansInFlightABadScanStopsTheRunWhereOneThreadWould) {
+  // The third scan of the list is truncated: the two before it are written as one thread writes
+  // them, nothing after it, and the error names the file.
+  const std::string data = out("broken_data");
+  fs::copy(dataset(), data, fs::copy_options::recursive);
+  auto opened = SemanticKittiDataset::open(data);
+  ASSERT_TRUE(opened) << opened.message();
+  const std::vector<ScanEntry> list = opened->allScans();
+  ASSERT_EQ(list.size(), kScans);
+  fs::resize_file(list[2].scan_path, 7);  // not a whole point
+  const std::string folder = out("broken_pred");
+  const test::CommandResult r = lps("predict --model " + model() + " --dataset " + data +
+                                    " --out " + folder + " --threads 2");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(list[2].scan_path), std::string::npos) << r.err;
+  const FileSet files = filesUnder(folder);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string name =
+        "sequences/" + list[k].sequence + "/predictions/" + list[k].frame + ".label";
+    if (k < 2) {
+      ASSERT_EQ(files.count(name), 1u) << name;
+      EXPECT_EQ(files.at(name), referenceFiles().at(name)) << name;
+    } else {
+      EXPECT_EQ(files.count(name), 0u) << name;
+    }
   }
 }
 
