@@ -1,6 +1,7 @@
 // Sharded batch work end to end with the built `lps`: --shard covers every scan once and gives
 // the bytes of one process, mpirun -np 2 gives the same predictions and `lps eval` figures, a
-// killed job re-run completes the set, --force redoes, and eval tallies merge exactly.
+// killed job re-run completes the set, --force redoes, and eval tallies merge exactly; two scans
+// in flight (--threads 2) write the bytes of one thread and stop at a bad scan where it would.
 // A simulated dataset (lps simulate) and a tiny random-weight model keep it fast.
 
 #include <chrono>
@@ -87,6 +88,75 @@ TEST_F(BatchCli, ShardsCoverEveryScanOnceAndTogetherEqualOneProcess) {
     before = now;
   }
   EXPECT_EQ(filesUnder(folder), referenceFiles());
+}
+
+TEST_F(BatchCli, TwoThreadsGiveTheBytesOfOneInTheSameOrder) {
+  // Two scans in flight (the default for --threads 2) and one scan with two operator threads
+  // write what one thread writes, and the log names the scans in list order.
+  for (const std::string& threads : {std::string("2"), std::string("2 --scans-in-flight 1")}) {
+    const std::string folder = out(threads == "2" ? "two_in_flight" : "two_intra_op");
+    const test::CommandResult r = lps(predictArgs(folder) + " --threads " + threads + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = parseJson(r);
+    EXPECT_EQ(j["scans"], kScans);
+    EXPECT_EQ(j["threads"], 2);
+    EXPECT_EQ(j["scans_in_flight"], threads == "2" ? 2 : 1);
+    EXPECT_EQ(j["intra_op_threads"], threads == "2" ? 1 : 2);
+    EXPECT_GT(j["cpu_ms_per_scan"].get<double>(), 0.0);
+    EXPECT_GT(j["scans_per_second"].get<double>(), 0.0);
+    if (threads == "2") {
+      EXPECT_EQ(filesUnder(folder), referenceFiles()) << "--threads " << threads;
+    } else {
+      // Two threads per operator may round the confidences differently; labels stay.
+      const FileSet files = filesUnder(folder);
+      ASSERT_EQ(files.size(), referenceFiles().size());
+      for (const auto& [name, bytes] : files) {
+        if (name.find("/predictions/") != std::string::npos) {
+          EXPECT_EQ(bytes, referenceFiles().at(name)) << name;
+        }
+      }
+    }
+    std::size_t at = 0, logged = 0;
+    for (const auto& [name, bytes] : referenceFiles()) {  // sorted: sequence, then frame
+      const auto slash = name.find("/predictions/");
+      if (slash == std::string::npos) continue;
+      const std::string sequence = fs::path(name.substr(0, slash)).filename().string();
+      const std::string frame = fs::path(name).stem().string();
+      const auto found = r.err.find("predict " + sequence + "/" + frame + " ", at);
+      ASSERT_NE(found, std::string::npos) << sequence << "/" << frame << " after offset " << at;
+      at = found;
+      ++logged;
+    }
+    EXPECT_EQ(logged, kScans);
+  }
+}
+
+TEST_F(BatchCli, WithTwoScansInFlightABadScanStopsTheRunWhereOneThreadWould) {
+  // The third scan of the list is truncated: the two before it are written as one thread writes
+  // them, nothing after it, and the error names the file.
+  const std::string data = out("broken_data");
+  fs::copy(dataset(), data, fs::copy_options::recursive);
+  auto opened = SemanticKittiDataset::open(data);
+  ASSERT_TRUE(opened) << opened.message();
+  const std::vector<ScanEntry> list = opened->allScans();
+  ASSERT_EQ(list.size(), kScans);
+  fs::resize_file(list[2].scan_path, 7);  // not a whole point
+  const std::string folder = out("broken_pred");
+  const test::CommandResult r = lps("predict --model " + model() + " --dataset " + data +
+                                    " --out " + folder + " --threads 2");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(list[2].scan_path), std::string::npos) << r.err;
+  const FileSet files = filesUnder(folder);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string name =
+        "sequences/" + list[k].sequence + "/predictions/" + list[k].frame + ".label";
+    if (k < 2) {
+      ASSERT_EQ(files.count(name), 1u) << name;
+      EXPECT_EQ(files.at(name), referenceFiles().at(name)) << name;
+    } else {
+      EXPECT_EQ(files.count(name), 0u) << name;
+    }
+  }
 }
 
 TEST_F(BatchCli, KilledJobRerunCompletesTheSetWithoutTruncatedFiles) {
