@@ -1,5 +1,7 @@
 #include "model/assist/GroundSegmentation.h"
 
+#include "model/assist/VerticalFeet.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -340,6 +342,9 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
         if (dist < o.plane_distance) out.is_ground[i] = 1;
       }
     }
+  }
+  if (o.upright_lean_degrees > 0.f) {
+    clearVerticalFeet(scan, out.is_ground, VerticalFeetOptions().maxLeanDegrees(o.upright_lean_degrees));
   }
   if (o.foot_cell > 0.f) clearStandingFeet(pts, o, out.is_ground);
   return out;

@@ -6,7 +6,8 @@
 // above the sensor's own ground and is not flat. The elevation limits adapt to the scan: they
 // start from the sensor height (estimated from the scan when not given) and follow the bins that
 // were accepted with certainty. Last, the feet of walls, fences and wheels, which a plane band
-// cannot tell from the ground, are taken out column by column. Pure function of the scan; no state
+// cannot tell from the ground, are taken out: along the beams (a point with an upright surface
+// right above it) and column by column. Pure function of the scan; no state
 // carries between scans.
 
 #include <array>
@@ -57,6 +58,10 @@ struct GroundSegmentationOptions {
   float foot_start = 0.3f;
   float foot_height = 0.5f;
   float foot_lift = 0.05f;
+  // Before that, ground points on upright surfaces are found along the beams (VerticalFeet.h):
+  // the step to the point's next beam up leans at most this many degrees from the vertical
+  // (0 = off). Chosen on simulated sequences (README).
+  float upright_lean_degrees = 20.f;
   // Adaptive limit per near ring: mean + this many standard deviations of the elevation of the
   // bins accepted there, never above the initial limit.
   float adaptive_sigmas = 2.f;
@@ -83,6 +88,10 @@ struct GroundSegmentationOptions {
   }
   GroundSegmentationOptions& footCell(float v) {
     foot_cell = v;
+    return *this;
+  }
+  GroundSegmentationOptions& uprightLeanDegrees(float v) {
+    upright_lean_degrees = v;
     return *this;
   }
   GroundSegmentationOptions& minUpright(float v) {

@@ -1,0 +1,37 @@
+#pragma once
+// Ground points that are really the bottom of an upright surface (a wall, a fence, a car's
+// side), found along the beams: a laser's next beam up at the same bearing hits the same thing
+// right above the point when the point lies on something upright, at about the same horizontal
+// range, while on open ground it lands much further out. So a ground point whose upper beam
+// neighbour is not ground, higher, and at nearly the same horizontal range is on an upright
+// surface, and so are the ground points straight below it found the same way. Works at any range
+// (the beams' spacing, not a fixed cell, sets the neighbourhood), so it also reaches the feet
+// of far buildings that a plane band takes in.
+
+#include <cstdint>
+#include <vector>
+
+#include "model/core/Scan.h"
+
+namespace lps {
+
+struct VerticalFeetOptions {
+  // A step from a point to its upper neighbour counts as upright when it leans at most this
+  // far from the vertical (degrees) and rises at least `min_rise` metres (sensor noise).
+  float max_lean_degrees = 20.f;
+  float min_rise = 0.02f;
+  int image_width = 2048;    // columns of the beam image (KITTI's HDL-64 fires ~2,000 per turn)
+  int expected_rows = 64;    // rows of an unfolded scan without laser indices
+  int min_rows = 16;         // fewer beams found: the scan order is unknown, nothing changes
+
+  VerticalFeetOptions& maxLeanDegrees(float v) {
+    max_lean_degrees = v;
+    return *this;
+  }
+};
+
+// Clears `is_ground` for the points on upright surfaces; returns how many it cleared.
+std::size_t clearVerticalFeet(const Scan& scan, std::vector<uint8_t>& is_ground,
+                              const VerticalFeetOptions& options = {});
+
+}  // namespace lps
