@@ -344,7 +344,10 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
     }
   }
   if (o.upright_lean_degrees > 0.f) {
-    clearVerticalFeet(scan, out.is_ground, VerticalFeetOptions().maxLeanDegrees(o.upright_lean_degrees));
+    clearVerticalFeet(scan, out.is_ground,
+                      VerticalFeetOptions()
+                          .maxLeanDegrees(o.upright_lean_degrees)
+                          .minHeight(o.upright_min_height));
   }
   if (o.foot_cell > 0.f) clearStandingFeet(pts, o, out.is_ground);
   return out;

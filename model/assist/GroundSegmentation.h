@@ -62,6 +62,7 @@ struct GroundSegmentationOptions {
   // the step to the point's next beam up leans at most this many degrees from the vertical
   // (0 = off). Chosen on simulated sequences (README).
   float upright_lean_degrees = 20.f;
+  float upright_min_height = 0.25f;  // how high that surface must reach (not a curb)
   // Adaptive limit per near ring: mean + this many standard deviations of the elevation of the
   // bins accepted there, never above the initial limit.
   float adaptive_sigmas = 2.f;

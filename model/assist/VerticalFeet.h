@@ -20,12 +20,19 @@ struct VerticalFeetOptions {
   // far from the vertical (degrees) and rises at least `min_rise` metres (sensor noise).
   float max_lean_degrees = 20.f;
   float min_rise = 0.02f;
+  // The upright surface must reach this high above the point, climbed beam by beam: a curb's
+  // riser (part of the sidewalk) stops lower.
+  float min_height = 0.25f;
   int image_width = 2048;    // columns of the beam image (KITTI's HDL-64 fires ~2,000 per turn)
   int expected_rows = 64;    // rows of an unfolded scan without laser indices
-  int min_rows = 16;         // fewer beams found: the scan order is unknown, nothing changes
+  int min_rows = 16;  // fewer beams found (or more than expected_rows): nothing changes
 
   VerticalFeetOptions& maxLeanDegrees(float v) {
     max_lean_degrees = v;
+    return *this;
+  }
+  VerticalFeetOptions& minHeight(float v) {
+    min_height = v;
     return *this;
   }
 };

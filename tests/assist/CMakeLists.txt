@@ -1,5 +1,5 @@
 lps_add_gtest(test_assist
-  SOURCES test_ground_segmentation.cpp test_object_clusters.cpp
+  SOURCES test_ground_segmentation.cpp test_object_clusters.cpp test_vertical_feet.cpp
   LIBS lps_model LABELS unit data)
 
 # Runs the built `lps` binary.

@@ -7,6 +7,7 @@
 #include "model/assist/GroundScore.h"
 #include "model/assist/GroundSegmentation.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "tests/assist/BeamScene.h"
 #include "tests/assist/HandMadeGround.h"
 #include "tests/support/TestData.h"
 
@@ -105,6 +106,39 @@ TEST(GroundSegmentation, TheFootOfAWallIsNotGroundButTheFloorBesideItIs) {
   EXPECT_LE(with_feet.false_positives, 1u * columns);
   EXPECT_EQ(with_feet.false_negatives, without.false_negatives);  // the floor stays whole
   EXPECT_GE(with_feet.recall(), 0.999);
+}
+
+TEST(GroundSegmentation, WallFeetNearAndFarAreNotGroundAlongTheBeams) {
+  // Ray-cast by a 64-beam sensor: the tilted ground with a curb, a wall 10 m ahead, a car body
+  // 0.25 m over the road 15 m behind, a building front 55 m to the left.
+  test::BeamScene s;
+  s.top_degrees = -2.f;
+  s.max_range = 80.f;
+  s.azimuths = 2048;
+  const float wall = s.groundHeight(10.f, 0.f), car = s.groundHeight(-15.f, 0.f);
+  s.boxes.push_back({10.f, -3.f, wall - 0.5f, 10.3f, 3.f, wall + 2.f});
+  s.boxes.push_back({-17.f, -1.f, car + 0.25f, -15.f, 1.f, car + 1.5f});
+  s.boxes.push_back({-20.f, 55.f, s.groundHeight(0.f, 55.f) - 0.5f, 20.f, 60.f, 5.f});
+  const std::vector<test::BeamHit> hits = test::castBeams(s);
+  std::vector<uint8_t> truth(hits.size());
+  for (std::size_t i = 0; i < hits.size(); ++i) truth[i] = hits[i].box < 0;
+  const Scan scan = test::scanOf(hits, false);
+  const std::vector<uint8_t> with_beams = segmentGround(scan).is_ground;
+  const std::vector<uint8_t> without =
+      segmentGround(scan, GroundSegmentationOptions().uprightLeanDegrees(0.f)).is_ground;
+  const GroundScore on = scoreAgainst(with_beams, truth), off = scoreAgainst(without, truth);
+  EXPECT_GE(off.false_positives, 100u);  // the band takes in the feet of all three
+  EXPECT_LE(on.false_positives * 5, off.false_positives);
+  EXPECT_GE(on.recall(), 0.99);
+  // The only ground lost is what has an upright surface straight above it: the road within
+  // 5 cm of the wall (10 to 10.3 m ahead, 3 m either side) and the curb's riser.
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (!truth[i] || !without[i] || with_beams[i]) continue;
+    const LidarPoint& p = hits[i].point;
+    const bool wall_base = p.x > 9.95f && p.x < 10.35f && std::abs(p.y) < 3.05f;
+    const bool riser = std::abs(p.y - s.curb_y) < 0.03f;
+    EXPECT_TRUE(wall_base || riser) << p.x << " " << p.y << " " << p.z;
+  }
 }
 
 TEST(GroundSegmentation, NonFiniteAndFarPointsAreNotGround) {
