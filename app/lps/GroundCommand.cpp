@@ -91,6 +91,10 @@ int runGround(const GroundOptions& o) {
       j["true_positives"] = t.score.true_positives;
       j["false_positives"] = t.score.false_positives;
       j["false_negatives"] = t.score.false_negatives;
+      // Patchwork++'s evaluation script leaves unlabelled / outlier points out (GroundScore.h).
+      j["unlabelled_false_positives"] = t.score.unlabelled_positives;
+      j["precision_without_unlabelled"] = t.score.precisionWithoutUnlabelled();
+      j["f1_without_unlabelled"] = t.score.f1WithoutUnlabelled();
     }
     std::cout << j.dump(2) << "\n";
     return kSuccess;

@@ -10,6 +10,8 @@ bool isGroundClass(uint32_t s) {
 
 bool isUnscoredForGround(uint32_t s) { return s == 70; }
 
+bool isUnlabelledForGround(uint32_t s) { return s == 0 || s == 1; }
+
 double GroundScore::precision() const {
   const uint64_t predicted = true_positives + false_positives;
   return predicted ? static_cast<double>(true_positives) / predicted : 0.0;
@@ -20,9 +22,19 @@ double GroundScore::recall() const {
   return actual ? static_cast<double>(true_positives) / actual : 0.0;
 }
 
-double GroundScore::f1() const {
-  const double p = precision(), r = recall();
-  return p + r > 0 ? 2 * p * r / (p + r) : 0.0;
+namespace {
+double harmonicMean(double p, double r) { return p + r > 0 ? 2 * p * r / (p + r) : 0.0; }
+}  // namespace
+
+double GroundScore::f1() const { return harmonicMean(precision(), recall()); }
+
+double GroundScore::precisionWithoutUnlabelled() const {
+  const uint64_t predicted = true_positives + false_positives - unlabelled_positives;
+  return predicted ? static_cast<double>(true_positives) / predicted : 0.0;
+}
+
+double GroundScore::f1WithoutUnlabelled() const {
+  return harmonicMean(precisionWithoutUnlabelled(), recall());
 }
 
 GroundScore& GroundScore::operator+=(const GroundScore& o) {
@@ -30,6 +42,7 @@ GroundScore& GroundScore::operator+=(const GroundScore& o) {
   false_positives += o.false_positives;
   false_negatives += o.false_negatives;
   true_negatives += o.true_negatives;
+  unlabelled_positives += o.unlabelled_positives;
   return *this;
 }
 
@@ -46,6 +59,7 @@ Result<GroundScore> scoreGround(const std::vector<uint8_t>& is_ground,
     const bool truth = isGroundClass(c), said = is_ground[i] != 0;
     if (truth && said) ++s.true_positives;
     if (!truth && said) ++s.false_positives;
+    if (said && isUnlabelledForGround(c)) ++s.unlabelled_positives;
     if (truth && !said) ++s.false_negatives;
     if (!truth && !said) ++s.true_negatives;
   }

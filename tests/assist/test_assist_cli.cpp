@@ -27,12 +27,15 @@ TEST(GroundCli, ScoresTheDatasetAndWritesMasks) {
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key :
        {"scans", "points", "ground_points", "ms_per_scan", "scored_scans", "precision", "recall",
-        "f1", "true_positives", "false_positives", "false_negatives"}) {
+        "f1", "true_positives", "false_positives", "false_negatives", "unlabelled_false_positives",
+        "precision_without_unlabelled", "f1_without_unlabelled"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["scans"], 3);
   EXPECT_EQ(j["scored_scans"], 3);
   EXPECT_GT(j["f1"].get<double>(), 0.97);
+  EXPECT_GE(j["f1_without_unlabelled"].get<double>(), j["f1"].get<double>());
+  EXPECT_LE(j["unlabelled_false_positives"].get<uint64_t>(), j["false_positives"].get<uint64_t>());
 
   auto scan = readPointCloud(scan0());
   ASSERT_TRUE(scan) << scan.message();

@@ -172,6 +172,24 @@ TEST(GroundScore, FollowsThePaperProtocolOnAHandWorkedExample) {
   EXPECT_FALSE(scoreGround({1, 0}, labels));
 }
 
+TEST(GroundScore, CanLeaveUnlabelledPointsOutAsPatchworkPlusPlusScriptDoes) {
+  // road, road, sidewalk, unlabelled, outlier, building, unlabelled
+  const PanopticLabels labels(std::vector<uint32_t>{40, 40, 48, 0, 1, 50, 0});
+  const std::vector<uint8_t> mask = {1, 1, 0, 1, 1, 1, 0};
+  auto s = scoreGround(mask, labels);
+  ASSERT_TRUE(s) << s.message();
+  EXPECT_EQ(s->true_positives, 2u);
+  EXPECT_EQ(s->false_positives, 3u);  // unlabelled, outlier, building
+  EXPECT_EQ(s->unlabelled_positives, 2u);
+  EXPECT_DOUBLE_EQ(s->precision(), 2.0 / 5.0);
+  EXPECT_DOUBLE_EQ(s->precisionWithoutUnlabelled(), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s->recall(), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s->f1WithoutUnlabelled(), 2.0 / 3.0);
+  GroundScore twice = *s;
+  twice += *s;
+  EXPECT_EQ(twice.unlabelled_positives, 4u);
+}
+
 TEST(GroundLabelPlan, KeepsPredictedGroundClassesAndSkipsLockedPoints) {
   const std::vector<uint8_t> ground = {1, 1, 1, 0, 1};
   const PanopticLabels prediction(std::vector<uint32_t>{40, 10, 72, 48, 44});
