@@ -1,12 +1,12 @@
 #include "model/assist/GroundSegmentation.h"
 
-#include "model/assist/VerticalFeet.h"
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
+
+#include "model/assist/VerticalFeet.h"
 
 namespace lps {
 namespace {

@@ -7,8 +7,8 @@
 // start from the sensor height (estimated from the scan when not given) and follow the bins that
 // were accepted with certainty. Last, the feet of walls, fences and wheels, which a plane band
 // cannot tell from the ground, are taken out: along the beams (a point with an upright surface
-// right above it) and column by column. Pure function of the scan; no state
-// carries between scans.
+// right above it) and column by column. Pure function of the scan; no state carries between
+// scans.
 
 #include <array>
 #include <cstdint>

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 #include "model/projection/ProjectionMethods.h"
 
 namespace lps {
@@ -30,9 +29,8 @@ std::size_t clearVerticalFeet(const Scan& scan, std::vector<uint8_t>& is_ground,
   // Too few rows, or more than the sensor has: the file order is not one beam after the other.
   if (a.rows_found < o.min_rows || a.rows_found > a.height || a.height <= 1) return 0;
   const int rows = a.height, width = a.width;
-  // Rows by their beams' mean elevation angle, so that "up" does not depend on how the file or
-  // the sensor numbers its lasers.
-  // (the slope z / range of a few of each row's points is enough to order them).
+  // Rows by their beams' mean elevation, so that "up" does not depend on how the file or the
+  // sensor numbers its lasers (the slope z / range of every 8th point is enough to order them).
   constexpr std::size_t kSampleEvery = 8;
   std::vector<double> elevation(rows, 0.0);
   std::vector<int> count(rows, 0);
@@ -49,9 +47,8 @@ std::size_t clearVerticalFeet(const Scan& scan, std::vector<uint8_t>& is_ground,
   for (int r = 0; r < rows; ++r) {
     if (count[r] > 0) order.push_back(r);
   }
-  std::sort(order.begin(), order.end(), [&](int u, int v) {
-    return elevation[u] / count[u] > elevation[v] / count[v];
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int u, int v) { return elevation[u] / count[u] > elevation[v] / count[v]; });
   // Ground points per row, so that each row is visited after the row above it has been cleared.
   std::vector<std::vector<int32_t>> ground_in_row(rows);
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -83,8 +80,8 @@ std::size_t clearVerticalFeet(const Scan& scan, std::vector<uint8_t>& is_ground,
     const int rank = rank_of_row[a.row[i]];
     if (rank <= 0) return false;
     for (int dc = -1; dc <= 1; ++dc) {
-      const int32_t j =
-          pixel[static_cast<std::size_t>(order[rank - 1]) * width + (a.column[i] + dc + width) % width];
+      const int32_t j = pixel[static_cast<std::size_t>(order[rank - 1]) * width +
+                              (a.column[i] + dc + width) % width];
       if (j >= 0 && is_ground[j]) return true;
     }
     return false;

@@ -4,9 +4,10 @@
 // right above the point when the point lies on something upright, at about the same horizontal
 // range, while on open ground it lands much further out. So a ground point whose upper beam
 // neighbour is not ground, higher, and at nearly the same horizontal range is on an upright
-// surface, and so are the ground points straight below it found the same way. Works at any range
-// (the beams' spacing, not a fixed cell, sets the neighbourhood), so it also reaches the feet
-// of far buildings that a plane band takes in.
+// surface, and so are the ground points straight below it found the same way; unless the
+// surface ends in ground before it is `min_height` tall (a curb's riser, the sidewalk's edge).
+// Works at any range (the beams' spacing, not a fixed cell, sets the neighbourhood), so it also
+// reaches the feet of far buildings that a plane band takes in.
 
 #include <cstdint>
 #include <vector>
@@ -23,9 +24,9 @@ struct VerticalFeetOptions {
   // The upright surface must reach this high above the point, climbed beam by beam: a curb's
   // riser (part of the sidewalk) stops lower.
   float min_height = 0.25f;
-  int image_width = 2048;    // columns of the beam image (KITTI's HDL-64 fires ~2,000 per turn)
-  int expected_rows = 64;    // rows of an unfolded scan without laser indices
-  int min_rows = 16;  // fewer beams found (or more than expected_rows): nothing changes
+  int image_width = 2048;  // columns of the beam image (KITTI's HDL-64 fires ~2,000 per turn)
+  int expected_rows = 64;  // rows of an unfolded scan without laser indices
+  int min_rows = 16;       // fewer beams found (or more than expected_rows): nothing changes
 
   VerticalFeetOptions& maxLeanDegrees(float v) {
     max_lean_degrees = v;

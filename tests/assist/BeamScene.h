@@ -82,8 +82,8 @@ inline std::vector<BeamHit> castBeams(const BeamScene& s) {
   std::vector<BeamHit> hits;
   const float pi = 3.14159265f;
   for (int beam = 0; beam < s.beams; ++beam) {
-    const float e = (s.top_degrees + (s.bottom_degrees - s.top_degrees) * beam / (s.beams - 1)) *
-                    pi / 180.f;
+    const float e =
+        (s.top_degrees + (s.bottom_degrees - s.top_degrees) * beam / (s.beams - 1)) * pi / 180.f;
     for (int k = 0; k < s.azimuths; ++k) {
       const float a = (k + 0.5f) * 2 * pi / s.azimuths;
       const float d[3] = {std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e)};
