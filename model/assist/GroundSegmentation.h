@@ -7,7 +7,8 @@
 // start from the sensor height (estimated from the scan when not given) and follow the bins that
 // were accepted with certainty. Last, the feet of walls, fences and wheels, which a plane band
 // cannot tell from the ground, are taken out: along the beams (a point with an upright surface
-// right above it) and column by column. Pure function of the scan; no state carries between
+// right above it) and column by column, after the ground has grown along the beams where the
+// surface bends away from its bin's plane. Pure function of the scan; no state carries between
 // scans.
 
 #include <array>
@@ -58,9 +59,14 @@ struct GroundSegmentationOptions {
   float foot_start = 0.3f;
   float foot_height = 0.5f;
   float foot_lift = 0.05f;
-  // Before that, ground points on upright surfaces are found along the beams (VerticalFeet.h):
-  // the step to the point's next beam up leans at most this many degrees from the vertical
-  // (0 = off). Chosen on simulated sequences (README).
+  // Before the column step, along the beams: first the ground grows outward from each beam's
+  // ground hit to the next beam's where the slope between them is at most `grow_slope_degrees`
+  // and the step shorter than `grow_max_gap` of the range (BeamGroundGrowth.h; 0 = off); then
+  // ground points on upright surfaces are cleared: the step to the point's next beam up leans at
+  // most `upright_lean_degrees` from the vertical (VerticalFeet.h; 0 = off). Both chosen on
+  // simulated sequences (README).
+  float grow_slope_degrees = 10.f;
+  float grow_max_gap = 0.1f;
   float upright_lean_degrees = 20.f;
   float upright_min_height = 0.25f;  // how high that surface must reach (not a curb)
   // Adaptive limit per near ring: mean + this many standard deviations of the elevation of the
@@ -89,6 +95,10 @@ struct GroundSegmentationOptions {
   }
   GroundSegmentationOptions& footCell(float v) {
     foot_cell = v;
+    return *this;
+  }
+  GroundSegmentationOptions& growSlopeDegrees(float v) {
+    grow_slope_degrees = v;
     return *this;
   }
   GroundSegmentationOptions& uprightLeanDegrees(float v) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/assist/BeamNeighbours.h"
 #include "model/core/Scan.h"
 
 namespace lps {
@@ -24,9 +25,6 @@ struct VerticalFeetOptions {
   // The upright surface must reach this high above the point, climbed beam by beam: a curb's
   // riser (part of the sidewalk) stops lower.
   float min_height = 0.25f;
-  int image_width = 2048;  // columns of the beam image (KITTI's HDL-64 fires ~2,000 per turn)
-  int expected_rows = 64;  // rows of an unfolded scan without laser indices
-  int min_rows = 16;       // fewer beams found (or more than expected_rows): nothing changes
 
   VerticalFeetOptions& maxLeanDegrees(float v) {
     max_lean_degrees = v;
@@ -38,8 +36,10 @@ struct VerticalFeetOptions {
   }
 };
 
-// Clears `is_ground` for the points on upright surfaces; returns how many it cleared.
-std::size_t clearVerticalFeet(const Scan& scan, std::vector<uint8_t>& is_ground,
+// Clears `is_ground` for the points on upright surfaces; returns how many it cleared. Nothing
+// changes where `beams` found no beams in the scan.
+std::size_t clearVerticalFeet(const Scan& scan, const BeamNeighbours& beams,
+                              std::vector<uint8_t>& is_ground,
                               const VerticalFeetOptions& options = {});
 
 }  // namespace lps

@@ -1,5 +1,5 @@
-// Upright-surface feet along the beams (VerticalFeet.h) on ray-cast hand-made scenes, checked
-// against the beam geometry known by construction.
+// The ground's steps along the beams (VerticalFeet.h, BeamGroundGrowth.h) on ray-cast hand-made
+// scenes, checked against the beam geometry known by construction.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +7,8 @@
 #include <map>
 #include <random>
 
+#include "model/assist/BeamGroundGrowth.h"
+#include "model/assist/BeamNeighbours.h"
 #include "model/assist/VerticalFeet.h"
 #include "tests/assist/BeamScene.h"
 
@@ -86,7 +88,8 @@ TEST(VerticalFeet, ClearsAWallFootOnATiltedPlaneWithACurbAndNothingAwayFromIt) {
   const std::vector<test::BeamHit> hits = test::castBeams(s);
   const std::vector<uint8_t> band = bandMask(s, hits);
   std::vector<uint8_t> mask = band;
-  const std::size_t cleared = clearVerticalFeet(test::scanOf(hits, true), mask);
+  const Scan scan = test::scanOf(hits, true);
+  const std::size_t cleared = clearVerticalFeet(scan, BeamNeighbours(scan), mask);
   EXPECT_EQ(differences(mask, byTheBeams(hits, band, s.azimuths)), 0u);
 
   std::size_t feet = 0, ground_cleared = 0;
@@ -111,8 +114,9 @@ TEST(VerticalFeet, FindsTheBeamsFromTheFileOrderAsFromLaserIndices) {
   const test::BeamScene s = wallScene();
   const std::vector<test::BeamHit> hits = test::castBeams(s);
   std::vector<uint8_t> with_rings = bandMask(s, hits), unfolded = with_rings;
-  clearVerticalFeet(test::scanOf(hits, true), with_rings);
-  clearVerticalFeet(test::scanOf(hits, false), unfolded);
+  const Scan by_ring = test::scanOf(hits, true), by_order = test::scanOf(hits, false);
+  clearVerticalFeet(by_ring, BeamNeighbours(by_ring), with_rings);
+  clearVerticalFeet(by_order, BeamNeighbours(by_order), unfolded);
   EXPECT_EQ(differences(unfolded, with_rings), 0u);
   EXPECT_GE(differences(unfolded, bandMask(s, hits)), 20u);
 }
@@ -123,9 +127,80 @@ TEST(VerticalFeet, ChangesNothingWhenTheFileOrderHoldsNoBeams) {
   std::shuffle(hits.begin(), hits.end(), std::mt19937(7));
   std::vector<uint8_t> mask = bandMask(s, hits);
   const std::vector<uint8_t> before = mask;
-  EXPECT_EQ(clearVerticalFeet(test::scanOf(hits, false), mask), 0u);
+  const Scan shuffled = test::scanOf(hits, false);
+  const BeamNeighbours beams(shuffled);
+  EXPECT_FALSE(beams.valid());
+  EXPECT_EQ(clearVerticalFeet(shuffled, beams, mask), 0u);
+  EXPECT_EQ(growGroundAlongBeams(shuffled, beams, mask), 0u);
   EXPECT_EQ(differences(mask, before), 0u);
-  EXPECT_EQ(clearVerticalFeet(Scan(), mask), 0u);
+  const Scan empty;
+  EXPECT_EQ(clearVerticalFeet(empty, BeamNeighbours(empty), mask), 0u);
+}
+
+// The growth rule over the known beams and azimuths, bottom beam first: a non-ground point whose
+// beam below, at the same or a neighbouring azimuth, is ground, closer by less than a tenth of
+// the range and at most tan(10 degrees) times that lower or higher, becomes ground.
+std::vector<uint8_t> grownByTheBeams(const std::vector<test::BeamHit>& hits,
+                                     std::vector<uint8_t> mask, int beams, int azimuths) {
+  std::map<std::pair<int, int>, std::size_t> at;
+  for (std::size_t i = 0; i < hits.size(); ++i) at[{hits[i].beam, hits[i].azimuth}] = i;
+  const float slope = std::tan(10.f * 3.14159265f / 180.f);
+  for (int beam = beams - 2; beam >= 0; --beam) {
+    for (int k = 0; k < azimuths; ++k) {
+      const auto here = at.find({beam, k});
+      if (here == at.end() || mask[here->second]) continue;
+      const LidarPoint& p = hits[here->second].point;
+      for (int da = -1; da <= 1; ++da) {
+        const auto below = at.find({beam + 1, (k + da + azimuths) % azimuths});
+        if (below == at.end() || !mask[below->second]) continue;
+        const LidarPoint& q = hits[below->second].point;
+        const float gap = horizontal(p) - horizontal(q);
+        if (gap > 0.f && gap < 0.1f * horizontal(p) && std::abs(p.z - q.z) <= slope * gap) {
+          mask[here->second] = 1;
+          break;
+        }
+      }
+    }
+  }
+  return mask;
+}
+
+TEST(BeamGroundGrowth, ReachesTheTiltedGroundFromNearTheCarAndOnlyTheWallsLowestRow) {
+  const test::BeamScene s = wallScene();
+  const std::vector<test::BeamHit> hits = test::castBeams(s);
+  // Ground known only within 8 m of the car, as if the band had stopped there.
+  std::vector<uint8_t> mask(hits.size(), 0);
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    mask[i] = hits[i].box < 0 && horizontal(hits[i].point) < 8.f;
+  }
+  const std::vector<uint8_t> start = mask;
+  const Scan scan = test::scanOf(hits, true);
+  const BeamNeighbours beams(scan);
+  const std::size_t grown = growGroundAlongBeams(scan, beams, mask);
+  EXPECT_EQ(differences(mask, grownByTheBeams(hits, start, s.beams, s.azimuths)), 0u);
+  EXPECT_EQ(grown, differences(mask, start));
+  std::size_t road = 0, road_reached = 0;
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    const LidarPoint& p = hits[i].point;
+    // Only the wall's lowest row, a few cm over the road, is as flat as the road behind it.
+    if (hits[i].box >= 0 && mask[i]) {
+      EXPECT_LT(p.z - s.groundHeight(p.x, p.y), 0.06f) << "wall point grown at z " << p.z;
+    }
+    if (hits[i].box < 0 && p.y < s.curb_y - 0.5f && horizontal(p) < 40.f) {
+      ++road;
+      road_reached += mask[i];
+    }
+  }
+  // Nearly all of the road within 40 m (the rest lies past steps the rule refuses: the wall's
+  // corners, the curb's riser seen from the side).
+  EXPECT_GE(road_reached, road * 97 / 100) << road_reached << " of " << road;
+  // The upright step after it takes that row back (as segmentGround runs them).
+  clearVerticalFeet(scan, beams, mask);
+  for (std::size_t i = 0; i < hits.size(); ++i) {
+    if (hits[i].box >= 0) {
+      EXPECT_EQ(mask[i], 0) << "wall point kept at z " << hits[i].point.z;
+    }
+  }
 }
 
 }  // namespace
