@@ -15,6 +15,7 @@ std::size_t growGroundAlongBeams(const Scan& scan, const BeamNeighbours& beams,
       if (is_ground[i]) continue;
       const LidarPoint& p = scan.points[i];
       const float range = horizontalRange(p);
+      if (!(range >= o.min_range && range < o.max_range)) continue;
       for (int dc = -1; dc <= 1; ++dc) {
         const int32_t j = beams.neighbour(i, +1, dc);
         if (j < 0 || !is_ground[j]) continue;

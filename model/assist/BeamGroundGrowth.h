@@ -19,6 +19,9 @@ struct BeamGroundGrowthOptions {
   // The step outward must be shorter than this share of the range (beyond it, the beams passed
   // over something: a gap, not a surface).
   float max_gap = 0.1f;
+  // Only points at horizontal ranges in [min_range, max_range) grow (the segmentation's extent).
+  float min_range = 0.f;
+  float max_range = 1e9f;
 };
 
 // Sets `is_ground` for the points the ground reaches along the beams; returns how many.

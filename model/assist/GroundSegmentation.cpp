@@ -349,7 +349,8 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
     const BeamNeighbours beams(scan);
     if (o.grow_slope_degrees > 0.f) {
       growGroundAlongBeams(scan, beams, out.is_ground,
-                           BeamGroundGrowthOptions{o.grow_slope_degrees, o.grow_max_gap});
+                           BeamGroundGrowthOptions{o.grow_slope_degrees, o.grow_max_gap,
+                                                   o.min_range, o.max_range});
     }
     if (o.upright_lean_degrees > 0.f) {
       clearVerticalFeet(
