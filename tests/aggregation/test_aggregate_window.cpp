@@ -4,8 +4,6 @@
 // several scans, undo, and the files back to their original bytes.
 
 #include <gtest/gtest.h>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include <QMenu>
 #include <QMenuBar>
@@ -372,16 +370,14 @@ TEST(AggregateWindowStart, ACameraTurnWhileLoadingIsKept) {
   QSignalSpy loaded(&window, &AggregateWindow::loaded);
   window.openWindow(QString::fromStdString(sim.root()), "00", 0, 2);
   // The user turns the camera while the scans load (what a Navigate drag does to it).
-  vtkCamera* camera = window.view()->renderer()->GetActiveCamera();
-  camera->Azimuth(40.0);
-  camera->Elevation(-20.0);
-  double turned[3];
-  camera->GetPosition(turned);
+  window.view()->orbitCamera(40.0, -20.0);
+  const CameraPose turned = window.view()->currentCamera();
   ASSERT_TRUE(loaded.wait(60000));
   ASSERT_TRUE(loaded.front().at(0).toBool());
-  double now[3];
-  camera->GetPosition(now);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(now[k], turned[k], 1e-6) << "axis " << k;
+  const CameraPose now = window.view()->currentCamera();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(now.position[k], turned.position[k], 1e-6) << "axis " << k;
+  }
 }
 
 TEST(AggregateWindowLoading, MissingPosesIsReported) {

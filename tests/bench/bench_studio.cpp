@@ -7,8 +7,6 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <benchmark/benchmark.h>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -83,7 +81,7 @@ void BM_CameraFrame(benchmark::State& state) {
   cloud->applyCameraPreset(CameraPreset::kOrbit);
   cloud->setInteracting(state.range(0) != 0);
   for (auto _ : state) {
-    cloud->renderer()->GetActiveCamera()->Azimuth(2.0);
+    cloud->orbitCamera(2.0);
     cloud->renderNow();
     drainEvents();
   }

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
 
 #include <QApplication>
 #include <QEventLoop>
@@ -197,10 +195,11 @@ std::unique_ptr<TwoWallsWindow> openTwoWallsWindow() {
   w->window = openWindow(w->dir.path(), StudioOptions());
   w->cloud = w->window->cloudView();
   w->cloud->setPointSize(4.0);
-  vtkCamera* camera = w->cloud->renderer()->GetActiveCamera();
-  camera->SetPosition(0, 0, 0);
-  camera->SetFocalPoint(1, 0, 0);
-  camera->SetViewUp(0, 0, 1);
+  CameraPose pose;
+  pose.position = {0, 0, 0};
+  pose.focal_point = {1, 0, 0};
+  pose.view_up = {0, 0, 1};
+  w->cloud->setCamera(pose);
   w->cloud->renderNow();
   return w;
 }
@@ -697,8 +696,7 @@ TEST(StudioEditing, InstancePanelMergesSplitsFramesAndDeletes) {
     const double v[3] = {q.x, q.y, q.z};
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
   }
-  double focal[3];
-  window->cloudView()->renderer()->GetActiveCamera()->GetFocalPoint(focal);
+  const std::array<double, 3> focal = window->cloudView()->currentCamera().focal_point;
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(focal[k], 0.5 * (lo[k] + hi[k]), 1e-6);
 
   QTest::mouseClick(button("Delete"), Qt::LeftButton);

@@ -2,9 +2,6 @@
 // poses): it lists what checkScanLabels and the sequence checks find, a click on a problem
 // selects and frames its points, and a quick fix is one undo step that the next check confirms.
 
-#include <vtkCamera.h>
-#include <vtkRenderer.h>
-
 #include <QTableWidget>
 
 #include "model/io/LabelFile.h"
@@ -76,8 +73,7 @@ TEST(ProblemsDock, ListsClicksAndFixesOnTheRealRun) {
   QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
                     table->visualItemRect(table->item(row, 0)).center());
   EXPECT_EQ(window->selection()->selectedPoints(), std::vector<int32_t>{int32_t(planted)});
-  double focal[3];
-  window->cloudView()->renderer()->GetActiveCamera()->GetFocalPoint(focal);
+  const std::array<double, 3> focal = window->cloudView()->currentCamera().focal_point;
   const LidarPoint& p = doc->scan().points[planted];
   EXPECT_NEAR(focal[0], p.x, 1e-4);
   EXPECT_NEAR(focal[1], p.y, 1e-4);

@@ -101,21 +101,21 @@ void AggregateWindow::connectShapes() {
   auto lasso_select = [shape_select](const std::vector<float>& xs, const std::vector<float>& ys) {
     return shape_select(DrawnShape::polygon(xs, ys));
   };
-  connect(view_, &PointCloudView::boxMoved, this, [=](QRectF box) {
+  connect(view_->toolInput(), &CloudToolInput::boxMoved, this, [=](QRectF box) {
     if (annotation_) showPreview(shape_points(box_select(box)));
   });
-  connect(view_, &PointCloudView::lassoMoved, this,
+  connect(view_->toolInput(), &CloudToolInput::lassoMoved, this,
           [=](std::vector<float> xs, std::vector<float> ys) {
             if (annotation_) showPreview(shape_points(lasso_select(xs, ys)));
           });
-  connect(view_, &PointCloudView::boxFinished, this,
+  connect(view_->toolInput(), &CloudToolInput::boxFinished, this,
           [=](QRectF box, Qt::KeyboardModifiers modifiers) {
             if (!annotation_) return;
             const auto points = shape_points(box_select(box));
             shape_active_ = false;
             report(applyToDisplayPoints(points, strokeModeFor(modifiers)), tr("Edited"));
           });
-  connect(view_, &PointCloudView::lassoFinished, this,
+  connect(view_->toolInput(), &CloudToolInput::lassoFinished, this,
           [=](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
             if (!annotation_) return;
             const auto points = shape_points(lasso_select(xs, ys));
@@ -186,7 +186,7 @@ void AggregateWindow::connectBrush() {
                          stroke_points_.end());
     showPreview(stroke_points_);
   };
-  connect(view_, &PointCloudView::brushPressed, this,
+  connect(view_->toolInput(), &CloudToolInput::brushPressed, this,
           [this, collect](QPointF pos, Qt::KeyboardModifiers modifiers) {
             if (!annotation_) return;
             stroke_projection_ = view_->projectDrawnPoints();
@@ -196,15 +196,15 @@ void AggregateWindow::connectBrush() {
             last_brush_pos_ = pos;
             collect(pos);
           });
-  connect(view_, &PointCloudView::brushMoved, this, [this, collect](QPointF pos) {
+  connect(view_->toolInput(), &CloudToolInput::brushMoved, this, [this, collect](QPointF pos) {
     if (annotation_) collect(pos);
   });
-  connect(view_, &PointCloudView::brushReleased, this, [this] {
+  connect(view_->toolInput(), &CloudToolInput::brushReleased, this, [this] {
     if (!annotation_) return;
     report(applyToDisplayPoints(stroke_points_, stroke_mode_), tr("Edited"));
     stroke_points_.clear();
   });
-  connect(view_, &PointCloudView::brushRadiusWheel, this, [this](int steps) {
+  connect(view_->toolInput(), &CloudToolInput::brushRadiusWheel, this, [this](int steps) {
     brush_radius_ = std::clamp(brush_radius_ + 2.f * steps, 2.f, 200.f);
     view_->setBrushOutlineRadius(brush_radius_);
   });

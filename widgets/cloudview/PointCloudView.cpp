@@ -2,14 +2,12 @@
 
 #include <QVTKInteractor.h>
 #include <vtkActor.h>
-#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIntArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -19,13 +17,11 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <QMouseEvent>
-#include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "widgets/cloudview/InstanceBoxOverlay.h"
-#include "widgets/cloudview/ToolOutlineOverlay.h"
 #include "widgets/cloudview/VtkActors.h"
 
 namespace lps {
@@ -57,6 +53,7 @@ PointCloudView::PointCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
   setRenderWindow(window_);
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   window_->AddRenderer(renderer_);
+  camera_ = std::make_unique<CloudCamera>(renderer_);
   setBackgroundColour(background_);
 
   cloud_ = vtkSmartPointer<vtkPolyData>::New();
@@ -83,7 +80,8 @@ PointCloudView::PointCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
     renderer_->AddActor(actor);
   }
   boxes_ = std::make_unique<InstanceBoxOverlay>(renderer_);
-  outline_ = std::make_unique<ToolOutlineOverlay>(renderer_, devicePixelRatioF());
+  tools_ =
+      std::make_unique<CloudToolInput>(renderer_, devicePixelRatioF(), [this] { requestRender(); });
   setPointSize(point_size_);
   applyCameraPreset(CameraPreset::kOrbit, 0.0);
 
@@ -276,23 +274,18 @@ void PointCloudView::applyCameraPreset(CameraPreset preset, double orbit_degrees
   setCamera(cameraPose(preset, orbit_degrees));
 }
 
-CameraPose PointCloudView::currentCamera() const {
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  CameraPose pose;
-  camera->GetPosition(pose.position.data());
-  camera->GetFocalPoint(pose.focal_point.data());
-  camera->GetViewUp(pose.view_up.data());
-  return pose;
+CameraPose PointCloudView::currentCamera() const { return camera_->pose(); }
+
+void PointCloudView::setCamera(const CameraPose& pose) { camera_->setPose(pose); }
+
+bool PointCloudView::frameBox(const PointBounds& box) {
+  if (!camera_->frameBox(box)) return false;
+  requestRender();
+  return true;
 }
 
-void PointCloudView::setCamera(const CameraPose& pose) {
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  camera->SetPosition(pose.position.data());
-  camera->SetFocalPoint(pose.focal_point.data());
-  camera->SetViewUp(pose.view_up.data());
-  camera->SetViewAngle(40.0);
-  // Fixed clipping range: the whole 80 m scan, no reset that would follow outliers.
-  camera->SetClippingRange(0.5, 400.0);
+void PointCloudView::orbitCamera(double azimuth_degrees, double elevation_degrees) {
+  camera_->orbit(azimuth_degrees, elevation_degrees);
 }
 
 void PointCloudView::setOrbiting(bool orbiting) {
@@ -308,7 +301,7 @@ void PointCloudView::onStartInteraction() { setInteracting(true); }
 void PointCloudView::onEndInteraction() { setInteracting(false); }
 
 void PointCloudView::orbitStep() {
-  renderer_->GetActiveCamera()->Azimuth(1.5);
+  camera_->orbit(1.5);
   renderNow();
 }
 
@@ -321,27 +314,16 @@ void PointCloudView::requestRender() {
   if (!render_timer_.isActive()) render_timer_.start();
 }
 
-vtkRenderer* PointCloudView::renderer() const { return renderer_; }
-
 Ray PointCloudView::rayAt(QPointF widget_pos) const {
   const double ratio = devicePixelRatioF();
-  const double x = widget_pos.x() * ratio;
-  const double y = (height() - widget_pos.y()) * ratio;  // VTK's display origin is bottom-left
-  double far[4];
-  renderer_->SetDisplayPoint(x, y, 1.0);
-  renderer_->DisplayToWorld();
-  renderer_->GetWorldPoint(far);
-  Ray ray;
-  renderer_->GetActiveCamera()->GetPosition(ray.origin.data());
-  for (int a = 0; a < 3; ++a) ray.direction[a] = far[a] / far[3] - ray.origin[a];
-  return ray;
+  // VTK's display origin is bottom-left.
+  return camera_->rayThrough(widget_pos.x() * ratio, (height() - widget_pos.y()) * ratio);
 }
 
 int32_t PointCloudView::pickAt(QPointF widget_pos) const {
   if (!scan_) return -1;
   // The tolerance is a few screen pixels, turned into an angle with the camera's view angle.
-  const double view_angle = renderer_->GetActiveCamera()->GetViewAngle() * M_PI / 180.0;
-  const double tolerance = view_angle * kPickTolerancePx / std::max(1, height());
+  const double tolerance = camera_->viewAngleRadians() * kPickTolerancePx / std::max(1, height());
   return pickPointAlongRay(scan_->scan.points, visible_, rayAt(widget_pos), tolerance);
 }
 
@@ -350,19 +332,13 @@ QPointF PointCloudView::widgetPositionOf(int32_t point) const {
     return QPointF(-1, -1);
   }
   const LidarPoint& p = scan_->scan.points[point];
-  renderer_->SetWorldPoint(p.x, p.y, p.z, 1.0);
-  renderer_->WorldToDisplay();
-  double display[3];
-  renderer_->GetDisplayPoint(display);
+  const std::array<double, 3> display = camera_->toDisplay(p.x, p.y, p.z);
   const double ratio = devicePixelRatioF();
   return QPointF(display[0] / ratio, height() - display[1] / ratio);
 }
 
 void PointCloudView::setTool(CloudTool tool) {
-  tool_ = tool;
-  drawing_ = false;
-  outline_->hide();
-  requestRender();
+  tools_->setTool(tool);
   setCursor(tool == CloudTool::kNone ? Qt::ArrowCursor : Qt::CrossCursor);
 }
 
@@ -371,12 +347,8 @@ ScreenProjection PointCloudView::projectDrawnPoints() const {
   const int w = static_cast<int>(std::lround(width() * ratio));
   const int h = static_cast<int>(std::lround(height() * ratio));
   if (!scan_) return ScreenProjection{w, h, {}, {}, {}};
-  vtkMatrix4x4* m = renderer_->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-      static_cast<double>(w) / std::max(1, h), -1, 1);
-  std::array<double, 16> world_to_clip{};
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) world_to_clip[4 * r + c] = m->GetElement(r, c);
-  }
+  const std::array<double, 16> world_to_clip =
+      camera_->worldToClip(static_cast<double>(w) / std::max(1, h));
   return projectToScreen(scan_->scan.points, world_to_clip, w, h, visible_);
 }
 
@@ -387,8 +359,7 @@ DepthBuffer PointCloudView::renderedDepth() {
   buffer.width = size[0];
   buffer.height = size[1];
   buffer.values.assign(static_cast<std::size_t>(buffer.width) * buffer.height, 1.f);
-  double range[2];
-  renderer_->GetActiveCamera()->GetClippingRange(range);
+  const std::array<double, 2> range = camera_->clippingRange();
   buffer.near_plane = range[0];
   buffer.far_plane = range[1];
   if (buffer.values.empty()) return buffer;
@@ -401,117 +372,9 @@ DepthBuffer PointCloudView::renderedDepth() {
 // The VTK widget hands every mouse event to its interactor in event(), before the mouse*Event
 // handlers run; a tool's left-button drag must not reach it, or the camera turns while drawing.
 bool PointCloudView::event(QEvent* event) {
-  if (tool_ != CloudTool::kNone) {
-    switch (event->type()) {
-      case QEvent::MouseButtonPress: {
-        auto* mouse = static_cast<QMouseEvent*>(event);
-        if (mouse->button() == Qt::LeftButton && scan_) {
-          toolPress(*mouse);
-          return true;
-        }
-        break;
-      }
-      case QEvent::MouseMove:
-        if (drawing_) {
-          toolMove(*static_cast<QMouseEvent*>(event));
-          return true;
-        }
-        if (tool_ == CloudTool::kBrush) {  // the brush outline follows the hovering cursor
-          showToolOutline(static_cast<QMouseEvent*>(event)->localPos());
-        }
-        break;
-      case QEvent::Leave:
-        if (!drawing_ && outline_->visible()) {
-          outline_->hide();
-          requestRender();
-        }
-        break;
-      case QEvent::MouseButtonRelease: {
-        auto* mouse = static_cast<QMouseEvent*>(event);
-        if (drawing_ && mouse->button() == Qt::LeftButton) {
-          toolRelease(*mouse);
-          return true;
-        }
-        break;
-      }
-      case QEvent::Wheel: {
-        auto* wheel = static_cast<QWheelEvent*>(event);
-        if (wheel->modifiers() & Qt::ControlModifier) {
-          const int steps = wheel->angleDelta().y() / 120;
-          if (steps != 0) emit brushRadiusWheel(steps);
-          return true;
-        }
-        break;
-      }
-      default:
-        break;
-    }
-  }
+  tools_->setDevicePixelRatio(devicePixelRatioF());
+  if (tools_->handleEvent(event, scan_ != nullptr)) return true;
   return QVTKOpenGLNativeWidget::event(event);
-}
-
-void PointCloudView::toolPress(const QMouseEvent& event) {
-  drawing_ = true;
-  const QPointF pos = event.localPos();
-  lasso_xs_.assign(1, static_cast<float>(pos.x()));
-  lasso_ys_.assign(1, static_cast<float>(pos.y()));
-  showToolOutline(pos);
-  if (tool_ == CloudTool::kBrush) emit brushPressed(pos, event.modifiers());
-}
-
-void PointCloudView::toolMove(const QMouseEvent& event) {
-  const QPointF pos = event.localPos();
-  if (tool_ == CloudTool::kBrush) {
-    emit brushMoved(pos);
-  } else {
-    lasso_xs_.push_back(static_cast<float>(pos.x()));
-    lasso_ys_.push_back(static_cast<float>(pos.y()));
-    if (tool_ == CloudTool::kBox) {
-      emit boxMoved(QRectF(QPointF(lasso_xs_.front(), lasso_ys_.front()), pos).normalized());
-    } else if (tool_ == CloudTool::kLasso && lasso_xs_.size() >= 3) {
-      emit lassoMoved(lasso_xs_, lasso_ys_);
-    }
-  }
-  showToolOutline(pos);
-}
-
-void PointCloudView::setBrushOutlineRadius(double widget_pixels) {
-  brush_outline_radius_ = widget_pixels;
-  if (tool_ == CloudTool::kBrush && outline_->visible()) showToolOutline(outline_cursor_);
-}
-
-void PointCloudView::showToolOutline(QPointF pos) {
-  outline_cursor_ = pos;
-  outline_->setDevicePixelRatio(devicePixelRatioF());
-  if (tool_ == CloudTool::kBrush) {
-    outline_->showCircle(pos, brush_outline_radius_);
-  } else if (tool_ == CloudTool::kBox) {
-    outline_->showBox(QRectF(QPointF(lasso_xs_.front(), lasso_ys_.front()), pos));
-  } else if (tool_ == CloudTool::kLasso) {
-    outline_->showPolygon(lasso_xs_, lasso_ys_);
-  }
-  requestRender();
-}
-
-void PointCloudView::toolRelease(const QMouseEvent& event) {
-  drawing_ = false;
-  if (tool_ == CloudTool::kBrush) {
-    showToolOutline(event.localPos());  // stays as the hover outline
-  } else {
-    outline_->hide();
-    requestRender();
-  }
-  const QPointF pos = event.localPos();
-  if (tool_ == CloudTool::kBrush) {
-    emit brushReleased();
-  } else if (tool_ == CloudTool::kBox) {
-    emit boxFinished(QRectF(QPointF(lasso_xs_.front(), lasso_ys_.front()), pos).normalized(),
-                     event.modifiers());
-  } else if (tool_ == CloudTool::kLasso && lasso_xs_.size() >= 3) {
-    emit lassoFinished(std::move(lasso_xs_), std::move(lasso_ys_), event.modifiers());
-  }
-  lasso_xs_.clear();
-  lasso_ys_.clear();
 }
 
 void PointCloudView::mousePressEvent(QMouseEvent* event) {

@@ -1,8 +1,9 @@
 #pragma once
 // The 3D view of a scan (VTK): points in the colours it is given, classes hidden by leaving their
 // points out of the drawn cells, hovered and selected points drawn larger on top, instance boxes
-// with class tags, a sensor origin marker, camera presets. Clicking a point reports its index
-// (CPU ray search, independent of the GL driver).
+// with class tags, a sensor origin marker. Clicking a point reports its index (CPU ray search,
+// independent of the GL driver). The camera is reached through the view's camera API (poses,
+// presets, framing, orbit); left-button tool strokes come from its toolInput().
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkSmartPointer.h>
@@ -14,12 +15,15 @@
 #include <memory>
 #include <vector>
 
+#include "model/annotation/PointBounds.h"
 #include "model/schema/LabelSchema.h"
 #include "model/viewing/CameraPresets.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "model/viewing/RayPicking.h"
 #include "model/viewing/ScreenSelection.h"
 #include "model/viewing/ViewedScan.h"
+#include "widgets/cloudview/CloudCamera.h"
+#include "widgets/cloudview/CloudToolInput.h"
 
 class vtkActor;
 class vtkCellArray;
@@ -31,9 +35,6 @@ namespace lps {
 
 class InstanceBoxOverlay;
 class ToolOutlineOverlay;
-
-// What the left button does; the camera keeps the middle and right buttons (pan, zoom).
-enum class CloudTool { kNone, kBrush, kLasso, kBox };
 
 class PointCloudView : public QVTKOpenGLNativeWidget {
   Q_OBJECT
@@ -58,10 +59,17 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   double pointSize() const { return point_size_; }
   void setBackgroundColour(const QColor& colour);
   QColor backgroundColour() const { return background_; }
+
+  // The camera. Callers request a render (or call renderNow) after changing it.
   void applyCameraPreset(CameraPreset preset, double orbit_degrees = 0.0);
   // The camera as a review comment stores it, and back (model/workflow/ProjectDatabase).
   CameraPose currentCamera() const;
   void setCamera(const CameraPose& pose);
+  // Centres the view on `box`, keeping the viewing direction, so that it fills about a third of
+  // the view; false (camera unchanged) when the box holds no point. Requests a render.
+  bool frameBox(const PointBounds& box);
+  // Turns the camera around its focal point (what a Navigate drag does).
+  void orbitCamera(double azimuth_degrees, double elevation_degrees = 0.0);
   // While the camera moves, only every k-th point is drawn so that software GL keeps up
   // (about 0.8 us per point with Mesa llvmpipe); the full cloud returns when it stops.
   void setInteractivePointBudget(std::size_t points);
@@ -85,13 +93,14 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   int32_t pickAt(QPointF widget_pos) const;
   // Widget position where a scan point appears.
   QPointF widgetPositionOf(int32_t point) const;
-  vtkRenderer* renderer() const;
 
+  // Left-button tool strokes: connect to toolInput()'s signals.
+  CloudToolInput* toolInput() const { return tools_.get(); }
   void setTool(CloudTool tool);
-  CloudTool tool() const { return tool_; }
+  CloudTool tool() const { return tools_->tool(); }
   // Radius of the brush outline drawn around the cursor, in widget pixels.
-  void setBrushOutlineRadius(double widget_pixels);
-  const ToolOutlineOverlay& toolOutline() const { return *outline_; }
+  void setBrushOutlineRadius(double widget_pixels) { tools_->setBrushOutlineRadius(widget_pixels); }
+  const ToolOutlineOverlay& toolOutline() const { return tools_->outline(); }
   // Where the drawn points appear now, in device pixels (origin top-left).
   ScreenProjection projectDrawnPoints() const;
   // Renders and reads back the depth buffer the points were drawn with.
@@ -100,16 +109,6 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
 
  signals:
   void pointPicked(int point);  // -1 when the click hit nothing
-  // Tool strokes, in widget coordinates.
-  void brushPressed(QPointF pos, Qt::KeyboardModifiers modifiers);
-  void brushMoved(QPointF pos);
-  void brushReleased();
-  void lassoFinished(std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers);
-  void boxFinished(QRectF box, Qt::KeyboardModifiers modifiers);
-  // The shape so far while the button is held (widget coordinates), for a preview.
-  void boxMoved(QRectF box);
-  void lassoMoved(std::vector<float> xs, std::vector<float> ys);
-  void brushRadiusWheel(int steps);  // Ctrl + wheel while a tool is active
 
  protected:
   void mousePressEvent(QMouseEvent* event) override;
@@ -119,10 +118,6 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
  private:
   void setOverlayPoints(vtkPolyData* overlay, const std::vector<int32_t>& points);
   static std::vector<int32_t> overlayIds(vtkPolyData* overlay);
-  void toolPress(const QMouseEvent& event);
-  void toolMove(const QMouseEvent& event);
-  void toolRelease(const QMouseEvent& event);
-  void showToolOutline(QPointF pos);
   void orbitStep();
   void rebuildCells();
   void onStartInteraction();
@@ -138,9 +133,8 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   vtkSmartPointer<vtkPolyData> selection_;
   vtkSmartPointer<vtkActor> selection_actor_;
   std::unique_ptr<InstanceBoxOverlay> boxes_;
-  std::unique_ptr<ToolOutlineOverlay> outline_;
-  double brush_outline_radius_ = 10.0;
-  QPointF outline_cursor_;  // where the outline was last drawn for
+  std::unique_ptr<CloudCamera> camera_;
+  std::unique_ptr<CloudToolInput> tools_;
   vtkSmartPointer<vtkActor> origin_actor_;
 
   ViewedScanPtr scan_;
@@ -155,9 +149,6 @@ class PointCloudView : public QVTKOpenGLNativeWidget {
   QTimer render_timer_;
   QPointF press_pos_;
   bool press_left_ = false;
-  CloudTool tool_ = CloudTool::kNone;
-  bool drawing_ = false;
-  std::vector<float> lasso_xs_, lasso_ys_;
 };
 
 }  // namespace lps

@@ -413,18 +413,20 @@ void MainWindow::connectCloudTools() {
         static_cast<float>(from.y()) * ratio, static_cast<float>(pos.x()) * ratio,
         static_cast<float>(pos.y()) * ratio, kCloudBrushScale * brush_radius_ * ratio);
   };
-  connect(cloud_view_, &PointCloudView::brushPressed, this,
+  connect(cloud_view_->toolInput(), &CloudToolInput::brushPressed, this,
           [this, brush_at](QPointF pos, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
             last_cloud_sample_ = pos;
             editing_->beginStroke(strokeModeFor(modifiers));
             editing_->strokePoints(brush_at(pos));
           });
-  connect(cloud_view_, &PointCloudView::brushMoved, this, [this, brush_at](QPointF pos) {
-    if (editing_->inStroke()) editing_->strokePoints(brush_at(pos));
-  });
-  connect(cloud_view_, &PointCloudView::brushReleased, editing_, &AnnotationController::endStroke);
-  connect(cloud_view_, &PointCloudView::lassoFinished, this,
+  connect(cloud_view_->toolInput(), &CloudToolInput::brushMoved, this,
+          [this, brush_at](QPointF pos) {
+            if (editing_->inStroke()) editing_->strokePoints(brush_at(pos));
+          });
+  connect(cloud_view_->toolInput(), &CloudToolInput::brushReleased, editing_,
+          &AnnotationController::endStroke);
+  connect(cloud_view_->toolInput(), &CloudToolInput::lassoFinished, this,
           [this](std::vector<float> xs, std::vector<float> ys, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
             editing_->applyToPoints(strokeModeFor(modifiers),
@@ -432,7 +434,7 @@ void MainWindow::connectCloudTools() {
                                                        DrawnShape::polygon(xs, ys),
                                                        cloud_view_->devicePixelRatioOfView()));
           });
-  connect(cloud_view_, &PointCloudView::boxFinished, this,
+  connect(cloud_view_->toolInput(), &CloudToolInput::boxFinished, this,
           [this](QRectF box, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
             editing_->applyToPoints(
@@ -441,7 +443,7 @@ void MainWindow::connectCloudTools() {
                                    DrawnShape::box(box.left(), box.top(), box.right(), box.bottom()),
                                    cloud_view_->devicePixelRatioOfView()));
           });
-  connect(cloud_view_, &PointCloudView::brushRadiusWheel, this,
+  connect(cloud_view_->toolInput(), &CloudToolInput::brushRadiusWheel, this,
           [this](int steps) { setBrushRadius(brush_radius_ + steps); });
 }
 
