@@ -13,6 +13,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -22,6 +23,7 @@
 #include <cstring>
 
 #include "widgets/cloudview/InstanceBoxOverlay.h"
+#include "widgets/cloudview/SoftwareGlHeap.h"
 #include "widgets/cloudview/VtkActors.h"
 
 namespace lps {
@@ -47,11 +49,17 @@ constexpr double kHoverHaloPixels = 13.0;
 }  // namespace
 
 PointCloudView::PointCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+  keepFreedHeapBetweenFrames();
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   // Multisampling multiplies the fragment work of software GL; points do not need it.
   window_->SetMultiSamples(0);
   setRenderWindow(window_);
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  // The standard passes, whose translucent step blends the (few, small) tag quads straight over
+  // the image; without a pass VTK 9.1 renders translucent props through its order-independent
+  // transparency pass, several full-viewport passes per frame in software GL (6 ms of 55 with
+  // the 14 tags of 00/000000 in lps-studio's window, bench_studio).
+  renderer_->SetPass(vtkSmartPointer<vtkRenderStepsPass>::New());
   window_->AddRenderer(renderer_);
   camera_ = std::make_unique<CloudCamera>(renderer_);
   setBackgroundColour(background_);
