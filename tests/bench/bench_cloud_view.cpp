@@ -6,11 +6,9 @@
 // Wall time is what the user waits; the CPU column is the CPU of all this process's threads
 // (Mesa's render threads included).
 
-#include <QVTKOpenGLNativeWidget.h>
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
-#include <QSurfaceFormat>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -18,6 +16,7 @@
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "model/viewing/ColourMode.h"
+#include "tests/bench/GuiBenchmarkMain.h"
 #include "tests/support/TestData.h"
 #include "widgets/cloudview/PointCloudView.h"
 
@@ -61,13 +60,7 @@ void BM_CameraFrame(benchmark::State& state) {
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CameraFrame)
-    ->ArgName("interactive")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_CameraFrame)->ArgName("interactive")->Arg(0)->Arg(1)->Apply(test::wallAndProcessCpu);
 
 // New colours for every point (a colour mode switch), then a frame.
 void BM_AllColoursAndFrame(benchmark::State& state) {
@@ -80,10 +73,7 @@ void BM_AllColoursAndFrame(benchmark::State& state) {
   }
   g_view->setPointColours(g_colours);
 }
-BENCHMARK(BM_AllColoursAndFrame)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_AllColoursAndFrame)->Apply(test::wallAndProcessCpu);
 
 // New colours for 2,000 points (a brush stroke sample), then a frame.
 void BM_StrokeColoursAndFrame(benchmark::State& state) {
@@ -99,29 +89,12 @@ void BM_StrokeColoursAndFrame(benchmark::State& state) {
   }
   g_view->setPointColours(g_colours);
 }
-BENCHMARK(BM_StrokeColoursAndFrame)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_StrokeColoursAndFrame)->Apply(test::wallAndProcessCpu);
 
 }  // namespace
 }  // namespace lps
 
 int main(int argc, char** argv) {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "bench_cloud_view needs a display: run it under xvfb-run\n");
-    return 1;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  if (!lps::test::haveSharedData() || !lps::prepareView()) {
-    std::fprintf(stderr, "bench_cloud_view: could not open %s\n", lps::test::sharedData().c_str());
-    return 1;
-  }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  delete lps::g_view;
-  return 0;
+  return lps::test::runGuiBenchmarks(argc, argv, "bench_cloud_view", lps::prepareView,
+                                     [] { delete lps::g_view; });
 }

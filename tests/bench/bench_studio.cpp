@@ -5,18 +5,17 @@
 // Wall time is what the user waits; the CPU column is the CPU of all this process's threads
 // (Mesa's render threads included), which tells the cost when other work shares the cores.
 
-#include <QVTKOpenGLNativeWidget.h>
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QSurfaceFormat>
 #include <QThread>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
 #include "model/io/ResourcePaths.h"
+#include "tests/bench/GuiBenchmarkMain.h"
 #include "tests/support/TestData.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/loading/ScanLoader.h"
@@ -69,10 +68,7 @@ void BM_SwitchToPrefetchedScanAndRedraw(benchmark::State& state) {
   }
   state.counters["points"] = double(g_window->currentScan()->pointCount());
 }
-BENCHMARK(BM_SwitchToPrefetchedScanAndRedraw)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_SwitchToPrefetchedScanAndRedraw)->Apply(test::wallAndProcessCpu);
 
 // A camera frame while the user drags: the sparse interactive cloud (arg 1) or, for
 // comparison, the full cloud (arg 0). Boxes and tags shown as by default.
@@ -89,32 +85,12 @@ void BM_CameraFrame(benchmark::State& state) {
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CameraFrame)
-    ->ArgName("interactive")
-    ->Arg(1)
-    ->Arg(0)
-    ->Unit(benchmark::kMillisecond)
-    ->MeasureProcessCPUTime()
-    ->UseRealTime();
+BENCHMARK(BM_CameraFrame)->ArgName("interactive")->Arg(1)->Arg(0)->Apply(test::wallAndProcessCpu);
 
 }  // namespace
 }  // namespace lps
 
 int main(int argc, char** argv) {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    std::fprintf(stderr, "bench_studio needs a display: run it under xvfb-run\n");
-    return 1;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  if (!lps::test::haveSharedData() || !lps::prepareWindow()) {
-    std::fprintf(stderr, "bench_studio: could not open %s\n", lps::test::sharedData().c_str());
-    return 1;
-  }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  delete lps::g_window;
-  return 0;
+  return lps::test::runGuiBenchmarks(argc, argv, "bench_studio", lps::prepareWindow,
+                                     [] { delete lps::g_window; });
 }
