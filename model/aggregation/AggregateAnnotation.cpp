@@ -305,6 +305,17 @@ std::vector<std::size_t> AggregateAnnotation::dirtyScans() const {
   return scans;
 }
 
+Status AggregateAnnotation::revertToSaved() {
+  std::string problems;
+  for (std::size_t s : dirtyScans()) {
+    if (auto status = documents_[s]->revertToSaved(); !status) {
+      problems += (problems.empty() ? "" : "; ") + status.message();
+    }
+  }
+  if (!problems.empty()) return badInput("not discarded: " + problems);
+  return Status::ok();
+}
+
 Result<std::size_t> AggregateAnnotation::save() {
   std::size_t saved = 0;
   std::string problems;

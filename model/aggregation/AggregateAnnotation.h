@@ -83,6 +83,10 @@ class AggregateAnnotation {
   // Saves every dirty scan; returns how many were written. On a failure the other scans are
   // still saved and the error names every file that was not.
   Result<std::size_t> save();
+  // "Discard": every dirty scan goes back to the labels last saved or read, edits of other
+  // windows sharing its document included (AnnotationDocument::revertToSaved). The error names
+  // the scans whose saved labels the history can no longer reach; the others are reverted.
+  Status revertToSaved();
 
  private:
   struct ScanStep {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <utility>
 
 #include "model/annotation/JournalChecksum.h"
@@ -144,18 +145,32 @@ void AnnotationDocument::noteLabelsWereRead(const PanopticLabels& read) {
   }
 }
 
-Status AnnotationDocument::saveAs(const std::string& label_path) {
-  if (label_path.empty()) return badInput("no label file path to save to");
+Status AnnotationDocument::writeCopy(const std::string& path) const {
+  if (path.empty()) return badInput("no label file path to save to");
   // The provenance first: if the label file then fails, the new sidecar does not match the
   // labels left on disk and is ignored when they are opened.
-  if (auto s = writeProvenanceFile(label_path, labels_, provenance_); !s) {
+  if (auto s = writeProvenanceFile(path, labels_, provenance_); !s) {
     Error e = s.error();
-    e.message = "cannot save " + label_path + ": " + e.message;
+    e.message = "cannot save " + path + ": " + e.message;
     return e;
   }
-  if (auto s = writeLabelFile(label_path, labels_, AtomicWriteOptions().keepBackup(true)); !s) {
-    return s;
+  return writeLabelFile(path, labels_, AtomicWriteOptions().keepBackup(true));
+}
+
+Status AnnotationDocument::revertToSaved() {
+  if (isReadOnly()) return badInput(read_only_reason_);
+  const std::optional<std::size_t> clean = history_.cleanPosition();
+  if (!clean || *clean > history_.size()) {
+    return badInput(label_path_ +
+                    ": the saved labels can no longer be reached by undo; the edits are kept");
   }
+  while (history_.position() > *clean) moveInHistory(false);
+  while (history_.position() < *clean) moveInHistory(true);
+  return Status::ok();
+}
+
+Status AnnotationDocument::saveAs(const std::string& label_path) {
+  if (auto s = writeCopy(label_path); !s) return s;
   // The label file now holds every edit; the journal of the old path has done its job.
   if (journal_) {
     autosave_status_ = journal_->remove();

@@ -143,6 +143,14 @@ class AnnotationDocument {
   Status save(OnDiskChange on_change = OnDiskChange::kRefuse);
   // Same, to another path, which becomes the document's label path (no check of that path).
   Status saveAs(const std::string& label_path);
+  // The labels and provenance written atomically to `path` and nothing else changes: the
+  // document still saves to its own label file, whose edits stay unsaved ("Save a copy" when
+  // the label file changed on disk).
+  Status writeCopy(const std::string& path) const;
+  // Undoes (or redoes) back to the labels last saved or read, each step notified like an undo:
+  // "Discard" of a document another window shows too. Fails, changing nothing, when those labels
+  // can no longer be reached through the history.
+  Status revertToSaved();
   // Whether the label file differs from what the document read or last wrote there.
   Result<bool> labelFileChangedOnDisk() const;
   // The labels the document starts from were read from its label file earlier (a cached scan):

@@ -53,12 +53,12 @@ Result<std::shared_ptr<AnnotationDocument>> AnnotationRegistry::adopt(
   documents_[key].document = document;
   // The observer holds the listeners weakly: a document may outlive the registry.
   std::weak_ptr<Listeners> listeners = listeners_;
-  std::weak_ptr<AnnotationDocument> weak_doc = document;
-  document->addObserver([listeners, weak_doc](const DocumentChange& change) {
-    auto to = listeners.lock();
-    auto doc = weak_doc.lock();
-    if (to && doc) to->notify(doc->labelPath(), change);
-  });
+  // Named by the label file it was shared for, even after a Save As moved its own path: the
+  // windows follow the scan, not where its labels were last written.
+  document->addObserver(
+      [listeners, opened_as = document->labelPath()](const DocumentChange& change) {
+        if (auto to = listeners.lock()) to->notify(opened_as, change);
+      });
   return document;
 }
 

@@ -23,7 +23,8 @@
 
 namespace lps {
 
-// A change of a shared document, with the label path that names it.
+// A change of a shared document, with the label path it was shared for (its scan's label file,
+// also after a Save As to another path).
 using RegistryListener = std::function<void(const std::string& label_path, const DocumentChange&)>;
 
 class AnnotationRegistry {

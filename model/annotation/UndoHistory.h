@@ -36,6 +36,8 @@ class UndoHistory {
   void markClean() { clean_position_ = position_; }
   // False once the saved state can no longer be reached by undo/redo.
   bool isClean() const { return clean_position_ == position_; }
+  // The position that equals the saved file; empty once it can no longer be reached.
+  std::optional<std::size_t> cleanPosition() const { return clean_position_; }
 
  private:
   std::vector<EditStep> steps_;

@@ -97,33 +97,32 @@ void enforceMinimumInstanceSize(const std::vector<LidarPoint>& cloud, const Pano
 std::vector<uint32_t> acceptedLabels(const PanopticLabels& current,
                                      const PanopticLabels& prediction,
                                      const std::vector<uint32_t>& points) {
-  // Ids in use by the points that keep their labels, per space.
+  // Ids in use by the points that keep their labels, whatever their class: one id names one
+  // object of the scan (InstanceIds.h), so a predicted car must not take a kept person's id.
   std::vector<uint8_t> changing(current.size(), 0);
   for (uint32_t p : points) changing[p] = 1;
-  std::set<SpaceId> kept;
+  std::vector<uint8_t> kept(kMaxInstanceId + 1, 0), predicted_id(kMaxInstanceId + 1, 0);
   for (std::size_t i = 0; i < current.size(); ++i) {
-    if (!changing[i] && current.instance(i) != 0) {
-      kept.insert({instanceSpaceOf(current.semantic(i)), current.instance(i)});
-    }
+    if (!changing[i]) kept[current.instance(i)] = 1;
   }
   std::set<SpaceId> predicted;
   for (uint32_t p : points) {
     if (prediction.instance(p) != 0) {
       predicted.insert({instanceSpaceOf(prediction.semantic(p)), prediction.instance(p)});
+      predicted_id[prediction.instance(p)] = 1;
     }
   }
-  // A clashing id moves to the lowest id that neither side uses in its space.
+  // A clashing id moves to the lowest id that neither side uses.
   std::map<SpaceId, uint32_t> renamed;
+  uint32_t candidate = 1;
   for (const SpaceId& id : predicted) {
-    if (!kept.count(id)) continue;
-    uint32_t candidate = 1;
-    while (candidate <= kMaxInstanceId &&
-           (kept.count({id.first, candidate}) || predicted.count({id.first, candidate}))) {
+    if (!kept[id.second]) continue;
+    while (candidate <= kMaxInstanceId && (kept[candidate] || predicted_id[candidate])) {
       ++candidate;
     }
     if (candidate > kMaxInstanceId) continue;  // no id left: keep it (cannot happen in practice)
     renamed[id] = candidate;
-    kept.insert({id.first, candidate});
+    kept[candidate] = 1;
   }
   std::vector<uint32_t> out;
   out.reserve(points.size());

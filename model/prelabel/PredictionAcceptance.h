@@ -27,9 +27,9 @@ std::vector<uint32_t> keepEditable(std::vector<uint32_t> points,
                                    const std::vector<uint8_t>& editable);
 
 // The label each of `points` (ascending, unique) gets: the prediction's, except that a predicted
-// instance id already used by a point that keeps its label (same id space) is renamed to a free
-// id, so that accepting never merges a predicted object into an existing one. Points of one
-// predicted instance keep sharing one id.
+// instance id already used by a point that keeps its label (of any class: an id names one
+// object of the scan) is renamed to a free id, so that accepting never merges a predicted object
+// into an existing one. Points of one predicted instance keep sharing one id.
 std::vector<uint32_t> acceptedLabels(const PanopticLabels& current,
                                      const PanopticLabels& prediction,
                                      const std::vector<uint32_t>& points);

@@ -52,7 +52,7 @@ bool colourModeAvailable(ColourMode mode, const ViewedScan& scan) {
     case ColourMode::kConfidence:
       return scan.hasConfidence();
     case ColourMode::kError:
-      return scan.hasLabels() && scan.hasPrediction();
+      return scan.hasGroundTruth() && scan.hasPrediction();
     case ColourMode::kReview:
       return scan.hasReviewErrors();
   }

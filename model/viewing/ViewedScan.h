@@ -23,6 +23,9 @@ struct ViewedScan {
   Scan scan;
   RangeImage image;
   std::optional<PanopticLabels> labels;      // on-disk labels (ground truth or saved edits)
+  // `labels` are the all-unlabelled start of a scan without a label file (the editor's), not
+  // labels anyone made: nothing to compare a prediction with.
+  bool labels_blank = false;
   std::optional<PanopticLabels> prediction;  // network output, when a model has run
   std::vector<float> confidence;             // per point in [0, 1]; empty when unknown
   std::vector<std::string> warnings;         // problems that did not stop the scan loading
@@ -31,6 +34,8 @@ struct ViewedScan {
 
   std::size_t pointCount() const { return scan.size(); }
   bool hasLabels() const { return labels.has_value() && labels->size() == scan.size(); }
+  // Labels read from (or saved to) its label file: what the error mode compares with.
+  bool hasGroundTruth() const { return hasLabels() && !labels_blank; }
   bool hasPrediction() const { return prediction.has_value() && prediction->size() == scan.size(); }
   bool hasConfidence() const { return confidence.size() == scan.size() && !confidence.empty(); }
   bool hasReviewErrors() const {

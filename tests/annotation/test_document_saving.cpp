@@ -67,6 +67,50 @@ TEST(DocumentSaving, SaveAsMovesTheDocumentToTheNewPath) {
   EXPECT_FALSE(doc->isDirty());
 }
 
+TEST(DocumentSaving, WriteCopyLeavesTheDocumentAsItWas) {
+  Dataset data;
+  auto doc = AnnotationDocument::open(data.scan_path, data.label_path, test::kittiSchema());
+  ASSERT_TRUE(doc);
+  ASSERT_TRUE(doc->assignClass({1}, 50));
+  const std::string copy = data.dir.file("labels/000000.mine.label");
+  ASSERT_TRUE(doc->writeCopy(copy));
+  EXPECT_EQ(readLabelFile(copy)->values(), doc->labels().values());
+  EXPECT_EQ(doc->labelPath(), data.label_path);
+  EXPECT_TRUE(doc->isDirty());
+  EXPECT_EQ(readLabelFile(data.label_path)->values(), TwentyPointScan::labels());
+}
+
+// Discard of a shared document: back to the saved labels through the history (each step
+// notified), whichever side of the save the history stands on; refused, changing nothing, once a
+// new edit after an undo past the save dropped the saved state.
+TEST(DocumentSaving, RevertToSavedGoesBackToTheLabelsOnDisk) {
+  Dataset data;
+  auto doc = AnnotationDocument::open(data.scan_path, data.label_path, test::kittiSchema());
+  ASSERT_TRUE(doc);
+  int notices = 0;
+  doc->addObserver([&](const DocumentChange& c) { notices += !c.points.empty(); });
+  ASSERT_TRUE(doc->assignClass({1}, 50));
+  ASSERT_TRUE(doc->save());
+  const std::vector<uint32_t> saved = doc->labels().values();
+  ASSERT_TRUE(doc->assignClass({2}, 50));
+  ASSERT_TRUE(doc->assignClass({3}, 50));
+  notices = 0;
+  ASSERT_TRUE(doc->revertToSaved());
+  EXPECT_EQ(doc->labels().values(), saved);
+  EXPECT_FALSE(doc->isDirty());
+  EXPECT_EQ(notices, 2);
+  // Behind the save: redo forward to it.
+  ASSERT_TRUE(doc->undo());
+  ASSERT_TRUE(doc->revertToSaved());
+  EXPECT_EQ(doc->labels().values(), saved);
+  // Unreachable: undo past the save, then a new edit.
+  ASSERT_TRUE(doc->undo());
+  ASSERT_TRUE(doc->assignClass({4}, 50));
+  const std::vector<uint32_t> edited = doc->labels().values();
+  EXPECT_FALSE(doc->revertToSaved());
+  EXPECT_EQ(doc->labels().values(), edited);
+}
+
 TEST(DocumentSaving, OpeningWithoutLabelsStartsUnlabelled) {
   Dataset data;
   const std::string fresh = data.dir.file("labels/000001.label");

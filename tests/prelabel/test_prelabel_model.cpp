@@ -115,7 +115,7 @@ TEST(PrelabelAcceptance, AcceptedInstancesBelowTheMinimumJoinTheNearestOrGo) {
 TEST(PrelabelAcceptance, ClashingInstanceIdsAreRenamedToFreeOnes) {
   const PanopticLabels current(test::TwentyPointScan::labels());
   // Accept on the two unlabelled points (18, 19): predicted car 1 there would join the kept
-  // car 1 (points 5-9); predicted car 5 is free; predicted person 2 is free in person space.
+  // car 1 (points 5-9).
   std::vector<uint32_t> predicted = test::TwentyPointScan::labels();
   predicted[18] = L(252, 1);  // moving car: car space, id 1 is taken by points 5-9
   predicted[19] = L(10, 1);
@@ -123,10 +123,12 @@ TEST(PrelabelAcceptance, ClashingInstanceIdsAreRenamedToFreeOnes) {
   // Car space uses 1, 2 (static) and 3 (moving): the lowest free id is 4, shared by both.
   EXPECT_EQ(out, (std::vector<uint32_t>{L(252, 4), L(10, 4)}));
 
+  // Predicted car 5 is free; predicted person 2 would name the kept car 2 (one id, two
+  // objects of two classes): it takes the lowest id no kept or predicted point has, 4.
   predicted[18] = L(10, 5);
   predicted[19] = L(30, 2);
   out = acceptedLabels(current, PanopticLabels(predicted), {18, 19});
-  EXPECT_EQ(out, (std::vector<uint32_t>{L(10, 5), L(30, 2)}));
+  EXPECT_EQ(out, (std::vector<uint32_t>{L(10, 5), L(30, 4)}));
 
   // Accepting over car 2 itself (points 10-12) frees id 2 for the prediction there.
   predicted = test::TwentyPointScan::labels();

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QPointer>
+#include <QSignalSpy>
 #include <QTest>
 #include <filesystem>
 
@@ -139,6 +141,66 @@ TEST(StudioDocuments, UndoInTheMainWindowReachesTheAggregationStepOfItsScan) {
   EXPECT_EQ(window->editing()->document()->labels().values(), before);
 }
 
+// Discard in the main window (a scan switch answered "discard") while the aggregation window
+// shows the same scan: the edits leave the one document, so the aggregation window neither shows
+// nor saves them (they stayed there, unsaved and without their journal).
+TEST(StudioDocuments, DiscardInTheMainWindowTakesTheEditsOutOfTheAggregationToo) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 3);
+  const std::string label_path = dir.file("sequences/00/labels/000000.label");
+  const std::vector<uint32_t> on_disk = readLabels(label_path).values();
+  auto window = test::openStudio(dir.path(), StudioOptions().unsavedAnswer("discard"));
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  window->palette()->setCurrentClass(30);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
+  const AnnotationDocument& shared = aggregate->annotation()->document(0);
+  ASSERT_NE(shared.labels().values(), on_disk) << "the aggregation shows the main window's edit";
+
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  EXPECT_EQ(shared.labels().values(), on_disk);
+  EXPECT_FALSE(shared.isDirty());
+  EXPECT_FALSE(window->catalogue()->state(0).edited);
+  EXPECT_FALSE(aggregate->annotation()->isDirty());
+  ASSERT_TRUE(aggregate->save());
+  EXPECT_EQ(readLabels(label_path).values(), on_disk);
+}
+
+// Discard when closing the aggregation window, after a main-window edit on top of its box on
+// scan 0 (which makes its group undo refuse there): the main window is left with the labels on
+// disk, not with the aggregation's edits that nobody holds any more.
+TEST(StudioDocuments, DiscardInTheAggregationWindowLeavesTheMainWindowOnTheSavedLabels) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 3);
+  const std::string label_path = dir.file("sequences/00/labels/000000.label");
+  const std::vector<uint32_t> on_disk = readLabels(label_path).values();
+  auto window = test::openStudio(dir.path(), StudioOptions().unsavedAnswer("discard"));
+  window->palette()->setCurrentClass(70);
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(aggregate));
+  aggregate->view()->renderNow();
+  test::dragAggregateBox(*aggregate, aggregate->view()->rect().adjusted(200, 150, -200, -150));
+  AnnotationController* editing = window->editing();
+  ASSERT_NE(editing->document()->labels().values(), on_disk) << "the box edited scan 0";
+  window->palette()->setCurrentClass(30);
+  editing->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
+
+  QPointer<AggregateWindow> closing(aggregate);
+  ASSERT_TRUE(aggregate->close());
+  EXPECT_EQ(editing->document()->labels().values(), on_disk);
+  EXPECT_FALSE(editing->isDirty());
+  EXPECT_FALSE(window->catalogue()->state(0).edited);
+  EXPECT_FALSE(window->catalogue()->state(1).edited);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return closing.isNull(); }));
+}
+
 // A dataset with scan 0 whose label file someone else rewrote (every point vegetation) after the
 // main window read it and made an edit.
 struct ChangedOnDisk {
@@ -166,15 +228,57 @@ TEST(StudioDocuments, ASaveOverAFileChangedOnDiskIsRefusedWithoutAnAnswer) {
   EXPECT_EQ(data.window->editing()->document()->labels().semantic(5), 30u);
 }
 
+// The copy leaves the document the scan's: the edits are still not in 000000.label, so the
+// navigator keeps following them (it stopped at the copy, whose path it did not know), an undo
+// back to the labels read clears the mark, and the next save asks again.
 TEST(StudioDocuments, SaveACopyKeepsTheirFileAndWritesTheEditsBesideIt) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
   ChangedOnDisk data{"copy"};
-  const std::vector<uint32_t> mine = data.window->editing()->document()->labels().values();
+  AnnotationController* editing = data.window->editing();
+  const std::vector<uint32_t> mine = editing->document()->labels().values();
   ASSERT_TRUE(data.window->saveLabels());
   EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
-  EXPECT_EQ(readLabels(data.dir.file("sequences/00/labels/000000.mine.label")).values(), mine);
-  EXPECT_FALSE(data.window->editing()->isDirty());
+  const std::string copy = data.dir.file("sequences/00/labels/000000.mine.label");
+  EXPECT_EQ(readLabels(copy).values(), mine);
+  EXPECT_EQ(editing->document()->labelPath(), data.label_path);
+  EXPECT_TRUE(editing->isDirty()) << "000000.label does not hold the edits";
+  EXPECT_TRUE(data.window->catalogue()->state(0).edited);
+  EXPECT_FALSE(data.window->catalogue()->state(0).saved);
+
+  // Another edit, then undo to the labels read: the navigator follows both.
+  data.window->palette()->setCurrentClass(40);
+  editing->applyToPoints(StrokeMode::kAssignClass, {7});
+  EXPECT_TRUE(data.window->catalogue()->state(0).edited);
+  data.window->undoAction()->trigger();
+  data.window->undoAction()->trigger();
+  EXPECT_FALSE(editing->isDirty());
+  EXPECT_FALSE(data.window->catalogue()->state(0).edited);
+  // The copy kept what it was written with; their file is still theirs.
+  EXPECT_EQ(readLabels(copy).values(), mine);
+  EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
+}
+
+// Save As into another dataset (Ctrl+Shift+S): the navigator's row of the scan keeps following
+// its document (it lost it: the document's path had moved out of the dataset).
+TEST(StudioDocuments, TheNavigatorFollowsAScanSavedIntoAnotherDataset) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  test::copyLabelledScans(dir, 1);
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  const std::vector<uint32_t> read = readLabels(dir.file("sequences/00/labels/000000.label")).values();
+  window->palette()->setCurrentClass(30);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
+  ASSERT_TRUE(window->catalogue()->state(0).edited);
+  ASSERT_TRUE(window->saveLabelsToDataset(QString::fromStdString(dir.file("out"))));
+  EXPECT_FALSE(window->catalogue()->state(0).edited);
+  EXPECT_TRUE(window->catalogue()->state(0).saved);
+  EXPECT_EQ(readLabels(dir.file("sequences/00/labels/000000.label")).values(), read);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {7});
+  EXPECT_TRUE(window->catalogue()->state(0).edited) << "an edit after the Save As";
+  window->undoAction()->trigger();
+  EXPECT_FALSE(window->catalogue()->state(0).edited) << "back to what was saved";
 }
 
 TEST(StudioDocuments, KeepTheirsReloadsTheFileAndDropsTheEdits) {

@@ -292,5 +292,40 @@ TEST(StudioStatusBarInfo, ToolBarColourModesFollowTheScanOnScreen) {
   EXPECT_EQ(button(error), "Error");
 }
 
+// An unlabelled scan (no label file) that got a prediction: the editor's all-unlabelled start is
+// nothing to compare the prediction with, so the error mode stays off and says why (it was
+// offered, and coloured every point "correct").
+TEST(StudioStatusBarInfo, AnUnlabelledScanWithAPredictionOffersNoErrorMode) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 4);  // labels for 0-2 only
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(3);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 3));
+  ASSERT_FALSE(window->catalogue()->state(3).labelled);
+  QAction* confidence = actionStartingWith(*window, "&Confidence");
+  QAction* error = actionStartingWith(*window, "&Error");
+  ASSERT_NE(confidence, nullptr);
+  ASSERT_NE(error, nullptr);
+  const std::size_t n = window->currentScan()->pointCount();
+  PanopticLabels prediction(std::vector<uint32_t>(n, PanopticLabels::compose(40, 0)));
+  ASSERT_TRUE(window->attachPrediction(3, prediction, std::vector<float>(n, 0.5f)));
+  EXPECT_EQ(confidence->text(), "&Confidence");
+  EXPECT_TRUE(confidence->isEnabled());
+  EXPECT_EQ(error->text(), "&Error (needs labels and a prediction)");
+  EXPECT_FALSE(error->isEnabled());
+  QTest::keyClick(window.get(), Qt::Key_6, Qt::AltModifier);
+  EXPECT_NE(window->colourMode(), ColourMode::kError);
+
+  // Once the scan is labelled and saved, its labels are there to compare with.
+  window->palette()->setCurrentClass(40);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
+  ASSERT_TRUE(window->saveLabels());
+  EXPECT_EQ(error->text(), "&Error");
+  EXPECT_TRUE(error->isEnabled());
+}
+
 }  // namespace
 }  // namespace lps

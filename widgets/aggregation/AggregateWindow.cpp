@@ -574,9 +574,12 @@ void AggregateWindow::closeEvent(QCloseEvent* event) {
   }
   if (answer == "cancel") return event->ignore();
   if (answer == "discard") {
-    // The documents may be shared with the main window: take this window's edits back out.
+    // The documents may be shared with the main window: take this window's edits back out,
+    // then whatever else no save holds (a main-window edit on top refuses the group undo).
     while (annotation_->canUndo() && annotation_->undo()) {
     }
+    // Unreachable saved labels (rare: a save, undo, then a new edit) stay as they are.
+    annotation_->revertToSaved();
   }
   if (answer == "save") {
     auto saved = save();

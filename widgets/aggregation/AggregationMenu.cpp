@@ -38,11 +38,17 @@ void openAggregate(MainWindow* window) {
       &ok);
   if (!ok) return;
   const ScanRange range = windowStartingAt(index, static_cast<std::size_t>(size), count);
-  // The main window's documents are shared, and strokes start with its palette's class.
+  // The main window's documents are shared, strokes start with its palette's class, and the
+  // unsaved-changes question gets the main window's scripted answer (LPS_STUDIO_UNSAVED).
+  const StudioOptions& studio = window->options();
+  const QString unsaved = studio.unsaved_answer.isEmpty() && !studio.error_dialogs
+                              ? QString("cancel")  // nobody to ask: keep the edits
+                              : studio.unsaved_answer;
   auto* aggregate = new AggregateWindow(window->schema(),
                                         AggregateWindowOptions()
                                             .registryToShare(window->registry())
-                                            .startClass(window->palette()->currentClass()),
+                                            .startClass(window->palette()->currentClass())
+                                            .unsavedAnswer(unsaved),
                                         window);
   aggregate->setObjectName("AggregateWindow");
   aggregate->setWindowFlag(Qt::Window);

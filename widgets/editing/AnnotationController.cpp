@@ -241,6 +241,15 @@ bool AnnotationController::saveAs(const std::string& label_path) {
   return true;
 }
 
+bool AnnotationController::saveCopy(const std::string& path) {
+  if (!document_) return false;
+  if (const Status status = document_->writeCopy(path); !status) {
+    emit saveFailed(QString::fromStdString(path), QString::fromStdString(status.message()));
+    return false;
+  }
+  return true;
+}
+
 void AnnotationController::tickAutosave() {
   if (!document_) return;
   const Status tick = document_->autosaveTick();

@@ -94,6 +94,8 @@ class AnnotationController : public QObject {
   // Refuses (saveFailed) by default when the label file changed on disk since it was read.
   bool save(AnnotationDocument::OnDiskChange on_change = AnnotationDocument::OnDiskChange::kRefuse);
   bool saveAs(const std::string& label_path);
+  // Writes the labels to `path` without changing the document (AnnotationDocument::writeCopy).
+  bool saveCopy(const std::string& path);
   // Reports a failed document operation (instance panel) like a failed stroke.
   bool check(const Status& status);
 

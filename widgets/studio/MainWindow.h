@@ -98,6 +98,7 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(LabelSchema schema, StudioOptions options = StudioOptions(),
                       QWidget* parent = nullptr);
   ~MainWindow() override;
+  const StudioOptions& options() const { return options_; }
 
   // A dataset folder or one scan file, showing scan `first_scan` (0 when out of range). False
   // (and the error reported) when it cannot be opened.

@@ -451,6 +451,7 @@ void MainWindow::openDocument() {
     // Nothing labelled yet: the views colour by the (empty) labels being made.
     auto unlabelled = std::make_shared<ViewedScan>(*current_);
     unlabelled->labels = PanopticLabels(std::vector<uint32_t>(current_->pointCount(), 0u));
+    unlabelled->labels_blank = true;
     replaceCurrentScan(unlabelled);
   }
   editing_->open(current_, current_->entry.label_path);
@@ -475,11 +476,14 @@ bool MainWindow::resolveUnsavedChanges() {
   }
   if (answer == "save") return saveLabels();
   if (answer == "discard") {
-    const std::string label_path = editing_->document()->labelPath();
+    // Another window (aggregation) may show the same document: take the edits out of it, not
+    // only out of this window, so that nobody shows or saves them any more.
+    const Status reverted = editing_->document()->revertToSaved();
+    if (!reverted) status_->setWarning(QString::fromStdString(reverted.message()));
+    const int index = current_index_;
     editing_->close(true);
-    // The edits are gone unless another window (aggregation) still holds the document.
-    if (!registry_->find(label_path)) {
-      changeScanState(indexOfLabelFile(label_path), [](ScanState& state) { state.edited = false; });
+    if (reverted || !registry_->find(current_->entry.label_path)) {
+      changeScanState(index, [](ScanState& state) { state.edited = false; });
     }
     return true;
   }
@@ -530,8 +534,12 @@ bool MainWindow::saveLabels() {
     if (answer == "copy") {
       QString copy = path;
       copy.replace(QRegularExpression("\\.label$"), ".mine.label");
-      if (!editing_->saveAs(copy.toStdString())) return false;
-      status_->setWarning(tr("%1 changed on disk: the edits were saved to %2").arg(path, copy));
+      // The document stays the scan's: its edits are still not in the scan's label file, so the
+      // navigator keeps following it and the next save asks again.
+      if (!editing_->saveCopy(copy.toStdString())) return false;
+      status_->setWarning(
+          tr("%1 changed on disk: the edits were saved to %2 (not in the scan's label file)")
+              .arg(path, copy));
       return true;
     }
     if (answer != "overwrite") {
@@ -545,6 +553,7 @@ bool MainWindow::saveLabels() {
   // The cache must show the saved labels when the user comes back to this scan.
   auto saved = std::make_shared<ViewedScan>(*current_);
   saved->labels = doc->labels();
+  saved->labels_blank = false;
   replaceCurrentScan(saved);
   if (current_index_ >= 0) {
     edited_scans_[current_index_] = doc->labelPath();
@@ -640,11 +649,16 @@ void MainWindow::onSharedDocumentChanged(const std::string& label_path,
   // Every window's edits, undos, recoveries and saves of a scan pass here: "edited" follows
   // whether the document holds edits no save has written (an undo back to the saved labels
   // clears it).
-  changeScanState(indexOfLabelFile(label_path), [&change](ScanState& state) {
-    if (change.kind == DocumentChange::Kind::kSaved) {
+  // A Save As wrote another dataset's file: this scan's own label file is what it was.
+  const auto doc = registry_->find(label_path);
+  const bool saved_elsewhere = doc && AnnotationRegistry::keyOf(doc->labelPath()) !=
+                                          AnnotationRegistry::keyOf(label_path);
+  changeScanState(indexOfLabelFile(label_path), [&change, saved_elsewhere](ScanState& state) {
+    if (change.kind == DocumentChange::Kind::kSaved && !saved_elsewhere) {
       state.noteSaved();
     } else {
       state.edited = change.dirty;
+      if (change.kind == DocumentChange::Kind::kSaved) state.saved = true;
     }
   });
 }
@@ -664,6 +678,7 @@ void MainWindow::noteSavedLabelFiles(const QStringList& label_paths) {
       // The scan on screen is the document that was saved: only the cache needs its labels.
       auto fresh = std::make_shared<ViewedScan>(*current_);
       fresh->labels = doc->labels();
+      fresh->labels_blank = false;
       replaceCurrentScan(fresh);
       continue;
     }
@@ -685,6 +700,7 @@ void MainWindow::reloadLabelsFromDisk(int index) {
     return;
   }
   fresh->labels = std::move(*read);
+  fresh->labels_blank = false;
   loader_->replace(index, fresh);
   changeScanState(index, [](ScanState& state) { state.labelled = true; });
   if (index != current_index_) return;
