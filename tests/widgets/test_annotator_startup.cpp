@@ -144,14 +144,15 @@ TEST_F(StudioStartup, TheLastScanAndTheViewChoicesComeBack) {
   EXPECT_FALSE(fresh->reopenLastScan());
 }
 
-TEST_F(StudioStartup, ReviewDialogsStartInTheOpenDataset) {
+// The folder the file dialog of the action whose text starts with `text` opens in (the dialog is
+// cancelled); empty when no such action or dialog.
+QString dialogFolderOf(MainWindow& window, const QString& text) {
   QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);  // a QFileDialog we can read
-  auto window = test::openStudio(data_.path(), StudioOptions());
-  QAction* open_review = nullptr;
-  for (QAction* action : window->findChildren<QAction*>()) {
-    if (action->text().startsWith("Open &review")) open_review = action;
+  QAction* action = nullptr;
+  for (QAction* a : window.findChildren<QAction*>()) {
+    if (a->text().startsWith(text)) action = a;
   }
-  ASSERT_NE(open_review, nullptr);
+  if (!action) return QString();
   QString started_in;
   QTimer answer;
   answer.setInterval(10);
@@ -160,13 +161,34 @@ TEST_F(StudioStartup, ReviewDialogsStartInTheOpenDataset) {
     if (!dialog) return;
     started_in = dialog->directory().absolutePath();
     answer.stop();
-    dialog->reject();  // cancels the review
+    dialog->reject();
   });
   answer.start();
-  open_review->trigger();
+  action->trigger();
+  return started_in;
+}
+
+TEST_F(StudioStartup, ReviewDialogsStartInTheOpenDataset) {
+  auto window = test::openStudio(data_.path(), StudioOptions());
+  const QString started_in = dialogFolderOf(*window, "Open &review");  // cancels the review
   ASSERT_FALSE(started_in.isEmpty());
   EXPECT_EQ(started_in, QDir(QString::fromStdString(data_.path())).absolutePath());
   EXPECT_NE(started_in, QDir::currentPath());
+}
+
+// The window's own dialogs start by the open dataset too (they started in the working
+// directory): output datasets beside it, a scan's predicted labels in its sequence folder.
+TEST_F(StudioStartup, SaveExportAndPredictionDialogsStartByTheOpenDataset) {
+  auto window = test::openStudio(data_.path(), StudioOptions());
+  const QString beside =
+      QDir(QString::fromStdString(data_.path()) + "/..").absolutePath();
+  const QString sequence = QDir(QString::fromStdString(data_.file("sequences/00"))).absolutePath();
+  ASSERT_NE(beside, QDir::currentPath());
+  EXPECT_EQ(dialogFolderOf(*window, "Save labels &to dataset"), beside);
+  EXPECT_EQ(dialogFolderOf(*window, "&Export edited scans"), beside);
+  EXPECT_EQ(dialogFolderOf(*window, "Open &dataset"), beside);
+  EXPECT_EQ(dialogFolderOf(*window, "Load &predicted labels"), sequence);
+  EXPECT_EQ(dialogFolderOf(*window, "Open &scan"), sequence);
 }
 
 }  // namespace

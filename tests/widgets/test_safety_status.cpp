@@ -327,5 +327,29 @@ TEST(StudioStatusBarInfo, AnUnlabelledScanWithAPredictionOffersNoErrorMode) {
   EXPECT_TRUE(error->isEnabled());
 }
 
+// A long status text (a save into a deeply nested folder names the whole path) is cut in the
+// status bar, its whole text in the tooltip: it widened the window past the screen, pushing the
+// class panel and the end of the status bar off it.
+TEST(StudioStatusBarInfo, ALongMessageDoesNotWidenTheWindow) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  test::copyLabelledScans(dir, 1);
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window->width() == 1400; }));
+  std::string deep = dir.file("out");
+  for (int k = 0; k < 8; ++k) deep += "/a-rather-long-folder-name-for-the-output-dataset";
+  window->palette()->setCurrentClass(30);
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
+  ASSERT_TRUE(window->saveLabelsToDataset(QString::fromStdString(deep)));
+  StudioStatusBar* status = window->studioStatusBar();
+  ASSERT_TRUE(status->warningText().contains(QString::fromStdString(deep)));
+  // The layout request that would widen the window runs from the event loop.
+  QCoreApplication::sendPostedEvents();
+  QApplication::processEvents();
+  EXPECT_LE(window->width(), 1400);
+  EXPECT_LE(window->minimumSizeHint().width(), 1400);
+}
+
 }  // namespace
 }  // namespace lps

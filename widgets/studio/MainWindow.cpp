@@ -1,6 +1,7 @@
 #include "widgets/studio/MainWindow.h"
 
 #include <QCloseEvent>
+#include <QDir>
 #include <QFileInfo>
 #include <QPainter>
 #include <QSettings>
@@ -129,6 +130,20 @@ QString MainWindow::datasetFolder() const {
   if (!catalogue_) return QString();
   const QFileInfo info(QString::fromStdString(catalogue_->path()));
   return info.isDir() ? info.absoluteFilePath() : info.absolutePath();
+}
+
+QString MainWindow::folderBesideDataset() const {
+  const QString dataset = datasetFolder();
+  if (dataset.isEmpty()) return QString();
+  QDir beside(dataset);
+  return beside.cdUp() ? beside.absolutePath() : dataset;
+}
+
+QString MainWindow::sequenceFolder() const {
+  if (!current_) return datasetFolder();
+  // labels/NNNNNN.label lies in the sequence folder's labels/.
+  QDir labels = QFileInfo(QString::fromStdString(current_->entry.label_path)).absoluteDir();
+  return labels.cdUp() ? labels.absolutePath() : datasetFolder();
 }
 
 QStringList MainWindow::scansWithJournals() const {

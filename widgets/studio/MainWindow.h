@@ -109,6 +109,12 @@ class MainWindow : public QMainWindow {
   // The open dataset's folder (a single scan's folder), empty when none: where file dialogs
   // start.
   QString datasetFolder() const;
+  // The folder that holds the open dataset: where output datasets (Save to dataset, Export)
+  // usually go, and other datasets are opened from. Empty when none is open.
+  QString folderBesideDataset() const;
+  // The sequence folder of the scan on screen (DATASET/sequences/NN), where predictions of it
+  // usually sit; the dataset folder when none is shown.
+  QString sequenceFolder() const;
   // Scans other than the one on screen whose autosave journal waits (named in the status bar).
   QStringList scansWithJournals() const;
   void showScan(int index);

@@ -76,13 +76,14 @@ void MainWindow::createActions() {
   };
   open_dataset_ = make(tr("Open &dataset..."), QKeySequence::Open);
   connect(open_dataset_, &QAction::triggered, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Open dataset"));
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Open dataset"), folderBesideDataset());
     if (!dir.isEmpty()) openPath(dir);
   });
   open_scan_ = make(tr("Open &scan..."), QKeySequence(tr("Ctrl+Shift+O")));
   connect(open_scan_, &QAction::triggered, this, [this] {
     const QString file = QFileDialog::getOpenFileName(
-        this, tr("Open scan"), QString(), tr("Point clouds (*.bin *.pcd);;All files (*)"));
+        this, tr("Open scan"), sequenceFolder(), tr("Point clouds (*.bin *.pcd);;All files (*)"));
     if (!file.isEmpty()) openPath(file);
   });
   save_screenshot_ = make(tr("Save screens&hot..."));
@@ -184,8 +185,8 @@ void MainWindow::createActions() {
 
   load_prediction_ = make(tr("Load &predicted labels for this scan..."));
   connect(load_prediction_, &QAction::triggered, this, [this] {
-    const QString file = QFileDialog::getOpenFileName(this, tr("Predicted labels"), QString(),
-                                                      tr("SemanticKITTI labels (*.label)"));
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Predicted labels"), sequenceFolder(), tr("SemanticKITTI labels (*.label)"));
     if (!file.isEmpty()) attachPrediction(file);
   });
 

@@ -12,6 +12,9 @@ StudioStatusBar::StudioStatusBar(QWidget* parent) : QStatusBar(parent) {
   tool_ = new QLabel(this);
   warning_ = new QLabel(this);
   warning_->setStyleSheet("color: #d04040;");
+  // Long texts (file paths) are cut, not allowed to widen the window past the screen: the
+  // tooltip keeps the whole warning.
+  for (QLabel* label : {cursor_, warning_}) label->setMinimumWidth(1);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 0);  // busy indicator: loading has no meaningful percentage
   progress_->setMaximumWidth(160);
