@@ -22,7 +22,7 @@ struct ViewedScan {
   ScanEntry entry;
   Scan scan;
   RangeImage image;
-  std::optional<PanopticLabels> labels;      // on-disk labels (ground truth or saved edits)
+  std::optional<PanopticLabels> labels;  // on-disk labels (ground truth or saved edits)
   // `labels` are the all-unlabelled start of a scan without a label file (the editor's), not
   // labels anyone made: nothing to compare a prediction with.
   bool labels_blank = false;

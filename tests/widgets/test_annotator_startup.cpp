@@ -180,8 +180,7 @@ TEST_F(StudioStartup, ReviewDialogsStartInTheOpenDataset) {
 // directory): output datasets beside it, a scan's predicted labels in its sequence folder.
 TEST_F(StudioStartup, SaveExportAndPredictionDialogsStartByTheOpenDataset) {
   auto window = test::openStudio(data_.path(), StudioOptions());
-  const QString beside =
-      QDir(QString::fromStdString(data_.path()) + "/..").absolutePath();
+  const QString beside = QDir(QString::fromStdString(data_.path()) + "/..").absolutePath();
   const QString sequence = QDir(QString::fromStdString(data_.file("sequences/00"))).absolutePath();
   ASSERT_NE(beside, QDir::currentPath());
   EXPECT_EQ(dialogFolderOf(*window, "Save labels &to dataset"), beside);

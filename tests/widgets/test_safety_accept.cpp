@@ -116,8 +116,8 @@ TEST(StudioAccept, APredictedInstanceBelowTheMinimumSizeJoinsTheNearestOrStaysUn
     if (labels.instance(i) == 0 || instanceSpaceOf(labels.semantic(i)) != 10u) continue;
     for (uint32_t p : tiny) {
       const LidarPoint &a = scan.points[i], &b = scan.points[p];
-      const float d = (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
-                      (a.z - b.z) * (a.z - b.z);
+      const float d =
+          (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z);
       if (d < best) best = d, nearest_label = labels.raw(i);
     }
   }

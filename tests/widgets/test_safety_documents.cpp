@@ -267,7 +267,8 @@ TEST(StudioDocuments, TheNavigatorFollowsAScanSavedIntoAnotherDataset) {
   test::TempDir dir;
   test::copyLabelledScans(dir, 1);
   auto window = test::openStudio(dir.path(), StudioOptions());
-  const std::vector<uint32_t> read = readLabels(dir.file("sequences/00/labels/000000.label")).values();
+  const std::vector<uint32_t> read =
+      readLabels(dir.file("sequences/00/labels/000000.label")).values();
   window->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
   ASSERT_TRUE(window->catalogue()->state(0).edited);

@@ -172,8 +172,8 @@ void MainWindow::createEditingActions() {
   connect(save_, &QAction::triggered, this, &MainWindow::saveLabels);
   save_as_ = make(tr("Save labels &to dataset..."), {QKeySequence(tr("Ctrl+Shift+S"))});
   connect(save_as_, &QAction::triggered, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Output dataset folder"),
-                                                          folderBesideDataset());
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Output dataset folder"), folderBesideDataset());
     if (!dir.isEmpty()) saveLabelsToDataset(dir);
   });
   export_ = make(tr("&Export edited scans..."), {QKeySequence(tr("Ctrl+E"))});
