@@ -102,6 +102,10 @@ class AggregateAnnotation {
   // Writes the scan's labels to mineCopyPath of its label file (atomic); the scan stays dirty and
   // bound to its own file, which may be shared with other windows. Returns the copy's path.
   Result<std::string> saveCopy(std::size_t scan) const;
+  // "Discard": every dirty scan goes back to the labels last saved or read, edits of other
+  // windows sharing its document included (AnnotationDocument::revertToSaved). The error names
+  // the scans whose saved labels the history can no longer reach; the others are reverted.
+  Status revertToSaved();
 
  private:
   struct ScanStep {

@@ -40,13 +40,19 @@ void openAggregate(MainWindow* window) {
   if (!ok) return;
   const ScanRange range = windowStartingAt(index, static_cast<std::size_t>(size), count);
   // The main window's documents and scan locks are shared (one lock row per scan of this
-  // process, counted per window), and strokes start with its palette's class.
+  // process, counted per window), strokes start with its palette's class, and the
+  // unsaved-changes question gets the main window's scripted answer (LPS_STUDIO_UNSAVED).
   ProjectReview* review = ProjectReview::of(window);
+  const StudioOptions& studio = window->options();
+  const QString unsaved = studio.unsaved_answer.isEmpty() && !studio.error_dialogs
+                              ? QString("cancel")  // nobody to ask: keep the edits
+                              : studio.unsaved_answer;
   auto* aggregate = new AggregateWindow(window->schema(),
                                         AggregateWindowOptions()
                                             .registryToShare(window->registry())
                                             .scanLocks(review ? review->scanLocks() : nullptr)
-                                            .startClass(window->palette()->currentClass()),
+                                            .startClass(window->palette()->currentClass())
+                                            .unsavedAnswer(unsaved),
                                         window);
   aggregate->setObjectName("AggregateWindow");
   aggregate->setWindowFlag(Qt::Window);
