@@ -18,15 +18,15 @@ struct ProjectOptions {
   int row_scale = 1;
 };
 
-Result<std::vector<Rgb>> colorsFor(const ProjectOptions& o, const Scan& scan,
+Result<std::vector<Rgb>> coloursFor(const ProjectOptions& o, const Scan& scan,
                                    const PanopticLabels& labels) {
-  if (o.channel == "range") return scalarColors(pointRanges(scan), 0.f, 80.f);
-  if (o.channel == "intensity") return scalarColors(pointIntensities(scan), 0.f, 1.f);
+  if (o.channel == "range") return scalarColours(pointRanges(scan), 0.f, 80.f);
+  if (o.channel == "intensity") return scalarColours(pointIntensities(scan), 0.f, 1.f);
   if (labels.empty()) return badInput("--channel " + o.channel + " needs --labels");
-  if (o.channel == "instance") return instanceColors(labels);
+  if (o.channel == "instance") return instanceColours(labels);
   auto schema = loadSchemaFor(o.input.schema_path, scan);
   if (!schema) return schema.error();
-  return semanticColors(labels, *schema);
+  return semanticColours(labels, *schema);
 }
 
 int runProject(const ProjectOptions& o) {
@@ -34,10 +34,10 @@ int runProject(const ProjectOptions& o) {
   if (!in) return fail(in.error());
   const ProjectedScan& projected = in->projected;
   for (const auto& w : projected.assignment.warnings) warn(w);
-  auto colors = colorsFor(o, in->scan, in->labels);
-  if (!colors) return fail(colors.error());
+  auto colours = coloursFor(o, in->scan, in->labels);
+  if (!colours) return fail(colours.error());
   const RangeImage& img = projected.image;
-  const std::vector<Rgb> pixels = rangeImageColors(img, *colors);
+  const std::vector<Rgb> pixels = rangeImageColours(img, *colours);
   cv::Mat bgr(img.height() * o.row_scale, img.width(), CV_8UC3);
   for (int r = 0; r < bgr.rows; ++r) {
     for (int c = 0; c < img.width(); ++c) {

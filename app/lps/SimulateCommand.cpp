@@ -35,7 +35,7 @@ struct SimulateOptions {
 Status writePreview(const SequenceSimulator& simulator, const LabelSchema& schema,
                     const std::string& path) {
   const SimulatedScan first = simulator.simulateScan(0);
-  const cv::Mat image = renderScanPreview(first.scan, semanticColors(first.labels, schema));
+  const cv::Mat image = renderScanPreview(first.scan, semanticColours(first.labels, schema));
   std::vector<uchar> png;
   if (!cv::imencode(".png", image, png)) return internalError("PNG encoding failed");
   return writeFileAtomically(path, png.data(), png.size());

@@ -31,8 +31,8 @@ std::vector<Rgb> displayColours(const AggregateAnnotation& annotation,
     const uint32_t label = annotation.document(ref.scan).labels().raw(ref.point);
     const uint32_t semantic = PanopticLabels::semanticOf(label);
     colours.push_back(colouring == AggregateColouring::kClass
-                          ? annotation.schema().rawColor(semantic)
-                          : instanceColor(semantic, PanopticLabels::instanceOf(label)));
+                          ? annotation.schema().rawColour(semantic)
+                          : instanceColour(semantic, PanopticLabels::instanceOf(label)));
   }
   return colours;
 }

@@ -6,7 +6,7 @@
 
 namespace lps {
 
-Rgb instanceColor(uint32_t semantic, uint32_t instance) {
+Rgb instanceColour(uint32_t semantic, uint32_t instance) {
   if (instance == 0) return Rgb{128, 128, 128};
   // Golden-ratio hue steps give neighbouring ids well separated hues.
   uint32_t key = instance * 2654435761u ^ (semantic * 40503u);
@@ -28,7 +28,7 @@ Rgb instanceColor(uint32_t semantic, uint32_t instance) {
              static_cast<uint8_t>(b * 255)};
 }
 
-Rgb rampColor(float t) {
+Rgb rampColour(float t) {
   // Control points of a viridis-like ramp.
   static const std::array<std::array<float, 3>, 5> stops = {{{68, 1, 84},
                                                             {59, 82, 139},
@@ -46,24 +46,24 @@ Rgb rampColor(float t) {
   return c;
 }
 
-std::vector<Rgb> semanticColors(const PanopticLabels& labels, const LabelSchema& schema) {
+std::vector<Rgb> semanticColours(const PanopticLabels& labels, const LabelSchema& schema) {
   std::vector<Rgb> out(labels.size());
-  for (std::size_t i = 0; i < labels.size(); ++i) out[i] = schema.rawColor(labels.semantic(i));
+  for (std::size_t i = 0; i < labels.size(); ++i) out[i] = schema.rawColour(labels.semantic(i));
   return out;
 }
 
-std::vector<Rgb> instanceColors(const PanopticLabels& labels) {
+std::vector<Rgb> instanceColours(const PanopticLabels& labels) {
   std::vector<Rgb> out(labels.size());
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    out[i] = instanceColor(labels.semantic(i), labels.instance(i));
+    out[i] = instanceColour(labels.semantic(i), labels.instance(i));
   }
   return out;
 }
 
-std::vector<Rgb> scalarColors(const std::vector<float>& values, float lo, float hi) {
+std::vector<Rgb> scalarColours(const std::vector<float>& values, float lo, float hi) {
   std::vector<Rgb> out(values.size());
   const float span = hi > lo ? hi - lo : 1.f;
-  for (std::size_t i = 0; i < values.size(); ++i) out[i] = rampColor((values[i] - lo) / span);
+  for (std::size_t i = 0; i < values.size(); ++i) out[i] = rampColour((values[i] - lo) / span);
   return out;
 }
 
@@ -79,12 +79,12 @@ std::vector<float> pointIntensities(const Scan& scan) {
   return out;
 }
 
-std::vector<Rgb> rangeImageColors(const RangeImage& image, const std::vector<Rgb>& point_colors,
-                                  Rgb empty) {
+std::vector<Rgb> rangeImageColours(const RangeImage& image, const std::vector<Rgb>& point_colours,
+                                   Rgb empty) {
   std::vector<Rgb> out(image.pixelCount(), empty);
   for (int p = 0; p < image.pixelCount(); ++p) {
     const int32_t i = image.closestPoint(p);
-    if (i >= 0) out[p] = point_colors[i];
+    if (i >= 0) out[p] = point_colours[i];
   }
   return out;
 }

@@ -62,7 +62,7 @@ Result<LabelSchema> LabelSchema::parse(const std::string& yaml_text, const std::
       for (int v : bgr) {
         if (v < 0 || v > 255) return schemaError(origin, "color_map value outside 0..255");
       }
-      s.colors_[kv.first.as<uint32_t>()] = Rgb{
+      s.colours_[kv.first.as<uint32_t>()] = Rgb{
           static_cast<uint8_t>(bgr[2]), static_cast<uint8_t>(bgr[1]), static_cast<uint8_t>(bgr[0])};
     }
     if (root["content"]) {
@@ -141,9 +141,9 @@ std::string LabelSchema::rawName(uint32_t raw) const {
   return it == names_.end() ? "unknown-" + std::to_string(raw) : it->second;
 }
 
-Rgb LabelSchema::rawColor(uint32_t raw) const {
-  auto it = colors_.find(raw);
-  return it == colors_.end() ? Rgb{} : it->second;
+Rgb LabelSchema::rawColour(uint32_t raw) const {
+  auto it = colours_.find(raw);
+  return it == colours_.end() ? Rgb{} : it->second;
 }
 
 uint32_t LabelSchema::toRaw(int learning) const {
@@ -186,7 +186,7 @@ std::vector<int> LabelSchema::stuffClasses() const {
 }
 
 bool LabelSchema::sameAs(const LabelSchema& o) const {
-  return names_ == o.names_ && colors_ == o.colors_ && learning_map_ == o.learning_map_ &&
+  return names_ == o.names_ && colours_ == o.colours_ && learning_map_ == o.learning_map_ &&
          learning_to_raw_ == o.learning_to_raw_ && ignored_ == o.ignored_ && thing_ == o.thing_;
 }
 

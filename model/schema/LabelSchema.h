@@ -31,7 +31,7 @@ class LabelSchema {
   bool knowsRaw(uint32_t raw) const { return names_.count(raw) > 0; }
   const std::map<uint32_t, std::string>& rawNames() const { return names_; }
   std::string rawName(uint32_t raw) const;
-  Rgb rawColor(uint32_t raw) const;  // black when unknown
+  Rgb rawColour(uint32_t raw) const;  // black when unknown
 
   // Learning ids 0..numLearningClasses()-1; -1 for raw ids the learning_map does not know.
   int toLearning(uint32_t raw) const { return raw < lut_.size() ? lut_[raw] : -1; }
@@ -40,7 +40,7 @@ class LabelSchema {
   bool isIgnored(int learning) const;
   bool isThing(int learning) const;
   std::string learningName(int learning) const;
-  Rgb learningColor(int learning) const { return rawColor(toRaw(learning)); }
+  Rgb learningColour(int learning) const { return rawColour(toRaw(learning)); }
   // Evaluated (not ignored) learning ids, ascending.
   std::vector<int> evaluatedClasses() const;
   std::vector<int> thingClasses() const;
@@ -57,7 +57,7 @@ class LabelSchema {
   std::string name_;
   std::string origin_;
   std::map<uint32_t, std::string> names_;
-  std::map<uint32_t, Rgb> colors_;
+  std::map<uint32_t, Rgb> colours_;
   std::map<uint32_t, double> content_;
   std::map<uint32_t, int> learning_map_;
   std::vector<uint32_t> learning_to_raw_;

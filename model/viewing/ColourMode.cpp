@@ -92,15 +92,15 @@ std::vector<Rgb> colourPoints(ColourMode mode, const ViewedScan& scan, const Pan
       labels && labels->size() == scan.pointCount() ? labels : scan.displayedLabels();
   switch (mode) {
     case ColourMode::kSemantic:
-      return semanticColors(*shown, schema);
+      return semanticColours(*shown, schema);
     case ColourMode::kInstance:
-      return instanceColors(*shown);
+      return instanceColours(*shown);
     case ColourMode::kRange:
-      return scalarColors(pointRanges(scan.scan), 0.f, options.max_range_m);
+      return scalarColours(pointRanges(scan.scan), 0.f, options.max_range_m);
     case ColourMode::kIntensity:
-      return scalarColors(pointIntensities(scan.scan), 0.f, 1.f);
+      return scalarColours(pointIntensities(scan.scan), 0.f, 1.f);
     case ColourMode::kConfidence:
-      return scalarColors(scan.confidence, 0.f, 1.f);
+      return scalarColours(scan.confidence, 0.f, 1.f);
     case ColourMode::kError: {
       const PanopticLabels& truth =
           labels && labels->size() == scan.pointCount() ? *labels : *scan.labels;
@@ -125,9 +125,9 @@ Rgb labelColour(ColourMode mode, const ViewedScan& scan, const PanopticLabels& l
                 std::size_t i, const LabelSchema& schema, const ColouringOptions& options) {
   switch (mode) {
     case ColourMode::kSemantic:
-      return schema.rawColor(labels.semantic(i));
+      return schema.rawColour(labels.semantic(i));
     case ColourMode::kInstance:
-      return instanceColor(labels.semantic(i), labels.instance(i));
+      return instanceColour(labels.semantic(i), labels.instance(i));
     case ColourMode::kError:
       if (scan.hasPrediction()) return errorColour(labels, scan, i, schema, options);
       break;

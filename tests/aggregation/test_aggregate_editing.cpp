@@ -254,7 +254,7 @@ TEST_F(AggregateEditing, DisplayShowsEachVoxelsFirstPointInItsScanAndClassColour
     EXPECT_EQ(drawn.points[v].intensity, original.intensity);
     EXPECT_EQ(drawn.points[v].x, aggregate_->positions()[index].x());
     EXPECT_EQ(by_scan[v], scanColour(scan));
-    EXPECT_EQ(by_class[v], schema.rawColor(original_[scan].semantic(index - first)));
+    EXPECT_EQ(by_class[v], schema.rawColour(original_[scan].semantic(index - first)));
   }
 }
 

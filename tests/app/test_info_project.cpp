@@ -101,7 +101,7 @@ TEST(LpsProject, WritesSchemaColoursPerPixel) {
   for (int p = 0; p < projected.image.pixelCount(); p += 37) {
     const int32_t i = projected.image.closestPoint(p);
     const cv::Vec3b bgr = img.at<cv::Vec3b>(p / 1024, p % 1024);
-    const Rgb expected = i < 0 ? Rgb{} : schema->rawColor(labels->semantic(i));
+    const Rgb expected = i < 0 ? Rgb{} : schema->rawColour(labels->semantic(i));
     ASSERT_EQ(bgr, cv::Vec3b(expected.b, expected.g, expected.r)) << "pixel " << p;
     ++checked;
   }

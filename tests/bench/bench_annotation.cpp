@@ -78,8 +78,8 @@ void BM_BrushStrokeUpdate(benchmark::State& state) {
     auto points = lps::brushPoints(image, 40, drag.column(image.width()), brush());
     // Alternate classes so that every sample really changes its points.
     doc.assignClass(*points, drag.sample % 2 ? 48 : 72);
-    const auto colors = lps::semanticColors(doc.labels(), doc.schema());
-    const auto pixels = lps::rangeImageColors(image, colors);
+    const auto colours = lps::semanticColours(doc.labels(), doc.schema());
+    const auto pixels = lps::rangeImageColours(image, colours);
     benchmark::DoNotOptimize(pixels.data());
     selected += static_cast<double>(points->size());
     if (++drag.sample % 30 == 0) {  // one stroke = half a second of dragging
@@ -101,14 +101,14 @@ void BM_BrushStrokeUpdateIncrementalColours(benchmark::State& state) {
   const lps::RangeImage& image = s.projected.image;
   lps::test::TempDir dir;
   lps::AnnotationDocument doc = makeDocument(s, dir);
-  std::vector<lps::Rgb> colors = lps::semanticColors(doc.labels(), doc.schema());
-  std::vector<lps::Rgb> pixels = lps::rangeImageColors(image, colors);
+  std::vector<lps::Rgb> colours = lps::semanticColours(doc.labels(), doc.schema());
+  std::vector<lps::Rgb> pixels = lps::rangeImageColours(image, colours);
   doc.addObserver([&](const lps::DocumentChange& change) {
     for (uint32_t p : change.points) {
-      colors[p] = doc.schema().rawColor(doc.labels().semantic(p));
+      colours[p] = doc.schema().rawColour(doc.labels().semantic(p));
       const int32_t pixel = image.pixelOfPoint(p);
       if (pixel >= 0 && image.closestPoint(pixel) == static_cast<int32_t>(p))
-        pixels[pixel] = colors[p];
+        pixels[pixel] = colours[p];
     }
   });
   Drag drag;
@@ -143,8 +143,8 @@ void BM_FullColourRecompute(benchmark::State& state) {
   const RealScene& s = scene();
   if (!s.ok) return state.SkipWithError("shared data not found");
   for (auto _ : state) {
-    const auto colors = lps::semanticColors(s.labels, s.schema);
-    const auto pixels = lps::rangeImageColors(s.projected.image, colors);
+    const auto colours = lps::semanticColours(s.labels, s.schema);
+    const auto pixels = lps::rangeImageColours(s.projected.image, colours);
     benchmark::DoNotOptimize(pixels.data());
   }
 }

@@ -51,7 +51,7 @@ TEST(CurationDock, SlidersPreviewButtonsDecideAndExportWritesTheCuratedSet) {
   ASSERT_NE(dock->currentPreview(), nullptr);
   EXPECT_EQ(dock->currentPreview()->labels, test::expectedCuratedLabels(0, t));
   // The views show the preview: each pixel in the semantic colour of its closest point.
-  const std::vector<Rgb> colours = semanticColors(dock->currentPreview()->labels, window.schema());
+  const std::vector<Rgb> colours = semanticColours(dock->currentPreview()->labels, window.schema());
   const RangeImage& image = window.currentScan()->image;
   int checked = 0;
   for (int pixel = 0; pixel < image.pixelCount(); ++pixel) {

@@ -45,8 +45,8 @@ TEST(LabelSchema, ColoursAreConvertedFromBgr) {
   auto s = LabelSchema::load(defaultSchemaPath());
   ASSERT_TRUE(s);
   // car is [245, 150, 100] in BGR order.
-  EXPECT_EQ(s->rawColor(10), (Rgb{100, 150, 245}));
-  EXPECT_EQ(s->rawColor(12345), (Rgb{0, 0, 0}));
+  EXPECT_EQ(s->rawColour(10), (Rgb{100, 150, 245}));
+  EXPECT_EQ(s->rawColour(12345), (Rgb{0, 0, 0}));
 }
 
 TEST(LabelSchema, ThingsDefaultToTheSemanticKittiNamesWithoutAThingsKey) {
@@ -68,7 +68,7 @@ TEST(LabelSchema, ExplicitThingsKeyWins) {
   ASSERT_TRUE(s) << s.message();
   EXPECT_TRUE(s->isThing(1));
   EXPECT_FALSE(s->isThing(2));
-  EXPECT_EQ(s->rawColor(5), (Rgb{3, 2, 1}));
+  EXPECT_EQ(s->rawColour(5), (Rgb{3, 2, 1}));
 }
 
 TEST(LabelSchema, BrokenFilesGiveMessages) {

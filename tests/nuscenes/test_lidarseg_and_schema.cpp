@@ -127,8 +127,8 @@ TEST(NuScenesSchema, ThingsStuffIgnoreAndColours) {
   EXPECT_EQ(schema->toLearning(31), 0);  // vehicle.ego ignored
   EXPECT_EQ(schema->toLearning(32), -1);
   // color_map is BGR on disk: the devkit's car orange is RGB (255, 158, 0).
-  EXPECT_EQ(schema->rawColor(17), (Rgb{255, 158, 0}));
-  EXPECT_EQ(schema->rawColor(24), (Rgb{0, 207, 191}));
+  EXPECT_EQ(schema->rawColour(17), (Rgb{255, 158, 0}));
+  EXPECT_EQ(schema->rawColour(24), (Rgb{0, 207, 191}));
   for (uint32_t raw = 0; raw < 32; ++raw) EXPECT_TRUE(schema->knowsRaw(raw)) << raw;
 }
 

@@ -147,7 +147,7 @@ TEST(StudioEditing, LassoInTheRangeImageThenSaveWritesExactlyThosePoints) {
   const int shown_pixel = image.pixelOfPoint(*expected.begin());
   const QColor c =
       view->image().pixelColor(shown_pixel % image.width(), shown_pixel / image.width());
-  const Rgb building = test::studioSchema().rawColor(50);
+  const Rgb building = test::studioSchema().rawColour(50);
   EXPECT_EQ((Rgb{uint8_t(c.red()), uint8_t(c.green()), uint8_t(c.blue())}), building);
 
   QTest::keyClick(window.get(), Qt::Key_S, Qt::ControlModifier);

@@ -160,12 +160,13 @@ TEST_F(StudioWindowTest, ColourModesPaintSchemaAndRampColours) {
     }
     EXPECT_GT(checked, 10000);
   };
-  check(ColourMode::kSemantic, [&](int32_t i) { return schema.rawColor(ref.labels.semantic(i)); });
+  check(ColourMode::kSemantic, [&](int32_t i) { return schema.rawColour(ref.labels.semantic(i)); });
   check(ColourMode::kInstance,
-        [&](int32_t i) { return instanceColor(ref.labels.semantic(i), ref.labels.instance(i)); });
+        [&](int32_t i) { return instanceColour(ref.labels.semantic(i), ref.labels.instance(i)); });
   check(ColourMode::kRange,
-        [&](int32_t i) { return rampColor(ref.scan.points[i].range() / 50.f); });
-  check(ColourMode::kIntensity, [&](int32_t i) { return rampColor(ref.scan.points[i].intensity); });
+        [&](int32_t i) { return rampColour(ref.scan.points[i].range() / 50.f); });
+  check(ColourMode::kIntensity,
+        [&](int32_t i) { return rampColour(ref.scan.points[i].intensity); });
   // No model has run: confidence and error cannot be chosen.
   EXPECT_FALSE(window_->isColourModeEnabled(ColourMode::kConfidence));
   EXPECT_FALSE(window_->isColourModeEnabled(ColourMode::kError));

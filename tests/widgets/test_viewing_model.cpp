@@ -270,15 +270,15 @@ TEST(ColourMode, PointColoursAgainstHandComputedValues) {
   scan.confidence = {0.f, 0.5f, 1.f};
   const ColouringOptions options;
   const auto semantic = colourPoints(ColourMode::kSemantic, scan, schema, options);
-  EXPECT_EQ(semantic[0], schema.rawColor(10));
-  EXPECT_EQ(semantic[1], schema.rawColor(40));
+  EXPECT_EQ(semantic[0], schema.rawColour(10));
+  EXPECT_EQ(semantic[1], schema.rawColour(40));
   const auto range = colourPoints(ColourMode::kRange, scan, schema, options);
-  EXPECT_EQ(range[0], rampColor(5.f / 50.f));
-  EXPECT_EQ(range[1], rampColor(1.f));  // beyond the maximum range
+  EXPECT_EQ(range[0], rampColour(5.f / 50.f));
+  EXPECT_EQ(range[1], rampColour(1.f));  // beyond the maximum range
   const auto intensity = colourPoints(ColourMode::kIntensity, scan, schema, options);
-  EXPECT_EQ(intensity[0], rampColor(0.25f));
+  EXPECT_EQ(intensity[0], rampColour(0.25f));
   const auto confidence = colourPoints(ColourMode::kConfidence, scan, schema, options);
-  EXPECT_EQ(confidence[1], rampColor(0.5f));
+  EXPECT_EQ(confidence[1], rampColour(0.5f));
   const auto error = colourPoints(ColourMode::kError, scan, schema, options);
   EXPECT_EQ(error[0], options.correct_colour);  // 252 and 10 share a learning class
   EXPECT_EQ(error[1], options.wrong_colour);    // road predicted as sidewalk

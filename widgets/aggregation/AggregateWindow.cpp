@@ -306,7 +306,7 @@ void AggregateWindow::createClassActions(QToolBar* bar) {
   class_box_->setObjectName("aggregate-class");
   const std::vector<PaletteEntry> entries = paletteEntries(schema_);
   for (const PaletteEntry& entry : entries) {
-    const Rgb c = schema_.rawColor(entry.raw);
+    const Rgb c = schema_.rawColour(entry.raw);
     QPixmap swatch(12, 12);
     swatch.fill(QColor(c.r, c.g, c.b));
     QString text = QString::fromStdString(schema_.rawName(entry.raw));

@@ -66,7 +66,7 @@ void ClassPanelDock::setSchema(const LabelSchema& schema) {
   for (const auto& [raw, name] : schema.rawNames()) {
     auto* item =
         new QTreeWidgetItem(list_, {QString::fromStdString(name), QString::number(raw), QString()});
-    item->setIcon(0, swatch(schema.rawColor(raw)));
+    item->setIcon(0, swatch(schema.rawColour(raw)));
     item->setData(0, kRawRole, raw);
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
     item->setCheckState(0, Qt::Checked);

@@ -46,7 +46,7 @@ void InstanceBoxOverlay::setBoxes(const std::vector<InstanceBox>& boxes,
                                           (k & 2) ? box.max[1] : box.min[1],
                                           (k & 4) ? box.max[2] : box.min[2]);
     }
-    const Rgb c = schema.rawColor(box.semantic);
+    const Rgb c = schema.rawColour(box.semantic);
     const unsigned char rgb[3] = {c.r, c.g, c.b};
     for (const auto& e : edges) {
       const vtkIdType ids[2] = {corner[e[0]], corner[e[1]]};

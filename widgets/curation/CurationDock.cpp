@@ -306,7 +306,7 @@ void CurationDock::colourViews() {
   if (viewed->pointCount() != preview_->labels.size()) return;
   const PanopticLabels* edited = session_->editedLabels(static_cast<std::size_t>(current_));
   const std::vector<Rgb> colours =
-      semanticColors(edited ? *edited : preview_->labels, window_->schema());
+      semanticColours(edited ? *edited : preview_->labels, window_->schema());
   const RangeImage& image = viewed->image;
   window_->rangeView()->setImage(pixelColours(image, colours, {}), image.height(), image.width());
   window_->cloudView()->setPointColours(colours);

@@ -105,7 +105,7 @@ void ClassPaletteDock::rebuildRows() {
   list_->clear();
   const bool all = mode_ == PaletteMode::kAllClasses;
   for (const PaletteEntry& e : entries_) {
-    const Rgb c = schema_.rawColor(e.raw);
+    const Rgb c = schema_.rawColour(e.raw);
     QPixmap pixmap(14, 14);
     pixmap.fill(QColor(c.r, c.g, c.b));
     QString text =

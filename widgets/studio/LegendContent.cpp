@@ -14,7 +14,7 @@ QColor toQColor(const Rgb& c) { return QColor(c.r, c.g, c.b); }
 
 std::vector<QColor> rampStops() {
   std::vector<QColor> stops;
-  for (int i = 0; i <= 8; ++i) stops.push_back(toQColor(rampColor(i / 8.f)));
+  for (int i = 0; i <= 8; ++i) stops.push_back(toQColor(rampColour(i / 8.f)));
   return stops;
 }
 
@@ -37,7 +37,7 @@ void fillLegend(ColourLegend& legend, ColourMode mode, const ViewedScan& scan,
       if (labels) {
         for (const auto& [raw, count] : byCountDescending(countPointsPerClass(*labels))) {
           entries.push_back(
-              {toQColor(schema.rawColor(raw)), QString::fromStdString(schema.rawName(raw))});
+              {toQColor(schema.rawColour(raw)), QString::fromStdString(schema.rawName(raw))});
         }
       }
       legend.showEntries(std::move(entries));
@@ -51,7 +51,7 @@ void fillLegend(ColourLegend& legend, ColourMode mode, const ViewedScan& scan,
         for (const auto& [value, count] : byCountDescending(instances)) {
           const uint32_t semantic = PanopticLabels::semanticOf(value);
           const uint32_t instance = PanopticLabels::instanceOf(value);
-          entries.push_back({toQColor(instanceColor(semantic, instance)),
+          entries.push_back({toQColor(instanceColour(semantic, instance)),
                              QString("%1 %2").arg(schema.rawName(semantic).c_str()).arg(instance)});
         }
       }
