@@ -17,7 +17,7 @@ file(GLOB LPS_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lps/*Co
 add_executable(lps lps/main.cpp ${LPS_CLI_COMMANDS})
 target_link_libraries(lps PRIVATE lps_cli_support lps_model)
 # Subcommands that run the network live in lps/network/ and need lps_inference.
-if(TARGET lps_inference)
+if(LPS_WITH_INFERENCE)
   file(GLOB LPS_CLI_NETWORK_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lps/network/*Command.cpp)
   target_sources(lps PRIVATE ${LPS_CLI_NETWORK_COMMANDS})
   target_link_libraries(lps PRIVATE lps_inference)

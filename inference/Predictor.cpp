@@ -11,7 +11,7 @@
 #include "inference/PanopticPostProcessing.h"
 #include "inference/StageClock.h"
 #include "inference/fusion/PanopticFusion.h"
-#include "inference/weights/NetworkFile.h"
+#include "inference/weights/LoadedNetwork.h"
 #include "model/projection/ScanProjector.h"
 
 namespace lps::inference {

@@ -17,9 +17,9 @@
 #include "inference/training/LearningRateSchedule.h"
 #include "inference/training/SampleLoader.h"
 #include "inference/training/TrainingLog.h"
-#include "inference/weights/NetworkFile.h"
+#include "inference/weights/LoadedNetwork.h"
+#include "inference/weights/ModuleWeightsHdf5.h"
 #include "inference/weights/WeightInitialisation.h"
-#include "inference/weights/WeightsFile.h"
 #include "model/metrics/PanopticEvaluator.h"
 
 namespace lps::inference {

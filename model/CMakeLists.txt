@@ -4,10 +4,12 @@ add_library(lps_model STATIC ${LPS_MODEL_SOURCES})
 # nuScenes panoptic .npz files are zip archives (model/nuscenes/ZipArchive.cpp).
 find_library(LPS_LIBZIP_LIBRARY zip REQUIRED)
 target_include_directories(lps_model PUBLIC ${CMAKE_SOURCE_DIR})
+# OpenCV is PRIVATE: no public header of model/ includes it (PNG bytes and plain pixel buffers
+# cross the interface instead of cv::Mat).
 target_link_libraries(lps_model
-  PUBLIC Eigen3::Eigen ${OpenCV_LIBS} yaml-cpp Threads::Threads
-  PRIVATE ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY} SQLite::SQLite3)
-target_include_directories(lps_model SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} PRIVATE ${HDF5_INCLUDE_DIRS})
+  PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
+  PRIVATE lps_opencv ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY} SQLite::SQLite3)
+target_include_directories(lps_model SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_definitions(lps_model PRIVATE
   LPS_SOURCE_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"

@@ -6,12 +6,13 @@ find_package(VTK REQUIRED COMPONENTS
 set(CMAKE_AUTOMOC ON)
 file(GLOB_RECURSE LPS_WIDGET_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-# Pre-labelling runs the network: built only where lps_inference is (its facade has no torch).
-if(NOT TARGET lps_inference)
+# Pre-labelling runs the network: built only with LPS_WITH_INFERENCE (through the torch-free
+# Predictor facade; LibTorch is private to lps_inference).
+if(NOT LPS_WITH_INFERENCE)
   list(FILTER LPS_WIDGET_SOURCES EXCLUDE REGEX "/prelabel/")
 endif()
 add_library(lps_widgets STATIC ${LPS_WIDGET_SOURCES})
-if(TARGET lps_inference)
+if(LPS_WITH_INFERENCE)
   target_link_libraries(lps_widgets PUBLIC lps_inference)
   target_compile_definitions(lps_widgets PUBLIC LPS_WITH_INFERENCE=1)
 endif()

@@ -1,11 +1,10 @@
 // `lps project`: the colourised range image of a scan as a PNG.
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "app/lps/CliSupport.h"
 #include "app/lps/ScanInput.h"
 #include "app/lps/Subcommands.h"
 #include "model/colouring/PointColouring.h"
+#include "model/colouring/RgbPng.h"
 #include "model/io/AtomicFile.h"
 
 namespace lps::cli {
@@ -19,7 +18,7 @@ struct ProjectOptions {
 };
 
 Result<std::vector<Rgb>> coloursFor(const ProjectOptions& o, const Scan& scan,
-                                   const PanopticLabels& labels) {
+                                    const PanopticLabels& labels) {
   if (o.channel == "range") return scalarColours(pointRanges(scan), 0.f, 80.f);
   if (o.channel == "intensity") return scalarColours(pointIntensities(scan), 0.f, 1.f);
   if (labels.empty()) return badInput("--channel " + o.channel + " needs --labels");
@@ -38,16 +37,16 @@ int runProject(const ProjectOptions& o) {
   if (!colours) return fail(colours.error());
   const RangeImage& img = projected.image;
   const std::vector<Rgb> pixels = rangeImageColours(img, *colours);
-  cv::Mat bgr(img.height() * o.row_scale, img.width(), CV_8UC3);
-  for (int r = 0; r < bgr.rows; ++r) {
-    for (int c = 0; c < img.width(); ++c) {
-      const Rgb& p = pixels[img.pixelIndex(r / o.row_scale, c)];
-      bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(p.b, p.g, p.r);
-    }
+  const int rows = img.height() * o.row_scale;
+  std::vector<Rgb> scaled;
+  scaled.reserve(static_cast<std::size_t>(rows) * img.width());
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < img.width(); ++c)
+      scaled.push_back(pixels[img.pixelIndex(r / o.row_scale, c)]);
   }
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", bgr, png)) return fail(internalError("PNG encoding failed"));
-  const Status written = writeFileAtomically(o.out_path, png.data(), png.size());
+  auto png = encodeRgbPng(scaled, img.width(), rows);
+  if (!png) return fail(png.error());
+  const Status written = writeFileAtomically(o.out_path, png->data(), png->size());
   if (!written) return fail(written.error());
   return kSuccess;
 }

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/lps/CliSupport.h"
 #include "app/lps/Subcommands.h"
@@ -35,10 +34,9 @@ struct SimulateOptions {
 Status writePreview(const SequenceSimulator& simulator, const LabelSchema& schema,
                     const std::string& path) {
   const SimulatedScan first = simulator.simulateScan(0);
-  const cv::Mat image = renderScanPreview(first.scan, semanticColours(first.labels, schema));
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", image, png)) return internalError("PNG encoding failed");
-  return writeFileAtomically(path, png.data(), png.size());
+  auto png = renderScanPreviewPng(first.scan, semanticColours(first.labels, schema));
+  if (!png) return png.error();
+  return writeFileAtomically(path, png->data(), png->size());
 }
 
 int runSimulate(const SimulateOptions& o) {

@@ -9,7 +9,7 @@
 
 #include "inference/NetworkInput.h"
 #include "inference/PanopticPostProcessing.h"
-#include "inference/weights/NetworkFile.h"
+#include "inference/weights/LoadedNetwork.h"
 #include "model/projection/ScanProjector.h"
 
 namespace lps::inference {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "inference/weights/WeightsFile.h"
+#include "inference/weights/ModuleWeightsHdf5.h"
 
 namespace lps::inference {
 namespace {

@@ -2,9 +2,9 @@
 // A quick 3D picture of a scan for documentation and sanity checks: the points seen by a
 // virtual pinhole camera behind and above the sensor, closest point per pixel (z-buffer).
 
-#include <opencv2/core.hpp>
 #include <vector>
 
+#include "model/core/Result.h"
 #include "model/core/Scan.h"
 #include "model/schema/LabelSchema.h"
 
@@ -37,8 +37,9 @@ struct ScanPreviewOptions {
   }
 };
 
-// BGR image; `colors` has one colour per point.
-cv::Mat renderScanPreview(const Scan& scan, const std::vector<Rgb>& colors,
-                          const ScanPreviewOptions& options = {});
+// PNG bytes; `colours` has one colour per point (points past its end are not drawn).
+Result<std::vector<unsigned char>> renderScanPreviewPng(const Scan& scan,
+                                                        const std::vector<Rgb>& colours,
+                                                        const ScanPreviewOptions& options = {});
 
 }  // namespace lps

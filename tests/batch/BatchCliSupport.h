@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "inference/ModelFile.h"
+#include "inference/WeightsFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "tests/support/RunCommand.h"
@@ -84,7 +84,7 @@ inline bool makeSimulatedDatasetAndTinyModel(const std::string& dataset, const s
   auto schema = LabelSchema::load(defaultSchemaPath());
   EXPECT_TRUE(schema) << schema.message();
   if (sim.exit_code != 0 || !schema) return false;
-  const Status made = inference::createRandomModel(tinyArchitecture(), *schema, 7, model);
+  const Status made = inference::createRandomWeightsFile(tinyArchitecture(), *schema, 7, model);
   EXPECT_TRUE(made) << made.message();
   return made.isOk();
 }

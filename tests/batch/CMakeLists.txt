@@ -6,7 +6,7 @@ lps_add_gtest(test_batch
   LIBS lps_model LABELS unit)
 
 # The CLI tests build a tiny random model (lps_inference) and run the built lps.
-if(TARGET lps_inference)
+if(LPS_WITH_INFERENCE)
   find_program(LPS_MPIRUN_EXECUTABLE NAMES mpirun mpiexec)
   lps_add_gtest(test_batch_cli
     SOURCES test_batch_cli.cpp

@@ -8,7 +8,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "inference/ModelFile.h"
+#include "inference/WeightsFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "inference/ModelFile.h"
+#include "inference/WeightsFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "tests/batch/BatchCliSupport.h"

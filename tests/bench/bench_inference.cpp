@@ -13,9 +13,9 @@
 #include <filesystem>
 #include <map>
 
-#include "inference/ModelFile.h"
 #include "inference/Predictor.h"
-#include "inference/weights/NetworkFile.h"
+#include "inference/WeightsFile.h"
+#include "inference/weights/LoadedNetwork.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/support/TestData.h"
@@ -55,7 +55,7 @@ const std::string& modelFile(const std::string& preset) {
                             ("lps-bench-" + preset + "-" + std::to_string(::getpid()) + ".h5"))
                                .string();
   auto config = EfficientLpsConfig::fromPreset(preset);
-  lps::inference::createRandomModel(*config, schema(), 0, path);
+  lps::inference::createRandomWeightsFile(*config, schema(), 0, path);
   return models.files[preset] = path;
 }
 

@@ -4,8 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "inference/WeightsFile.h"
 #include "inference/pseudo/PseudoLabelGenerator.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
@@ -22,7 +22,7 @@ struct Fixture {
   bool ok = false;
   Fixture() {
     auto s = readKittiBin(test::sharedData("semantickitti/sequences/00/velodyne/000000.bin"));
-    ok = s && createRandomModel(EfficientLpsConfig::lite(), schema, 4, model);
+    ok = s && createRandomWeightsFile(EfficientLpsConfig::lite(), schema, 4, model);
     if (s) scan = *s;
   }
 };

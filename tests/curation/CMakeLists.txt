@@ -1,7 +1,7 @@
 # Pseudo-label curation: thresholds, decisions, export; one end-to-end test runs `lps pseudo
 # generate` with a random model (only where lps has the network commands).
 set(LPS_CURATION_TESTS test_scan_curation.cpp test_curated_export.cpp)
-if(TARGET lps_inference)
+if(LPS_WITH_INFERENCE)
   list(APPEND LPS_CURATION_TESTS test_curation_generate.cpp)
 endif()
 lps_add_gtest(test_curation

@@ -14,8 +14,8 @@ lps_add_gtest(test_fuzz
     # Under ASan a request past 256 MiB aborts (test_fuzz's own guard is off there).
     ENVIRONMENT "ASAN_OPTIONS=max_allocation_size_mb=256:allocator_may_return_null=0:detect_leaks=1")
 
-# The HDF5 model file goes through lps_inference (LibTorch), so it has an executable of its own.
-if(TARGET lps_inference)
+# The HDF5 weights file goes through lps_inference (LibTorch), so it has an executable of its own.
+if(LPS_WITH_INFERENCE)
   file(GLOB LPS_FUZZ_NETWORK_TARGETS CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/network_targets/*.cpp)
   lps_add_gtest(test_fuzz_network

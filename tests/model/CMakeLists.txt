@@ -9,3 +9,6 @@ lps_add_gtest(test_model_foundation
     test_projection_exactness.cpp
     test_knn_exactness.cpp
   LIBS lps_model LABELS unit data)
+
+# PNG bytes from model/ (OpenCV is private to lps_model; the test decodes with OpenCV itself).
+lps_add_gtest(test_rgb_png SOURCES test_rgb_png.cpp LIBS lps_model lps_opencv LABELS unit)

@@ -9,5 +9,5 @@ lps_add_gtest(test_nuscenes
 # Runs the built `lps` binary (info/project on .pcd.bin, nuscenes-panoptic, nuscenes-export, eval).
 lps_add_gtest(test_nuscenes_cli
   SOURCES test_nuscenes_cli.cpp
-  LIBS lps_model nlohmann_json::nlohmann_json LABELS unit data)
+  LIBS lps_model lps_opencv nlohmann_json::nlohmann_json LABELS unit data)
 add_dependencies(test_nuscenes_cli lps)

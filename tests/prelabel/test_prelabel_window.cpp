@@ -17,8 +17,8 @@
 #include <memory>
 #include <set>
 
-#include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "inference/WeightsFile.h"
 #include "model/annotation/MovingClasses.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "tests/support/RunCommand.h"
@@ -47,8 +47,8 @@ class PrelabelWindow : public ::testing::Test {
         test::runCommand(test::lpsBinary() + " simulate --out " + dir_->file("data") +
                          " --sequences 00 --scans " + std::to_string(kScans) + " --seed 11");
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
-    const Status made = inference::createRandomModel(test::tinyArchitecture(), test::studioSchema(),
-                                                     5, modelPath());
+    const Status made = inference::createRandomWeightsFile(test::tinyArchitecture(),
+                                                           test::studioSchema(), 5, modelPath());
     ASSERT_TRUE(made) << made.message();
   }
   static void TearDownTestSuite() { dir_.reset(); }

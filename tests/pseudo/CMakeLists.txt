@@ -1,5 +1,5 @@
 # The pseudo-label framework: search logic, regularisation, files, and the network paths.
-if(TARGET lps_inference)
+if(LPS_WITH_INFERENCE)
   lps_add_gtest(test_pseudo
     SOURCES test_pseudo_logic.cpp test_pseudo_network.cpp
     LIBS lps_inference lps_model

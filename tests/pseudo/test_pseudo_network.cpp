@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "inference/EfficientLpsConfig.h"
-#include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "inference/WeightsFile.h"
 #include "inference/pseudo/ControlGrid.h"
 #include "inference/pseudo/PseudoGenerate.h"
 #include "inference/pseudo/PseudoLabelGenerator.h"
@@ -38,7 +38,7 @@ EfficientLpsConfig tinyConfig() { return test::tinyArchitecture(); }
 
 std::string tinyModel(const test::TempDir& dir, uint64_t seed = 3) {
   const std::string path = dir.file("tiny.h5");
-  const Status s = createRandomModel(tinyConfig(), schema(), seed, path);
+  const Status s = createRandomWeightsFile(tinyConfig(), schema(), seed, path);
   EXPECT_TRUE(s) << (s ? "" : s.message());
   return path;
 }

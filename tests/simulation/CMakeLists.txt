@@ -1,4 +1,5 @@
 lps_add_gtest(test_simulation
-  SOURCES RayCasterTest.cpp LidarSensorModelTest.cpp LidarSweepTest.cpp SequenceSimulatorTest.cpp
-  ThingShapesTest.cpp GroundReliefTest.cpp SweepTargetTest.cpp SimulatorRealismTest.cpp
+  SOURCES test_ray_caster.cpp test_lidar_sensor_model.cpp test_lidar_sweep.cpp
+  test_sequence_simulator.cpp test_thing_shapes.cpp test_ground_relief.cpp test_sweep_target.cpp
+  test_simulator_realism.cpp
   LIBS lps_model LABELS slow data)

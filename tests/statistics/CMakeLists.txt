@@ -6,10 +6,10 @@ lps_add_gtest(test_statistics
     test_statistics_comparison.cpp
     test_statistics_plot.cpp
     test_statistics_real_data.cpp
-  LIBS lps_model LABELS unit data)
+  LIBS lps_model lps_opencv LABELS unit data)
 
 # Runs the built `lps` binary.
 lps_add_gtest(test_stats_cli
   SOURCES test_stats_cli.cpp
-  LIBS lps_model nlohmann_json::nlohmann_json LABELS unit)
+  LIBS lps_model lps_opencv nlohmann_json::nlohmann_json LABELS unit)
 add_dependencies(test_stats_cli lps)

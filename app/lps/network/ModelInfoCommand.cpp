@@ -5,7 +5,7 @@
 
 #include "app/lps/CliSupport.h"
 #include "app/lps/Subcommands.h"
-#include "inference/ModelFile.h"
+#include "inference/WeightsFile.h"
 
 namespace lps::cli {
 namespace {
@@ -16,7 +16,7 @@ struct ModelInfoOptions {
 };
 
 int runModelInfo(const ModelInfoOptions& o) {
-  auto summary = inference::describeModel(o.model);
+  auto summary = inference::describeWeightsFile(o.model);
   if (!summary) return fail(summary.error());
   const auto& c = summary->config;
   const auto& m = summary->metadata;

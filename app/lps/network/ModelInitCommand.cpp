@@ -3,7 +3,7 @@
 
 #include "app/lps/CliSupport.h"
 #include "app/lps/Subcommands.h"
-#include "inference/ModelFile.h"
+#include "inference/WeightsFile.h"
 
 namespace lps::cli {
 namespace {
@@ -20,7 +20,7 @@ int runModelInit(const ModelInitOptions& o) {
   if (!config) return fail(config.error());
   auto schema = loadSchema(o.schema_path);
   if (!schema) return fail(schema.error());
-  if (Status s = inference::createRandomModel(*config, *schema, o.seed, o.out); !s) {
+  if (Status s = inference::createRandomWeightsFile(*config, *schema, o.seed, o.out); !s) {
     return fail(s.error());
   }
   std::cout << "wrote " << o.out << " (preset " << o.preset << ", seed " << o.seed << ", input "

@@ -1,7 +1,8 @@
 #pragma once
-// HDF5 weights: every parameter and buffer of a module as a root dataset named by its module
-// path ("encoder.stem.conv.weight"), float32 (int64 for BN's num_batches_tracked), plus the
-// metadata as root attributes. Loading checks every name and shape before touching the module.
+// Any torch module's tensors in a weights file (HDF5): every parameter and buffer as a root
+// dataset named by its module path ("encoder.stem.conv.weight"), float32 (int64 for BN's
+// num_batches_tracked), plus the metadata as root attributes. Loading checks every name and shape
+// before touching the module.
 
 #include <torch/nn.h>
 

@@ -1,5 +1,8 @@
 #pragma once
-// Torch-free facade for model files: create a randomly initialised model and describe one.
+// Torch-free facade for EfficientLPS weights files (the HDF5 file `--model` names; layout in
+// inference/README.md): write one with random weights (`lps model-init`) and describe one
+// (`lps model-info`). Tensor IO is weights/ModuleWeightsHdf5.h, building the network from a file
+// weights/LoadedNetwork.h; both are internal to inference/.
 
 #include <cstdint>
 #include <string>
@@ -15,10 +18,10 @@ namespace lps::inference {
 
 // Builds `config` for `schema`'s classes, initialises it (Xavier, biases 0, BN weight 1) from
 // `seed` and writes it atomically to `path`.
-Status createRandomModel(const EfficientLpsConfig& config, const LabelSchema& schema, uint64_t seed,
-                         const std::string& path);
+Status createRandomWeightsFile(const EfficientLpsConfig& config, const LabelSchema& schema,
+                               uint64_t seed, const std::string& path);
 
-struct ModelSummary {
+struct WeightsFileSummary {
   EfficientLpsConfig config;
   WeightsMetadata metadata;
   std::vector<std::pair<std::string, int64_t>> parameters_per_module;  // top-level modules
@@ -26,6 +29,6 @@ struct ModelSummary {
   int64_t buffers = 0;  // BN statistics etc.
 };
 
-Result<ModelSummary> describeModel(const std::string& path);
+Result<WeightsFileSummary> describeWeightsFile(const std::string& path);
 
 }  // namespace lps::inference

@@ -6,8 +6,8 @@
 
 #include <fstream>
 
-#include "inference/ModelFile.h"
-#include "inference/weights/NetworkFile.h"
+#include "inference/WeightsFile.h"
+#include "inference/weights/LoadedNetwork.h"
 #include "inference/weights/WeightInitialisation.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/support/TestData.h"
@@ -39,7 +39,7 @@ torch::Tensor semanticOutput(EfficientLps& net) {
 TEST(WeightsFile, SaveLoadGivesIdenticalOutputs) {
   test::TempDir dir;
   const std::string path = dir.file("model.h5");
-  ASSERT_TRUE(createRandomModel(smallLite(), schema(), 1, path));
+  ASSERT_TRUE(createRandomWeightsFile(smallLite(), schema(), 1, path));
   auto loaded = loadNetwork(path);
   ASSERT_TRUE(loaded) << loaded.message();
 
@@ -62,7 +62,7 @@ TEST(WeightsFile, MetadataRoundTrip) {
   test::TempDir dir;
   const std::string path = dir.file("model.h5");
   const LabelSchema s = schema();
-  ASSERT_TRUE(createRandomModel(smallLite(), s, 5, path));
+  ASSERT_TRUE(createRandomWeightsFile(smallLite(), s, 5, path));
   auto m = readWeightsMetadata(path);
   ASSERT_TRUE(m) << m.message();
   EXPECT_EQ(m->format_version, kWeightsFormatVersion);
@@ -83,7 +83,7 @@ TEST(WeightsFile, MetadataRoundTrip) {
 TEST(WeightsFile, WrongShapeIsRejectedWithTheName) {
   test::TempDir dir;
   const std::string path = dir.file("model.h5");
-  ASSERT_TRUE(createRandomModel(smallLite(), schema(), 1, path));
+  ASSERT_TRUE(createRandomWeightsFile(smallLite(), schema(), 1, path));
   auto config = smallLite();
   config.pcm_channels = 24;
   EfficientLps other(config);
@@ -127,7 +127,7 @@ TEST(WeightsFile, MissingAndUnexpectedTensorsAreNamed) {
 
   // An ablation switch changes the tensors: a PCM-less model does not load PCM weights.
   const std::string model = dir.file("model.h5");
-  ASSERT_TRUE(createRandomModel(smallLite(), schema(), 1, model));
+  ASSERT_TRUE(createRandomWeightsFile(smallLite(), schema(), 1, model));
   EfficientLps without(EfficientLpsConfig(smallLite()).useProximityConv(false));
   const Status p = loadWeights(model, *without);
   ASSERT_FALSE(p);
@@ -149,7 +149,7 @@ TEST(WeightsFile, MissingOrCorruptFilesAreClearErrors) {
 
   // A valid file cut in half.
   const std::string path = dir.file("model.h5");
-  ASSERT_TRUE(createRandomModel(smallLite(), schema(), 1, path));
+  ASSERT_TRUE(createRandomWeightsFile(smallLite(), schema(), 1, path));
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string cut = dir.file("cut.h5");
@@ -160,8 +160,8 @@ TEST(WeightsFile, MissingOrCorruptFilesAreClearErrors) {
 TEST(ModelFile, DescribeCountsParametersPerTopLevelModule) {
   test::TempDir dir;
   const std::string path = dir.file("model.h5");
-  ASSERT_TRUE(createRandomModel(smallLite(), schema(), 1, path));
-  auto summary = describeModel(path);
+  ASSERT_TRUE(createRandomWeightsFile(smallLite(), schema(), 1, path));
+  auto summary = describeWeightsFile(path);
   ASSERT_TRUE(summary) << summary.message();
   int64_t sum = 0;
   std::vector<std::string> names;

@@ -1,4 +1,4 @@
-#include "inference/weights/WeightsFile.h"
+#include "inference/weights/ModuleWeightsHdf5.h"
 
 #include <H5Cpp.h>
 #include <torch/torch.h>

@@ -1,9 +1,9 @@
-// EfficientLPS model files (HDF5: root attributes with the architecture JSON, schema and class
+// EfficientLPS weights files (HDF5: root attributes with the architecture JSON, schema and class
 // names, then one dataset per parameter), loaded through the Predictor facade as the GUI and
 // `lps predict` load them. Built into test_fuzz_network, where lps_inference exists.
 
-#include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "inference/WeightsFile.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/fuzz/FuzzTarget.h"
@@ -27,7 +27,7 @@ ParseOutcome parse(const std::string& bytes) {
 
 std::vector<Seed> seeds() {
   const std::string path = writeScratchFile("seed/tiny.h5", "");
-  if (!inference::createRandomModel(test::tinyArchitecture(), schema(), 7, path)) return {};
+  if (!inference::createRandomWeightsFile(test::tinyArchitecture(), schema(), 7, path)) return {};
   auto bytes = readWholeFile(path);
   MutationOptions o;
   o.truncate_every_length_below = 0;  // ~1 MB: a spread of lengths
@@ -38,6 +38,6 @@ std::vector<Seed> seeds() {
 
 }  // namespace
 
-LPS_FUZZ_TARGET(ModelFile, parse, seeds)
+LPS_FUZZ_TARGET(WeightsFile, parse, seeds)
 
 }  // namespace lps::fuzz

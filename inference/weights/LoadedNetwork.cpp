@@ -1,4 +1,4 @@
-#include "inference/weights/NetworkFile.h"
+#include "inference/weights/LoadedNetwork.h"
 
 namespace lps::inference {
 

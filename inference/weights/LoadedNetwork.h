@@ -1,11 +1,11 @@
 #pragma once
-// A network together with its weights file: build the architecture the file describes and load
-// its tensors, or save a network with its metadata.
+// An EfficientLPS network built from a weights file: the architecture its metadata describes,
+// with its tensors loaded; and the metadata to save with a network.
 
 #include <string>
 
 #include "inference/EfficientLps.h"
-#include "inference/weights/WeightsFile.h"
+#include "inference/weights/ModuleWeightsHdf5.h"
 #include "model/schema/LabelSchema.h"
 
 namespace lps::inference {

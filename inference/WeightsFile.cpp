@@ -1,12 +1,12 @@
-#include "inference/ModelFile.h"
+#include "inference/WeightsFile.h"
 
-#include "inference/weights/NetworkFile.h"
+#include "inference/weights/LoadedNetwork.h"
 #include "inference/weights/WeightInitialisation.h"
 
 namespace lps::inference {
 
-Status createRandomModel(const EfficientLpsConfig& config, const LabelSchema& schema, uint64_t seed,
-                         const std::string& path) {
+Status createRandomWeightsFile(const EfficientLpsConfig& config, const LabelSchema& schema,
+                               uint64_t seed, const std::string& path) {
   EfficientLpsConfig c = config;
   c.num_classes = schema.numLearningClasses();
   c.thing_classes = schema.thingClasses();
@@ -21,10 +21,10 @@ Status createRandomModel(const EfficientLpsConfig& config, const LabelSchema& sc
   return saveWeights(path, *network, describeNetwork(c, schema, provenance));
 }
 
-Result<ModelSummary> describeModel(const std::string& path) {
+Result<WeightsFileSummary> describeWeightsFile(const std::string& path) {
   auto loaded = loadNetwork(path);
   if (!loaded) return loaded.error();
-  ModelSummary s;
+  WeightsFileSummary s;
   s.config = loaded->config;
   s.metadata = loaded->metadata;
   for (const auto& child : loaded->network->named_children()) {

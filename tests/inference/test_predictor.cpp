@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "inference/ModelFile.h"
 #include "inference/Predictor.h"
+#include "inference/WeightsFile.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
@@ -18,7 +18,7 @@ TEST(Predictor, RealScanGetsOneLabelPerPoint) {
   ASSERT_TRUE(schema) << schema.message();
   test::TempDir dir;
   const std::string model = dir.file("lite.h5");
-  ASSERT_TRUE(createRandomModel(EfficientLpsConfig::lite(), *schema, 4, model));
+  ASSERT_TRUE(createRandomWeightsFile(EfficientLpsConfig::lite(), *schema, 4, model));
   auto predictor =
       Predictor::load(model, *schema, PredictorOptions().setThreads(2).keepImageOutputs(true));
   ASSERT_TRUE(predictor) << predictor.message();
@@ -61,7 +61,7 @@ TEST(Predictor, RejectsMissingModelAndEmptyScan) {
   const std::string model = dir.file("lite.h5");
   auto config = EfficientLpsConfig::lite();
   config.setInputSize(64, 128).setProjection(64, 128);
-  ASSERT_TRUE(createRandomModel(config, *schema, 4, model));
+  ASSERT_TRUE(createRandomWeightsFile(config, *schema, 4, model));
   auto predictor = Predictor::load(model, *schema);
   ASSERT_TRUE(predictor);
   EXPECT_FALSE(predictor->predict(Scan{}));
@@ -91,7 +91,7 @@ TEST(Predictor, RefusesAModelMadeForAnotherSchema) {
   const std::string model = dir.file("lite.h5");
   auto config = EfficientLpsConfig::lite();
   config.setInputSize(64, 128).setProjection(64, 128);
-  ASSERT_TRUE(createRandomModel(config, *schema, 4, model));
+  ASSERT_TRUE(createRandomWeightsFile(config, *schema, 4, model));
   ASSERT_TRUE(Predictor::load(model, *schema));
 
   auto other_name = Predictor::load(model, *renamed);
