@@ -12,7 +12,7 @@
 #include "inference/StageClock.h"
 #include "inference/TorchThreads.h"
 #include "inference/fusion/PanopticFusion.h"
-#include "inference/weights/NetworkFile.h"
+#include "inference/weights/LoadedNetwork.h"
 #include "model/projection/ScanProjector.h"
 
 namespace lps::inference {
