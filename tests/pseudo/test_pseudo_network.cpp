@@ -238,17 +238,25 @@ TEST(PseudoSearchCli, RejectsABadGridAndAMissingModel) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
-TEST(PseudoGenerateCli, LabelsAnUnlabelledRealScanWithConsistentTableAndManifest) {
-  LPS_REQUIRE_SHARED_DATA();
-  const std::string source =
-      test::sharedData("kitti_raw/kitti_object/training/velodyne/000000.bin");
-  if (!fs::exists(source)) GTEST_SKIP() << "no KITTI raw scan at " << source;
-  test::TempDir dir;
-  const std::string model = tinyModel(dir);
+// An unlabelled KITTI raw scan, and a one-scan dataset `DIR/raw` (sequence 00) linking to it.
+std::string rawScanPath() {
+  return test::sharedData("kitti_raw/kitti_object/training/velodyne/000000.bin");
+}
+
+Result<Scan> linkRawScanDataset(const test::TempDir& dir, const std::string& source) {
   const fs::path velodyne = fs::path(dir.file("raw")) / "sequences" / "00" / "velodyne";
   fs::create_directories(velodyne);
   fs::create_symlink(source, velodyne / "000000.bin");
-  auto scan = readKittiBin(source);
+  return readKittiBin(source);
+}
+
+TEST(PseudoGenerateCli, LabelsAnUnlabelledRealScanWithConsistentTableAndManifest) {
+  LPS_REQUIRE_SHARED_DATA();
+  const std::string source = rawScanPath();
+  if (!fs::exists(source)) GTEST_SKIP() << "no KITTI raw scan at " << source;
+  test::TempDir dir;
+  const std::string model = tinyModel(dir);
+  auto scan = linkRawScanDataset(dir, source);
   ASSERT_TRUE(scan);
   const LabelSchema s = schema();
   // A softmax threshold that splits this model's labelled points in half, so that it unlabels
@@ -377,15 +385,11 @@ TEST(PseudoGenerateCli, LabelsAnUnlabelledRealScanWithConsistentTableAndManifest
 
 TEST(PseudoGenerateCli, GroundConsistentDropsExactlyTheLabelsTheGroundContradicts) {
   LPS_REQUIRE_SHARED_DATA();
-  const std::string source =
-      test::sharedData("kitti_raw/kitti_object/training/velodyne/000000.bin");
+  const std::string source = rawScanPath();
   if (!fs::exists(source)) GTEST_SKIP() << "no KITTI raw scan at " << source;
   test::TempDir dir;
   const std::string model = tinyModel(dir);
-  const fs::path velodyne = fs::path(dir.file("raw")) / "sequences" / "00" / "velodyne";
-  fs::create_directories(velodyne);
-  fs::create_symlink(source, velodyne / "000000.bin");
-  auto scan = readKittiBin(source);
+  auto scan = linkRawScanDataset(dir, source);
   ASSERT_TRUE(scan);
   const auto generate = [&](const std::string& out, const std::string& flag) {
     const test::CommandResult r = test::runCommand(
