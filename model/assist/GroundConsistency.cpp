@@ -12,11 +12,11 @@ Result<std::size_t> dropGroundInconsistentLabels(PanopticLabels& labels,
     return badInput("ground mask has " + std::to_string(is_ground.size()) + " points, labels " +
                  std::to_string(labels.size()));
   }
-  constexpr uint32_t kVegetation = 70;
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const uint32_t semantic = labels.semantic(i);
-    if (semantic == 0 || semantic == kVegetation) continue;
+    // Vegetation, which the ground score leaves out, may lie on either side.
+    if (semantic == 0 || isUnscoredForGround(semantic)) continue;
     if (isGroundClass(semantic) == (is_ground[i] != 0)) continue;
     labels.set(i, 0u);
     ++dropped;
