@@ -29,6 +29,22 @@
 namespace lps {
 namespace {
 
+// Triggers `action`, whose handler opens a modal text dialog, and answers it with `text` once it
+// shows.
+void triggerAnsweringTextDialog(QAction* action, const QString& text) {
+  QTimer answer;
+  answer.setInterval(10);
+  QObject::connect(&answer, &QTimer::timeout, [&answer, text] {
+    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    dialog->setTextValue(text);
+    dialog->accept();
+    answer.stop();
+  });
+  answer.start();
+  action->trigger();
+}
+
 // Two clean scans of sequence 00 in `dir` and an empty project database beside them; returns
 // the database's path.
 std::string twoScansWithDatabase(const test::TempDir& dir) {
@@ -373,17 +389,7 @@ TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
   EXPECT_EQ(navigator->selectedScans(), (std::vector<std::size_t>{0, 2}));
   auto* assign = navigator->findChild<QAction*>("AssignScansAction");
   ASSERT_NE(assign, nullptr);
-  QTimer answer;
-  answer.setInterval(10);
-  QObject::connect(&answer, &QTimer::timeout, [&answer] {
-    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
-    if (!dialog) return;
-    dialog->setTextValue("bob");
-    dialog->accept();
-    answer.stop();
-  });
-  answer.start();
-  assign->trigger();
+  triggerAnsweringTextDialog(assign, "bob");
   EXPECT_EQ(navigator->assigneeText(0), "bob");
   EXPECT_EQ(navigator->assigneeText(1), "");
   EXPECT_EQ(navigator->assigneeText(2), "bob");
@@ -445,17 +451,7 @@ TEST(ProjectReview, AnnotatorMarksTheScanAndSetsTheirName) {
   // The menu's dialog answered with a name: the lock of the scan on screen is bob's now.
   auto* name = window->findChild<QAction*>("ReviewUserNameAction");
   ASSERT_NE(name, nullptr);
-  QTimer answer;
-  answer.setInterval(10);
-  QObject::connect(&answer, &QTimer::timeout, [&answer] {
-    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
-    if (!dialog) return;
-    dialog->setTextValue("bob");
-    dialog->accept();
-    answer.stop();
-  });
-  answer.start();
-  name->trigger();
+  triggerAnsweringTextDialog(name, "bob");
   EXPECT_EQ(review->userName(), "bob");
   EXPECT_FALSE(review->isReadOnly());
   auto holder = holderOf(db_path, "00/000000");
