@@ -1,11 +1,11 @@
 #include "inference/PanopticPostProcessing.h"
 
-#include "inference/StageClock.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+
+#include "inference/StageClock.h"
 
 namespace lps::inference {
 

@@ -25,7 +25,6 @@ struct Predictor::Impl {
   std::mutex mutex;
 };
 
-
 Predictor::Predictor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Predictor::Predictor(Predictor&&) noexcept = default;
 Predictor& Predictor::operator=(Predictor&&) noexcept = default;
@@ -43,8 +42,8 @@ Result<Predictor> Predictor::load(const std::string& weights_path, const LabelSc
   // Same counts are not enough: a model trained on another schema with as many classes would
   // predict every class under another name.
   if (!net->metadata.schema_name.empty() && net->metadata.schema_name != schema.name()) {
-    return badInput(weights_path + ": the model was made for schema '" +
-                    net->metadata.schema_name + "', the schema in use is '" + schema.name() + "'");
+    return badInput(weights_path + ": the model was made for schema '" + net->metadata.schema_name +
+                    "', the schema in use is '" + schema.name() + "'");
   }
   for (int c = 0; c < schema.numLearningClasses(); ++c) {
     if (net->metadata.class_names[c] != schema.learningName(c)) {
@@ -112,9 +111,8 @@ Result<Prediction> Predictor::predict(const Scan& scan) const {
   post.occupied = input.occupied[0][0];
   post.input_height = ih;
   post.input_width = iw;
-  Prediction processed = postProcessPanoptic(post, out.detections[0], impl_->classes,
-                                             impl_->schema, opt.controls, opt.knn,
-                                             opt.keep_image_outputs);
+  Prediction processed = postProcessPanoptic(post, out.detections[0], impl_->classes, impl_->schema,
+                                             opt.controls, opt.knn, opt.keep_image_outputs);
   processed.timings.projection_ms = result.timings.projection_ms;
   processed.timings.network_ms = result.timings.network_ms;
   result = std::move(processed);

@@ -24,7 +24,7 @@ struct ScanInput {
   std::string format = "auto";      // auto, kitti, nuscenes, pcd
   std::string projection = "auto";  // auto, unfolding, spherical, ring
   int width = 2048;
-  std::string schema_path;          // empty: SemanticKITTI (nuScenes for nuScenes scans)
+  std::string schema_path;  // empty: SemanticKITTI (nuScenes for nuScenes scans)
 
   void addOptions(CLI::App& command);
   Result<Scan> loadScan() const;

@@ -49,5 +49,7 @@ inline CLI::Option* addSchemaOption(CLI::App* cmd, std::string& path,
 
 }  // namespace lps::cli
 
-#define LPS_SUBCOMMAND(factory) \
-  namespace { const ::lps::cli::SubcommandRegistration lps_subcommand_registration(&factory); }
+#define LPS_SUBCOMMAND(factory)                                                   \
+  namespace {                                                                     \
+  const ::lps::cli::SubcommandRegistration lps_subcommand_registration(&factory); \
+  }

@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("LPS Studio");
   QApplication::setApplicationVersion(LPS_STUDIO_VERSION);
   // A nuScenes scan opens with the nuScenes schema unless one is given.
-  const bool nuscenes = lps::detectPointCloudFormat(line->path.toStdString()) ==
-                        lps::PointCloudFormat::kNuScenesBin;
+  const bool nuscenes =
+      lps::detectPointCloudFormat(line->path.toStdString()) == lps::PointCloudFormat::kNuScenesBin;
   const std::string schema_path = !line->schema_path.isEmpty() ? line->schema_path.toStdString()
                                   : nuscenes                   ? lps::nuScenesSchemaPath()
                                                                : lps::defaultSchemaPath();

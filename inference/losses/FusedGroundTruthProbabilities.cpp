@@ -18,10 +18,9 @@ torch::Tensor fusedGroundTruthProbabilities(InstanceHeadImpl& head,
   if (G == 0) return torch::zeros({0, H, W}, semantic_logits.options());
   const auto boxes = gt.boxes.to(semantic_logits.options());
   const auto rois = torch::cat({torch::zeros({G, 1}, boxes.options()), boxes}, 1);
-  const auto features =
-      multiLevelRoiAlign(pyramid, head.options.anchors().strides, rois,
-                         head.options.mask_roi_size(), head.options.sampling_ratio(),
-                         head.options.canonical_size());
+  const auto features = multiLevelRoiAlign(
+      pyramid, head.options.anchors().strides, rois, head.options.mask_roi_size(),
+      head.options.sampling_ratio(), head.options.canonical_size());
   const auto mask_logits = head.mask_head->forward(features);  // G x T x 28 x 28
   std::vector<torch::Tensor> fused;
   for (int64_t i = 0; i < G; ++i) {

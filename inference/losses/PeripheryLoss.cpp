@@ -31,7 +31,7 @@ torch::Tensor peripheryLoss(const torch::Tensor& instance_probabilities,
   const auto r = range.to(p.scalar_type()) * options.range_scale;
   const auto has_point = range.gt(0);
   const int offsets[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-  std::vector<torch::Tensor> terms;   // per neighbour: I x H x W weighted squared range step
+  std::vector<torch::Tensor> terms;  // per neighbour: I x H x W weighted squared range step
   auto border = torch::zeros_like(inside);
   for (const auto& o : offsets) {
     const auto n_inside = shifted(inside, o[0], o[1], 0.0).to(torch::kBool);

@@ -32,7 +32,8 @@ torch::Tensor lovaszGradient(const torch::Tensor& sorted_foreground) {
   auto jaccard = 1.0 - intersection / union_;
   const int64_t n = sorted_foreground.numel();
   if (n > 1) {
-    jaccard = torch::cat({jaccard.slice(0, 0, 1), jaccard.slice(0, 1, n) - jaccard.slice(0, 0, n - 1)});
+    jaccard =
+        torch::cat({jaccard.slice(0, 0, 1), jaccard.slice(0, 1, n) - jaccard.slice(0, 0, n - 1)});
   }
   return jaccard;
 }

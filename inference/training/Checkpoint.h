@@ -17,7 +17,7 @@
 namespace lps::inference {
 
 struct CheckpointState {
-  int64_t step = 0;      // the next step to run
+  int64_t step = 0;  // the next step to run
   uint64_t seed = 0;
   double best_pq = -1.0;
   std::string toJson() const;

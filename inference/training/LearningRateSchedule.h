@@ -7,10 +7,10 @@
 namespace lps::inference {
 
 struct LearningRateSchedule {
-  double base = 0.07;                 // paper
+  double base = 0.07;  // paper
   int64_t warmup_iterations = 200;
   double warmup_start_factor = 1.0 / 3.0;
-  std::vector<int64_t> milestones;    // iterations at which the rate drops
+  std::vector<int64_t> milestones;  // iterations at which the rate drops
   double gamma = 0.1;
 
   double at(int64_t step) const {

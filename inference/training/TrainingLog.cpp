@@ -90,7 +90,9 @@ Status TrainingLog::writePlot() const {
   const int W = 900, H = 600, margin = 50, panel = (H - 3 * margin) / 2;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   const double max_step = std::max<double>(1.0, rows_.back().step);
-  auto x_of = [&](double step) { return margin + static_cast<int>((W - 2 * margin) * step / max_step); };
+  auto x_of = [&](double step) {
+    return margin + static_cast<int>((W - 2 * margin) * step / max_step);
+  };
   // Top panel: total loss (log scale).
   double lo = 1e30, hi = -1e30;
   for (const auto& r : rows_) {
@@ -108,7 +110,8 @@ Status TrainingLog::writePlot() const {
   for (const auto& r : rows_) {
     auto it = r.losses.find("total");
     if (it == r.losses.end() || !(it->second > 0)) continue;
-    const int y = margin + panel - static_cast<int>(panel * (std::log10(it->second) - lo) / (hi - lo));
+    const int y =
+        margin + panel - static_cast<int>(panel * (std::log10(it->second) - lo) / (hi - lo));
     const cv::Point p(x_of(r.step), y);
     if (previous.x >= 0) cv::line(img, previous, p, cv::Scalar(200, 80, 0), 1, cv::LINE_AA);
     previous = p;
@@ -135,7 +138,8 @@ Status TrainingLog::writePlot() const {
   cv::putText(img, "step " + std::to_string(rows_.back().step), {W - margin - 120, H - 15},
               cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0));
   std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) return internalError("PNG encoding of the training plot failed");
+  if (!cv::imencode(".png", img, png))
+    return internalError("PNG encoding of the training plot failed");
   return writeFileAtomically(png_path_, png.data(), png.size());
 }
 

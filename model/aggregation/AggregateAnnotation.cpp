@@ -352,9 +352,9 @@ Result<std::size_t> AggregateAnnotation::save(const std::vector<std::size_t>& ov
     if (isScanReadOnly(s)) {
       problems += (problems.empty() ? "" : "; ") + documents_[s]->labelPath() +
                   " is read-only in this window (" + read_only_[s] + ")";
-    } else if (auto status = documents_[s]->save(replace
-                                                     ? AnnotationDocument::OnDiskChange::kOverwrite
-                                                     : AnnotationDocument::OnDiskChange::kRefuse);
+    } else if (auto status =
+                   documents_[s]->save(replace ? AnnotationDocument::OnDiskChange::kOverwrite
+                                               : AnnotationDocument::OnDiskChange::kRefuse);
                !status) {
       problems += (problems.empty() ? "" : "; ") + status.message();
     } else {

@@ -66,9 +66,9 @@ Result<bool> labelFileChangedSince(const std::string& path, const LabelFileStamp
 
 std::string mineCopyPath(const std::string& label_path) {
   const std::string suffix = ".label";
-  const bool labelled = label_path.size() >= suffix.size() &&
-                        label_path.compare(label_path.size() - suffix.size(), suffix.size(),
-                                           suffix) == 0;
+  const bool labelled =
+      label_path.size() >= suffix.size() &&
+      label_path.compare(label_path.size() - suffix.size(), suffix.size(), suffix) == 0;
   return labelled ? label_path.substr(0, label_path.size() - suffix.size()) + ".mine.label"
                   : label_path + ".mine.label";
 }

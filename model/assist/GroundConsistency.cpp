@@ -10,7 +10,7 @@ Result<std::size_t> dropGroundInconsistentLabels(PanopticLabels& labels,
                                                  const std::vector<uint8_t>& is_ground) {
   if (is_ground.size() != labels.size()) {
     return badInput("ground mask has " + std::to_string(is_ground.size()) + " points, labels " +
-                 std::to_string(labels.size()));
+                    std::to_string(labels.size()));
   }
   std::size_t dropped = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) {

@@ -348,14 +348,15 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
   if (o.grow_slope_degrees > 0.f || o.upright_lean_degrees > 0.f) {
     const BeamNeighbours beams(scan);
     if (o.grow_slope_degrees > 0.f) {
-      growGroundAlongBeams(scan, beams, out.is_ground,
-                           BeamGroundGrowthOptions{o.grow_slope_degrees, o.grow_max_gap,
-                                                   o.min_range, o.max_range});
+      growGroundAlongBeams(
+          scan, beams, out.is_ground,
+          BeamGroundGrowthOptions{o.grow_slope_degrees, o.grow_max_gap, o.min_range, o.max_range});
     }
     if (o.upright_lean_degrees > 0.f) {
-      clearVerticalFeet(
-          scan, beams, out.is_ground,
-          VerticalFeetOptions().maxLeanDegrees(o.upright_lean_degrees).minHeight(o.upright_min_height));
+      clearVerticalFeet(scan, beams, out.is_ground,
+                        VerticalFeetOptions()
+                            .maxLeanDegrees(o.upright_lean_degrees)
+                            .minHeight(o.upright_min_height));
     }
   }
   if (o.foot_cell > 0.f) clearStandingFeet(pts, o, out.is_ground);

@@ -66,7 +66,8 @@ PixelAssignment assignAugmentedPixels(const PixelAssignment& original,
     const LidarPoint& p = augmented.scan.points[i];
     if (row < 0 || !p.isFinite()) continue;
     a.row[i] = row;
-    a.column[i] = columnOfYaw(std::atan2(static_cast<double>(p.y), static_cast<double>(p.x)), a.width);
+    a.column[i] =
+        columnOfYaw(std::atan2(static_cast<double>(p.y), static_cast<double>(p.x)), a.width);
   }
   return a;
 }

@@ -16,20 +16,37 @@ struct ScanAugmentationOptions {
   double max_rotation_degrees = 180.0;  // uniform in [-max, max] about z
   double flip_y_probability = 0.5;
   double min_scale = 0.95, max_scale = 1.05;
-  double jitter_sigma = 0.01;   // metres, Gaussian per coordinate
-  double jitter_clip = 0.05;    // metres
+  double jitter_sigma = 0.01;         // metres, Gaussian per coordinate
+  double jitter_clip = 0.05;          // metres
   double dropout_max_fraction = 0.1;  // drop a uniform [0, max] share of the points
-  ScanAugmentationOptions& maxRotationDegrees(double v) { max_rotation_degrees = v; return *this; }
-  ScanAugmentationOptions& flipYProbability(double v) { flip_y_probability = v; return *this; }
-  ScanAugmentationOptions& scaleRange(double lo, double hi) { min_scale = lo; max_scale = hi; return *this; }
-  ScanAugmentationOptions& jitter(double sigma, double clip) { jitter_sigma = sigma; jitter_clip = clip; return *this; }
-  ScanAugmentationOptions& dropoutMaxFraction(double v) { dropout_max_fraction = v; return *this; }
+  ScanAugmentationOptions& maxRotationDegrees(double v) {
+    max_rotation_degrees = v;
+    return *this;
+  }
+  ScanAugmentationOptions& flipYProbability(double v) {
+    flip_y_probability = v;
+    return *this;
+  }
+  ScanAugmentationOptions& scaleRange(double lo, double hi) {
+    min_scale = lo;
+    max_scale = hi;
+    return *this;
+  }
+  ScanAugmentationOptions& jitter(double sigma, double clip) {
+    jitter_sigma = sigma;
+    jitter_clip = clip;
+    return *this;
+  }
+  ScanAugmentationOptions& dropoutMaxFraction(double v) {
+    dropout_max_fraction = v;
+    return *this;
+  }
   static ScanAugmentationOptions none();
 };
 
 struct AugmentedScan {
   Scan scan;
-  PanopticLabels labels;              // same order as scan.points (empty if the input had none)
+  PanopticLabels labels;               // same order as scan.points (empty if the input had none)
   std::vector<uint32_t> source_index;  // original index of every kept point
 };
 
@@ -39,6 +56,7 @@ AugmentedScan augmentScan(const Scan& scan, const PanopticLabels& labels,
 // Rotation and mirroring move the yaw seam that scan unfolding relies on, so an augmented scan
 // keeps the rows its original unfolded to; columns come from the augmented yaw (a rotation is
 // a circular shift of the range image, a mirror flips it).
-PixelAssignment assignAugmentedPixels(const PixelAssignment& original, const AugmentedScan& augmented);
+PixelAssignment assignAugmentedPixels(const PixelAssignment& original,
+                                      const AugmentedScan& augmented);
 
 }  // namespace lps

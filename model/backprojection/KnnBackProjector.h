@@ -11,22 +11,40 @@
 namespace lps {
 
 struct KnnBackProjectionOptions {
-  int window = 5;          // search window side, odd
-  int k = 5;               // voters
-  double sigma = 3.0;      // Gaussian of the window weights (EfficientLPS; RangeNet++ uses 1.0)
-  double cutoff = 1.0;     // metres; farther neighbours do not vote
+  int window = 5;            // search window side, odd
+  int k = 5;                 // voters
+  double sigma = 3.0;        // Gaussian of the window weights (EfficientLPS; RangeNet++ uses 1.0)
+  double cutoff = 1.0;       // metres; farther neighbours do not vote
   bool wrap_columns = true;  // look across the 0 / 2pi seam
   int threads = 1;           // bands of rows voted in parallel; results do not depend on it
-  KnnBackProjectionOptions& setWindow(int v) { window = v; return *this; }
-  KnnBackProjectionOptions& setK(int v) { k = v; return *this; }
-  KnnBackProjectionOptions& setSigma(double v) { sigma = v; return *this; }
-  KnnBackProjectionOptions& setCutoff(double v) { cutoff = v; return *this; }
-  KnnBackProjectionOptions& wrapColumns(bool v) { wrap_columns = v; return *this; }
-  KnnBackProjectionOptions& setThreads(int v) { threads = v; return *this; }
+  KnnBackProjectionOptions& setWindow(int v) {
+    window = v;
+    return *this;
+  }
+  KnnBackProjectionOptions& setK(int v) {
+    k = v;
+    return *this;
+  }
+  KnnBackProjectionOptions& setSigma(double v) {
+    sigma = v;
+    return *this;
+  }
+  KnnBackProjectionOptions& setCutoff(double v) {
+    cutoff = v;
+    return *this;
+  }
+  KnnBackProjectionOptions& wrapColumns(bool v) {
+    wrap_columns = v;
+    return *this;
+  }
+  KnnBackProjectionOptions& setThreads(int v) {
+    threads = v;
+    return *this;
+  }
 };
 
 struct BackProjectedLabels {
-  std::vector<uint32_t> labels;  // per point; 0 where nobody voted
+  std::vector<uint32_t> labels;   // per point; 0 where nobody voted
   std::vector<float> vote_share;  // winner's votes / k, 0 where nobody voted
 };
 

@@ -17,12 +17,33 @@ Rgb instanceColour(uint32_t semantic, uint32_t instance) {
   const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r = v, g = t, b = p;
   switch (sector) {
-    case 1: r = q; g = v; b = p; break;
-    case 2: r = p; g = v; b = t; break;
-    case 3: r = p; g = q; b = v; break;
-    case 4: r = t; g = p; b = v; break;
-    case 5: r = v; g = p; b = q; break;
-    default: break;
+    case 1:
+      r = q;
+      g = v;
+      b = p;
+      break;
+    case 2:
+      r = p;
+      g = v;
+      b = t;
+      break;
+    case 3:
+      r = p;
+      g = q;
+      b = v;
+      break;
+    case 4:
+      r = t;
+      g = p;
+      b = v;
+      break;
+    case 5:
+      r = v;
+      g = p;
+      b = q;
+      break;
+    default:
+      break;
   }
   return Rgb{static_cast<uint8_t>(r * 255), static_cast<uint8_t>(g * 255),
              static_cast<uint8_t>(b * 255)};
@@ -30,11 +51,8 @@ Rgb instanceColour(uint32_t semantic, uint32_t instance) {
 
 Rgb rampColour(float t) {
   // Control points of a viridis-like ramp.
-  static const std::array<std::array<float, 3>, 5> stops = {{{68, 1, 84},
-                                                            {59, 82, 139},
-                                                            {33, 145, 140},
-                                                            {94, 201, 98},
-                                                            {253, 231, 37}}};
+  static const std::array<std::array<float, 3>, 5> stops = {
+      {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}}};
   if (!std::isfinite(t)) t = 0.f;
   t = std::clamp(t, 0.f, 1.f) * (stops.size() - 1);
   const int i = std::min(static_cast<int>(t), static_cast<int>(stops.size()) - 2);

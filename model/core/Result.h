@@ -56,7 +56,9 @@ class Result {
   std::optional<Error> error_;
 };
 
-inline Error badInput(std::string message) { return Error{std::move(message), ErrorKind::kBadInput}; }
+inline Error badInput(std::string message) {
+  return Error{std::move(message), ErrorKind::kBadInput};
+}
 inline Error internalError(std::string message) {
   return Error{std::move(message), ErrorKind::kInternal};
 }

@@ -7,7 +7,7 @@ namespace lps {
 
 // $LPS_RESOURCES if set, else the installed share folder, else the source tree's resources/.
 std::string resourceDir();
-std::string defaultSchemaPath();         // resources/schemas/semantic-kitti.yaml
+std::string defaultSchemaPath();  // resources/schemas/semantic-kitti.yaml
 std::string resourcePath(const std::string& relative);
 
 }  // namespace lps

@@ -81,8 +81,9 @@ Result<SemanticKittiDataset> SemanticKittiDataset::open(
     std::sort(ds.sequences_.begin(), ds.sequences_.end(),
               [](const SequenceInfo& a, const SequenceInfo& b) { return a.name < b.name; });
   } else {
-    return badInput(root + ": not a SemanticKITTI dataset (expected sequences/NN/velodyne/ or "
-                           "velodyne/ inside it)");
+    return badInput(root +
+                    ": not a SemanticKITTI dataset (expected sequences/NN/velodyne/ or "
+                    "velodyne/ inside it)");
   }
   for (const std::string& wanted : only_sequences) {
     if (!ds.sequence(wanted)) {

@@ -110,11 +110,11 @@ PixelAssignment unfoldScan(const Scan& scan, const ScanUnfoldingOptions& options
   }
   a.rows_found = have_previous ? current_row + 1 : 0;
   if (a.rows_found != options.expected_rows) {
-    a.warnings.push_back("scan unfolding found " + std::to_string(a.rows_found) +
-                         " rows, the sensor has " + std::to_string(options.expected_rows) +
-                         (outside ? "; " + std::to_string(outside) +
-                                        " points beyond the last row have no pixel"
-                                  : std::string()));
+    a.warnings.push_back(
+        "scan unfolding found " + std::to_string(a.rows_found) + " rows, the sensor has " +
+        std::to_string(options.expected_rows) +
+        (outside ? "; " + std::to_string(outside) + " points beyond the last row have no pixel"
+                 : std::string()));
   }
   return a;
 }

@@ -13,9 +13,18 @@ struct ScanUnfoldingOptions {
   int width = 2048;
   int expected_rows = 64;
   double yaw_jump_degrees = 310.0;
-  ScanUnfoldingOptions& setWidth(int v) { width = v; return *this; }
-  ScanUnfoldingOptions& expectedRows(int v) { expected_rows = v; return *this; }
-  ScanUnfoldingOptions& yawJumpDegrees(double v) { yaw_jump_degrees = v; return *this; }
+  ScanUnfoldingOptions& setWidth(int v) {
+    width = v;
+    return *this;
+  }
+  ScanUnfoldingOptions& expectedRows(int v) {
+    expected_rows = v;
+    return *this;
+  }
+  ScanUnfoldingOptions& yawJumpDegrees(double v) {
+    yaw_jump_degrees = v;
+    return *this;
+  }
 };
 PixelAssignment unfoldScan(const Scan& scan, const ScanUnfoldingOptions& options = {});
 
@@ -25,10 +34,22 @@ struct SphericalProjectionOptions {
   double fov_down_degrees = -25.0;
   int height = 64;
   int width = 2048;
-  SphericalProjectionOptions& fovUp(double v) { fov_up_degrees = v; return *this; }
-  SphericalProjectionOptions& fovDown(double v) { fov_down_degrees = v; return *this; }
-  SphericalProjectionOptions& setHeight(int v) { height = v; return *this; }
-  SphericalProjectionOptions& setWidth(int v) { width = v; return *this; }
+  SphericalProjectionOptions& fovUp(double v) {
+    fov_up_degrees = v;
+    return *this;
+  }
+  SphericalProjectionOptions& fovDown(double v) {
+    fov_down_degrees = v;
+    return *this;
+  }
+  SphericalProjectionOptions& setHeight(int v) {
+    height = v;
+    return *this;
+  }
+  SphericalProjectionOptions& setWidth(int v) {
+    width = v;
+    return *this;
+  }
 };
 PixelAssignment projectSpherical(const Scan& scan, const SphericalProjectionOptions& options = {});
 
@@ -37,9 +58,18 @@ struct RingProjectionOptions {
   int rings = 32;
   int width = 1024;
   bool ring_zero_at_top = false;  // nuScenes numbers rings from the lowest beam up
-  RingProjectionOptions& setRings(int v) { rings = v; return *this; }
-  RingProjectionOptions& setWidth(int v) { width = v; return *this; }
-  RingProjectionOptions& ringZeroAtTop(bool v) { ring_zero_at_top = v; return *this; }
+  RingProjectionOptions& setRings(int v) {
+    rings = v;
+    return *this;
+  }
+  RingProjectionOptions& setWidth(int v) {
+    width = v;
+    return *this;
+  }
+  RingProjectionOptions& ringZeroAtTop(bool v) {
+    ring_zero_at_top = v;
+    return *this;
+  }
 };
 PixelAssignment projectByRing(const Scan& scan, const RingProjectionOptions& options = {});
 

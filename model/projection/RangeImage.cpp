@@ -102,8 +102,9 @@ std::vector<float> resizeChannelsBilinear(const std::vector<float>& channels, in
                                           int height, int width, int new_height, int new_width) {
   std::vector<float> out(static_cast<std::size_t>(channel_count) * new_height * new_width);
   for (int c = 0; c < channel_count; ++c) {
-    const cv::Mat src(height, width, CV_32F,
-                      const_cast<float*>(channels.data()) + static_cast<std::size_t>(c) * height * width);
+    const cv::Mat src(
+        height, width, CV_32F,
+        const_cast<float*>(channels.data()) + static_cast<std::size_t>(c) * height * width);
     cv::Mat dst(new_height, new_width, CV_32F,
                 out.data() + static_cast<std::size_t>(c) * new_height * new_width);
     cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_LINEAR);
@@ -119,7 +120,8 @@ std::vector<uint32_t> resizeLabelsNearest(const std::vector<uint32_t>& labels, i
     const int sr = std::min(height - 1, static_cast<int>((r + 0.5) * height / new_height));
     for (int c = 0; c < new_width; ++c) {
       const int sc = std::min(width - 1, static_cast<int>((c + 0.5) * width / new_width));
-      out[static_cast<std::size_t>(r) * new_width + c] = labels[static_cast<std::size_t>(sr) * width + sc];
+      out[static_cast<std::size_t>(r) * new_width + c] =
+          labels[static_cast<std::size_t>(sr) * width + sc];
     }
   }
   return out;

@@ -3,11 +3,16 @@
 namespace lps {
 
 bool parseProjectionKind(const std::string& name, ProjectionKind& kind) {
-  if (name == "auto") kind = ProjectionKind::kAuto;
-  else if (name == "unfolding") kind = ProjectionKind::kUnfolding;
-  else if (name == "spherical") kind = ProjectionKind::kSpherical;
-  else if (name == "ring") kind = ProjectionKind::kRing;
-  else return false;
+  if (name == "auto")
+    kind = ProjectionKind::kAuto;
+  else if (name == "unfolding")
+    kind = ProjectionKind::kUnfolding;
+  else if (name == "spherical")
+    kind = ProjectionKind::kSpherical;
+  else if (name == "ring")
+    kind = ProjectionKind::kRing;
+  else
+    return false;
   return true;
 }
 

@@ -14,14 +14,26 @@ enum class ProjectionKind { kAuto, kUnfolding, kSpherical, kRing };
 struct ProjectionConfig {
   ProjectionKind kind = ProjectionKind::kAuto;  // ring when the scan has rings, else unfolding
   int width = 2048;
-  int rows = 64;       // expected rows (unfolding) or image height (spherical)
-  int rings = 32;      // image height for ring projection
+  int rows = 64;   // expected rows (unfolding) or image height (spherical)
+  int rings = 32;  // image height for ring projection
   double fov_up_degrees = 3.0;
   double fov_down_degrees = -25.0;
-  ProjectionConfig& setKind(ProjectionKind v) { kind = v; return *this; }
-  ProjectionConfig& setWidth(int v) { width = v; return *this; }
-  ProjectionConfig& setRows(int v) { rows = v; return *this; }
-  ProjectionConfig& setRings(int v) { rings = v; return *this; }
+  ProjectionConfig& setKind(ProjectionKind v) {
+    kind = v;
+    return *this;
+  }
+  ProjectionConfig& setWidth(int v) {
+    width = v;
+    return *this;
+  }
+  ProjectionConfig& setRows(int v) {
+    rows = v;
+    return *this;
+  }
+  ProjectionConfig& setRings(int v) {
+    rings = v;
+    return *this;
+  }
 };
 
 // "auto", "unfolding", "spherical", "ring"; false when the name is unknown.

@@ -67,9 +67,10 @@ Result<ReviewSession> ReviewSession::open(const ReviewOptions& options, const La
   };
   // Each scan's confusion matrix from the counts the evaluation makes anyway (one index per
   // scan, so workers never write the same one).
-  auto prediction = evaluate(*pairs, 0, [&session, &schema](std::size_t i, const PanopticCounts& c) {
-    session.scans_[i].confusion = confusionFromCounts(c, schema);
-  });
+  auto prediction =
+      evaluate(*pairs, 0, [&session, &schema](std::size_t i, const PanopticCounts& c) {
+        session.scans_[i].confusion = confusionFromCounts(c, schema);
+      });
   if (!prediction) return prediction.error();
   for (std::size_t i = 0; i < session.scans_.size(); ++i) {
     session.scans_[i].score = prediction->scan_scores[i];

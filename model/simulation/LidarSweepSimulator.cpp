@@ -92,8 +92,8 @@ SimulatedScan simulateSweep(const SweepTarget& target, const LidarSensorModel& s
       const bool half_step = j % 2 == 1;
       if (half_step) {
         const bool after_miss = out.scan.points.size() == points_before_full_step;
-        const double keep = after_miss ? sensor.kept_half_step_after_miss_share
-                                       : sensor.kept_half_step_share;
+        const double keep =
+            after_miss ? sensor.kept_half_step_after_miss_share : sensor.kept_half_step_share;
         if (!(rng.uniform() < keep)) continue;
       } else {
         points_before_full_step = out.scan.points.size();

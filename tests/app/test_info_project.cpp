@@ -6,9 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "model/io/LabelFile.h"
+#include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
 #include "model/projection/ScanProjector.h"
-#include "model/io/PointCloudReaders.h"
 #include "model/schema/LabelSchema.h"
 #include "tests/support/RunCommand.h"
 #include "tests/support/ScanFiles.h"
@@ -28,8 +28,8 @@ TEST(LpsInfo, ReportsTheRealScanAsJson) {
   EXPECT_EQ(j["points"], 124668);
   EXPECT_EQ(j["rows"], 64);
   EXPECT_EQ(j["columns"], 2048);
-  for (const char* key : {"points_per_row_min", "points_per_row_max", "hidden_fraction",
-                          "classes", "instances"}) {
+  for (const char* key :
+       {"points_per_row_min", "points_per_row_max", "hidden_fraction", "classes", "instances"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   // Independent count of cars from the label file.
@@ -86,9 +86,9 @@ TEST(LpsProject, WritesSchemaColoursPerPixel) {
   LPS_REQUIRE_SHARED_DATA();
   test::TempDir dir;
   const std::string png = dir.file("labels.png");
-  const auto r = test::runCommand(test::lpsBinary() + " project " + test::sharedData(kScan) +
-                                  " --labels " + test::sharedData(kLabels) +
-                                  " --channel label --width 1024 --out " + png);
+  const auto r =
+      test::runCommand(test::lpsBinary() + " project " + test::sharedData(kScan) + " --labels " +
+                       test::sharedData(kLabels) + " --channel label --width 1024 --out " + png);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const cv::Mat img = cv::imread(png, cv::IMREAD_COLOR);
   ASSERT_EQ(img.rows, 64);
@@ -115,9 +115,9 @@ TEST(LpsProject, UnwritableOutputKeepsThePreviousFile) {
                                   " --channel range --out " + dir.file("absent/x.png"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("absent/x.png"), std::string::npos);
-  const auto no_labels = test::runCommand(test::lpsBinary() + " project " +
-                                          test::sharedData(kScan) + " --channel instance --out " +
-                                          dir.file("y.png"));
+  const auto no_labels =
+      test::runCommand(test::lpsBinary() + " project " + test::sharedData(kScan) +
+                       " --channel instance --out " + dir.file("y.png"));
   EXPECT_EQ(no_labels.exit_code, 2);
   EXPECT_NE(no_labels.err.find("--labels"), std::string::npos);
 }

@@ -19,16 +19,16 @@ std::string run() { return test::sharedData("semantickitti_seq00_run"); }
 TEST(PropagateCli, CarriesByPosesAndWritesTheLibrarysLabels) {
   LPS_REQUIRE_SHARED_DATA();
   test::TempDir out;
-  const auto r = test::runCommand("'" + test::lpsBinary() + "' propagate --dataset '" + run() +
-                                  "' --from 00/000000 --to 00/000001 --json --out '" +
-                                  out.path() + "'");
+  const auto r =
+      test::runCommand("'" + test::lpsBinary() + "' propagate --dataset '" + run() +
+                       "' --from 00/000000 --to 00/000001 --json --out '" + out.path() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["targets"].size(), 1u);
   const auto& t = j["targets"][0];
-  for (const char* key : {"scan", "registration", "carried_points", "carried_share",
-                          "moving_points", "moved_instances", "carry_ms", "accuracy", "miou",
-                          "miou_static", "class_iou"}) {
+  for (const char* key :
+       {"scan", "registration", "carried_points", "carried_share", "moving_points",
+        "moved_instances", "carry_ms", "accuracy", "miou", "miou_static", "class_iou"}) {
     EXPECT_TRUE(t.contains(key)) << key;
   }
   EXPECT_EQ(t["registration"], "poses");

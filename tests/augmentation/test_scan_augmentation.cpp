@@ -58,7 +58,8 @@ TEST(ScanAugmentation, DropoutKeepsLabelsWithTheirPoints) {
   const auto out = augmentScan(s, l, ScanAugmentationOptions().dropoutMaxFraction(0.5), 9);
   ASSERT_EQ(out.labels.size(), out.scan.size());
   EXPECT_LT(out.scan.size(), 1000u);
-  for (std::size_t i = 0; i < out.scan.size(); ++i) EXPECT_EQ(out.labels.raw(i), out.source_index[i]);
+  for (std::size_t i = 0; i < out.scan.size(); ++i)
+    EXPECT_EQ(out.labels.raw(i), out.source_index[i]);
 }
 
 TEST(ScanAugmentation, AugmentedRealScanKeepsItsRowsAndShiftsColumns) {

@@ -13,7 +13,8 @@ namespace {
 
 const lps::Scan& realScan() {
   static const lps::Scan scan = [] {
-    auto s = lps::readKittiBin(lps::test::sharedData("semantickitti/sequences/00/velodyne/000000.bin"));
+    auto s =
+        lps::readKittiBin(lps::test::sharedData("semantickitti/sequences/00/velodyne/000000.bin"));
     return s ? *s : lps::Scan{};
   }();
   return scan;

@@ -86,8 +86,8 @@ TEST(Predictor, RefusesAModelMadeForAnotherSchema) {
   auto yaml = readWholeFile(defaultSchemaPath());
   ASSERT_TRUE(yaml);
   // Same class count and thing classes, so only the names tell the schemas apart.
-  auto renamed = LabelSchema::parse(
-      replacedOnce(*yaml, "name: semantic-kitti", "name: my-kitti"), "renamed.yaml");
+  auto renamed = LabelSchema::parse(replacedOnce(*yaml, "name: semantic-kitti", "name: my-kitti"),
+                                    "renamed.yaml");
   auto relabelled =
       LabelSchema::parse(replacedOnce(*yaml, "40: \"road\"", "40: \"street\""), "relabelled.yaml");
   ASSERT_TRUE(renamed) << renamed.message();

@@ -46,14 +46,17 @@ uint32_t bruteForceVote(const RangeImage& img, const std::vector<uint32_t>& pixe
       if (r >= 0 && r < H && c >= 0 && c < W) {
         const int q = r * W + c;
         label = pixel_labels[q];
-        if (dr == 0 && dc == 0) d = 0;
-        else if (img.closestPoint(q) >= 0) d = std::abs(img.range(q) - img.pointRanges()[point]);
+        if (dr == 0 && dc == 0)
+          d = 0;
+        else if (img.closestPoint(q) >= 0)
+          d = std::abs(img.range(q) - img.pointRanges()[point]);
         d *= static_cast<float>(1.0 - g[cell] / gsum);
       }
       cands.push_back({d, cell, label});
     }
-  std::sort(cands.begin(), cands.end(),
-            [](const Cand& a, const Cand& b) { return a.d < b.d || (a.d == b.d && a.cell < b.cell); });
+  std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+    return a.d < b.d || (a.d == b.d && a.cell < b.cell);
+  });
   std::map<uint32_t, int> votes;
   for (int j = 0; j < o.k; ++j) {
     if (cands[j].d <= o.cutoff) ++votes[cands[j].label];
@@ -177,8 +180,8 @@ TEST(KnnBackProjector, VoteShareAndNoVoters) {
   }
   const RangeImage img = RangeImage::build(scan, a);
   const std::vector<uint32_t> pixel_labels = {9, 9, 4, 9, 9};
-  const auto out =
-      KnnBackProjector(KnnBackProjectionOptions().setK(3).wrapColumns(false)).project(img, pixel_labels);
+  const auto out = KnnBackProjector(KnnBackProjectionOptions().setK(3).wrapColumns(false))
+                       .project(img, pixel_labels);
   EXPECT_EQ(out.labels[2], 4u);  // only its own pixel is within the cutoff
   EXPECT_FLOAT_EQ(out.vote_share[2], 1.f / 3.f);
   EXPECT_EQ(out.labels[0], 9u);

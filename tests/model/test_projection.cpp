@@ -34,14 +34,13 @@ Scan syntheticRows(int rows, int per_row) {
 
 TEST(ScanUnfolding, FindsSixtyFourRowsOnEveryRealScan) {
   LPS_REQUIRE_SHARED_DATA();
-  const std::vector<std::string> files = {
-      "semantickitti/sequences/00/velodyne/000000.bin",
-      "semantickitti/sequences/00/velodyne/000001.bin",
-      "semantickitti/sequences/00/velodyne/000002.bin",
-      "kitti_raw/kitti_object/training/velodyne/000000.bin",
-      "kitti_raw/kitti_object/training/velodyne/000001.bin",
-      "kitti_raw/kitti_object/training/velodyne/004139.bin",
-      "kitti_raw/semantickitti_seq00_pcd/000003.pcd"};
+  const std::vector<std::string> files = {"semantickitti/sequences/00/velodyne/000000.bin",
+                                          "semantickitti/sequences/00/velodyne/000001.bin",
+                                          "semantickitti/sequences/00/velodyne/000002.bin",
+                                          "kitti_raw/kitti_object/training/velodyne/000000.bin",
+                                          "kitti_raw/kitti_object/training/velodyne/000001.bin",
+                                          "kitti_raw/kitti_object/training/velodyne/004139.bin",
+                                          "kitti_raw/semantickitti_seq00_pcd/000003.pcd"};
   for (const auto& f : files) {
     auto scan = readPointCloud(test::sharedData(f));
     ASSERT_TRUE(scan) << scan.message();
@@ -75,11 +74,11 @@ TEST(ScanUnfolding, RealRowsRunFromTheTopBeamDown) {
 
 TEST(ScanUnfolding, ColumnsFollowTheFormula) {
   const int W = 2048;
-  EXPECT_EQ(columnOfYaw(0.0, W), 1024);           // straight ahead: centre
-  EXPECT_EQ(columnOfYaw(kPi / 2, W), 512);        // left
-  EXPECT_EQ(columnOfYaw(-kPi / 2, W), 1536);      // right
+  EXPECT_EQ(columnOfYaw(0.0, W), 1024);       // straight ahead: centre
+  EXPECT_EQ(columnOfYaw(kPi / 2, W), 512);    // left
+  EXPECT_EQ(columnOfYaw(-kPi / 2, W), 1536);  // right
   EXPECT_EQ(columnOfYaw(kPi, W), 0);
-  EXPECT_EQ(columnOfYaw(-kPi, W), W - 1);         // clamped
+  EXPECT_EQ(columnOfYaw(-kPi, W), W - 1);  // clamped
   Scan scan;
   for (double deg : {1.0, 45.0, 100.0, 179.0, 181.0, 270.0, 359.0}) {
     const double phi = deg > 180 ? (deg - 360) * kPi / 180 : deg * kPi / 180;
@@ -88,7 +87,8 @@ TEST(ScanUnfolding, ColumnsFollowTheFormula) {
   const PixelAssignment a = unfoldScan(scan, ScanUnfoldingOptions().setWidth(W).expectedRows(1));
   EXPECT_EQ(a.rows_found, 1);
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    const double phi = std::atan2(static_cast<double>(scan.points[i].y), static_cast<double>(scan.points[i].x));
+    const double phi =
+        std::atan2(static_cast<double>(scan.points[i].y), static_cast<double>(scan.points[i].x));
     const int expected = std::min(W - 1, static_cast<int>(std::floor(0.5 * (1 - phi / kPi) * W)));
     EXPECT_EQ(a.column[i], expected);
     EXPECT_EQ(a.row[i], 0);
@@ -184,7 +184,8 @@ TEST(RangeImage, RealScanMapsAgreeWithABruteForceWalk) {
     const int p = projected.assignment.row[i] * 2048 + projected.assignment.column[i];
     ASSERT_EQ(img.pixelOfPoint(i), p);
     ++count[p];
-    if (closest[p] < 0 || scan->points[i].range() < scan->points[closest[p]].range()) closest[p] = i;
+    if (closest[p] < 0 || scan->points[i].range() < scan->points[closest[p]].range())
+      closest[p] = i;
   }
   for (int p = 0; p < img.pixelCount(); ++p) {
     ASSERT_EQ(img.pointCountAt(p), count[p]);

@@ -393,8 +393,8 @@ TEST(PseudoGenerateCli, GroundConsistentDropsExactlyTheLabelsTheGroundContradict
   ASSERT_TRUE(scan);
   const auto generate = [&](const std::string& out, const std::string& flag) {
     const test::CommandResult r = test::runCommand(
-        test::lpsBinary() + " pseudo generate --model " + model + " --dataset " +
-        dir.file("raw") + " --out " + dir.file(out) + " --p-limit 0 --json " + flag);
+        test::lpsBinary() + " pseudo generate --model " + model + " --dataset " + dir.file("raw") +
+        " --out " + dir.file(out) + " --p-limit 0 --json " + flag);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(r.out);
   };

@@ -158,8 +158,7 @@ TEST(LidarSweep, KeepsHalfStepsMostlyAfterAFiringWithoutReturn) {
   // A return by its half step at the base share (0.081): two half gaps for each one kept, less
   // the one that follows each half step kept after a miss.
   const double kept_after_return = 0.5 * (g.half - g.one_and_a_half);
-  EXPECT_NEAR(kept_after_return / (g.full + kept_after_return), sensor.kept_half_step_share,
-              0.015);
+  EXPECT_NEAR(kept_after_return / (g.full + kept_after_return), sensor.kept_half_step_share, 0.015);
   // Every row still runs in yaw order.
   EXPECT_EQ(g.backwards, 0);
 }

@@ -57,6 +57,6 @@ class TempDir {
 #define LPS_REQUIRE_SHARED_DATA()                                                       \
   do {                                                                                  \
     if (!::lps::test::haveSharedData())                                                 \
-      GTEST_SKIP() << "shared test data not found at " << ::lps::test::sharedData()   \
+      GTEST_SKIP() << "shared test data not found at " << ::lps::test::sharedData()     \
                    << " (set LPS_SHARED_DATA or place ../shared/data beside the repo)"; \
   } while (0)

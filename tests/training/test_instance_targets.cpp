@@ -92,8 +92,8 @@ TEST(InstanceHeadLosses, FiniteWithGradientsInEveryHead) {
   gt.masks.index_put_({0, torch::indexing::Slice(8, 30), torch::indexing::Slice(10, 40)}, 1.f);
   gt.masks.index_put_({1, torch::indexing::Slice(20, 60), torch::indexing::Slice(70, 90)}, 1.f);
   const auto losses = instanceHeadLosses(*head, pyramid, {gt}, H, W);
-  for (const auto& l : {losses.rpn_objectness, losses.rpn_box, losses.roi_class, losses.roi_box,
-                        losses.mask}) {
+  for (const auto& l :
+       {losses.rpn_objectness, losses.rpn_box, losses.roi_class, losses.roi_box, losses.mask}) {
     EXPECT_TRUE(std::isfinite(l.item<double>()));
     EXPECT_GT(l.item<double>(), 0.0);
   }

@@ -11,7 +11,8 @@ namespace lps::inference {
 namespace {
 
 // Brute-force Jaccard loss 1 - IoU per class present in the target, averaged.
-double bruteForceJaccardLoss(const std::vector<int>& pred, const std::vector<int>& gt, int classes) {
+double bruteForceJaccardLoss(const std::vector<int>& pred, const std::vector<int>& gt,
+                             int classes) {
   double sum = 0;
   int present = 0;
   for (int c = 1; c < classes; ++c) {

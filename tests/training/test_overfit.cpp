@@ -11,9 +11,10 @@
 //
 // PQ is the mean over the classes the evaluation counts a segment of (TP + FP + FN > 0): the
 // benchmark's mean over all 19 classes scores a class with no counted segment (absent, or only
-// segments under the 50-point FP/FN floor left unmatched) as 0, which no single scan can avoid. Every point is its pixel's closest, so the range-image labels are the per-point answer
-// and the kNN back-projection gets a 1-pixel window (at 16 x 128 its 5 x 5 window reaches metres
-// sideways and would measure the kNN, which has its own tests, instead of the network).
+// segments under the 50-point FP/FN floor left unmatched) as 0, which no single scan can avoid.
+// Every point is its pixel's closest, so the range-image labels are the per-point answer and the
+// kNN back-projection gets a 1-pixel window (at 16 x 128 its 5 x 5 window reaches metres sideways
+// and would measure the kNN, which has its own tests, instead of the network).
 //
 // Kept to about 2 minutes of CPU (issue 21): 320 steps at lr 0.15, one validation at the end, so
 // the model tested is the last one. Measured on the 2-core machine (user + sys of /usr/bin/time
@@ -137,8 +138,8 @@ TEST(TrainerOverfit, TinyModelLearnsToSegmentOneSimulatedScan) {
   const auto schema = *LabelSchema::load(defaultSchemaPath());
   auto report = train(o, schema, [](const TrainingProgress& p) {
     if (p.validation_pq >= 0) {
-      std::cout << "[ measured ] step " << p.step << " loss " << p.total_loss
-                << " PQ (19 classes) " << p.validation_pq << std::endl;
+      std::cout << "[ measured ] step " << p.step << " loss " << p.total_loss << " PQ (19 classes) "
+                << p.validation_pq << std::endl;
     }
   });
   ASSERT_TRUE(report) << report.message();

@@ -105,7 +105,8 @@ TEST(Trainer, ResumeGivesTheSameLossesAsAnUninterruptedRun) {
   ASSERT_TRUE(first) << first.message();
   auto o = tinyRun(dir.file("data"), dir.file("b.h5"), 5);
   o.resume = checkpointPathFor(dir.file("b.h5"));
-  auto second = train(o, schema(), [&](const TrainingProgress& p) { resumed[p.step] = p.total_loss; });
+  auto second =
+      train(o, schema(), [&](const TrainingProgress& p) { resumed[p.step] = p.total_loss; });
   ASSERT_TRUE(second) << second.message();
   ASSERT_EQ(resumed.size(), 2u);
   EXPECT_DOUBLE_EQ(resumed[4], straight[4]);

@@ -458,9 +458,9 @@ TEST(StudioWindowSingleScan, OpensANuScenesKeyframeWithThirtyTwoRows) {
   MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
   window.show();
   QSignalSpy shown(&window, &MainWindow::scanShown);
-  ASSERT_TRUE(window.openPath(QString::fromStdString(test::sharedData(
-      "nuscenes/samples/LIDAR_TOP/"
-      "n008-2018-08-30-10-33-52-0400__LIDAR_TOP__1535639716699138.pcd.bin"))));
+  ASSERT_TRUE(window.openPath(QString::fromStdString(
+      test::sharedData("nuscenes/samples/LIDAR_TOP/"
+                       "n008-2018-08-30-10-33-52-0400__LIDAR_TOP__1535639716699138.pcd.bin"))));
   ASSERT_TRUE(test::waitForScan(window, shown, 0));
   ASSERT_NE(window.currentScan(), nullptr);
   EXPECT_EQ(window.currentScan()->scan.size(), 34400u);

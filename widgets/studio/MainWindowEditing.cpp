@@ -438,11 +438,11 @@ void MainWindow::connectCloudTools() {
   connect(cloud_view_->toolInput(), &CloudToolInput::boxFinished, this,
           [this](QRectF box, Qt::KeyboardModifiers modifiers) {
             beginCloudStroke();
-            editing_->applyToPoints(
-                strokeModeFor(modifiers),
-                pointsInDrawnShape(stroke_projection_, stroke_eligible_,
-                                   DrawnShape::box(box.left(), box.top(), box.right(), box.bottom()),
-                                   cloud_view_->devicePixelRatioOfView()));
+            editing_->applyToPoints(strokeModeFor(modifiers),
+                                    pointsInDrawnShape(stroke_projection_, stroke_eligible_,
+                                                       DrawnShape::box(box.left(), box.top(),
+                                                                       box.right(), box.bottom()),
+                                                       cloud_view_->devicePixelRatioOfView()));
           });
   connect(cloud_view_->toolInput(), &CloudToolInput::brushRadiusWheel, this,
           [this](int steps) { setBrushRadius(brush_radius_ + steps); });
@@ -653,8 +653,8 @@ void MainWindow::onSharedDocumentChanged(const std::string& label_path,
   // clears it).
   // A Save As wrote another dataset's file: this scan's own label file is what it was.
   const auto doc = registry_->find(label_path);
-  const bool saved_elsewhere = doc && AnnotationRegistry::keyOf(doc->labelPath()) !=
-                                          AnnotationRegistry::keyOf(label_path);
+  const bool saved_elsewhere =
+      doc && AnnotationRegistry::keyOf(doc->labelPath()) != AnnotationRegistry::keyOf(label_path);
   changeScanState(indexOfLabelFile(label_path), [&change, saved_elsewhere](ScanState& state) {
     if (change.kind == DocumentChange::Kind::kSaved && !saved_elsewhere) {
       state.noteSaved();

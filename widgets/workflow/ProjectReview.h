@@ -8,7 +8,8 @@
 // assigns the scans selected in the navigator (context menu), and adds Review -> Approve /
 // Reject / Comment (with the current selection and camera) and next scan to do / to review. Opening
 // a dataset uses DATASET/lps-project.sqlite only when it exists; the first review action creates
-// it. Review -> Mark scan as sets the annotator's states; Review -> Your name... the user name. A database error is shown once; the labels are never touched by it.
+// it. Review -> Mark scan as sets the annotator's states; Review -> Your name... the user name. A
+// database error is shown once; the labels are never touched by it.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -97,7 +98,7 @@ class ProjectReview : public QObject {
   MainWindow* window_;
   std::shared_ptr<ProjectDatabase> db_;
   std::shared_ptr<HeldScanLocks> locks_;  // on db_
-  std::string db_for_;  // the catalogue path db_ (or the last failure) belongs to
+  std::string db_for_;                    // the catalogue path db_ (or the last failure) belongs to
   UserIdentity me_;
   int64_t stale_after_ms_ = kDefaultStaleLockMs;
   int shown_ = -1;
