@@ -45,6 +45,8 @@ find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# Status and Result are [[nodiscard]]: a dropped error is a build failure, not a warning.
+add_compile_options(-Werror=unused-result)
 if(LPS_SANITIZE)
   # No recovery: the first report fails the test that triggered it.
   add_compile_options(-fsanitize=${LPS_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -191,7 +191,9 @@ Result<std::unique_ptr<SqliteTransaction>> SqliteTransaction::begin(SqliteConnec
 }
 
 SqliteTransaction::~SqliteTransaction() {
-  if (open_) connection_.exec("ROLLBACK", what_);
+  // A destructor cannot report: a failed ROLLBACK leaves the transaction for SQLite to end when
+  // the connection closes, which also rolls it back.
+  if (open_) (void)connection_.exec("ROLLBACK", what_);
 }
 
 Status SqliteTransaction::commit() {

@@ -15,6 +15,7 @@
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
 #include "model/projection/ScanProjector.h"
+#include "tests/support/RequireOk.h"
 #include "tests/support/TestData.h"
 
 namespace {
@@ -77,7 +78,7 @@ void BM_BrushStrokeUpdate(benchmark::State& state) {
   for (auto _ : state) {
     auto points = lps::brushPoints(image, 40, drag.column(image.width()), brush());
     // Alternate classes so that every sample really changes its points.
-    doc.assignClass(*points, drag.sample % 2 ? 48 : 72);
+    lps::test::requireOk(doc.assignClass(*points, drag.sample % 2 ? 48 : 72));
     const auto colours = lps::semanticColours(doc.labels(), doc.schema());
     const auto pixels = lps::rangeImageColours(image, colours);
     benchmark::DoNotOptimize(pixels.data());
@@ -115,7 +116,7 @@ void BM_BrushStrokeUpdateIncrementalColours(benchmark::State& state) {
   doc.beginStroke();
   for (auto _ : state) {
     auto points = lps::brushPoints(image, 40, drag.column(image.width()), brush());
-    doc.assignClass(*points, drag.sample % 2 ? 48 : 72);
+    lps::test::requireOk(doc.assignClass(*points, drag.sample % 2 ? 48 : 72));
     benchmark::DoNotOptimize(pixels.data());
     if (++drag.sample % 30 == 0) {
       doc.endStroke();

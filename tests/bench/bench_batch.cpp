@@ -13,6 +13,7 @@
 #include "model/io/LabelFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/metrics/PanopticEvaluator.h"
+#include "tests/support/RequireOk.h"
 #include "tests/support/TestData.h"
 
 namespace lps {
@@ -31,7 +32,7 @@ std::vector<std::string> shardTallies(const LabelSchema& schema, int scans, int 
         gt.set(p, c, c < 40 ? static_cast<uint32_t>(p / 250 + 1) : 0u);
         pred.set(p, (p + i) % 9 == 0 ? 40u : c, c < 40 ? static_cast<uint32_t>(p / 250 + 1) : 0u);
       }
-      e.addScan(gt, pred, static_cast<int64_t>(i));
+      lps::test::requireOk(e.addScan(gt, pred, static_cast<int64_t>(i)));
     }
     texts.push_back(serialisePanopticTallies({schema.name(), 50, scans, e.counts()}));
   }
@@ -49,7 +50,7 @@ void BM_MergeGatheredTallies(benchmark::State& state) {
     auto whole = parsePanopticTallies(texts[0], "rank 0");
     for (std::size_t r = 1; r < texts.size(); ++r) {
       auto part = parsePanopticTallies(texts[r], "rank");
-      mergePanopticTallies(*whole, *part, "rank");
+      lps::test::requireOk(mergePanopticTallies(*whole, *part, "rank"));
     }
     benchmark::DoNotOptimize(panopticScores(whole->counts, *schema).pq);
   }
@@ -63,9 +64,10 @@ void BM_OutputCompleteCheck(benchmark::State& state) {
   test::TempDir dir;
   const std::size_t points = 120000;
   const PanopticLabels labels(points, 40);
-  writeLabelFile(dir.file("000000.label"), labels);
+  lps::test::requireOk(writeLabelFile(dir.file("000000.label"), labels));
   std::vector<float> scan(4 * points, 1.0f);
-  writeFileAtomically(dir.file("000000.bin"), scan.data(), scan.size() * sizeof(float));
+  lps::test::requireOk(
+      writeFileAtomically(dir.file("000000.bin"), scan.data(), scan.size() * sizeof(float)));
   for (auto _ : state) {
     auto n = scanPointCountFromSize(dir.file("000000.bin"));
     benchmark::DoNotOptimize(labelFileComplete(dir.file("000000.label"), *n));

@@ -18,6 +18,7 @@
 #include "inference/weights/LoadedNetwork.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
+#include "tests/support/RequireOk.h"
 #include "tests/support/TestData.h"
 
 namespace {
@@ -55,7 +56,7 @@ const std::string& modelFile(const std::string& preset) {
                             ("lps-bench-" + preset + "-" + std::to_string(::getpid()) + ".h5"))
                                .string();
   auto config = EfficientLpsConfig::fromPreset(preset);
-  lps::inference::createRandomWeightsFile(*config, schema(), 0, path);
+  lps::test::requireOk(lps::inference::createRandomWeightsFile(*config, schema(), 0, path));
   return models.files[preset] = path;
 }
 

@@ -9,6 +9,7 @@
 #include "inference/pseudo/PseudoSearchTallies.h"
 #include "model/io/ResourcePaths.h"
 #include "model/metrics/PanopticEvaluator.h"
+#include "tests/support/RequireOk.h"
 
 namespace lps::inference {
 namespace {
@@ -39,7 +40,7 @@ std::vector<std::string> rankTallies(const LabelSchema& schema, int scans, int r
       }
       auto scan = evaluator.countScan(gt, pred);
       const PanopticCounts placed = scan->atScanPosition(static_cast<int64_t>(i));
-      for (PanopticCounts& counts : t.counts) counts.merge(placed);
+      for (PanopticCounts& counts : t.counts) lps::test::requireOk(counts.merge(placed));
     }
     texts.push_back(serialiseSearchTallies(t));
   }
@@ -59,7 +60,7 @@ void BM_GatherSearchTallies(benchmark::State& state) {
     auto whole = parseSearchTallies(texts[0], "rank 0");
     for (int r = 1; r < ranks; ++r) {
       auto part = parseSearchTallies(texts[r], "rank");
-      mergeSearchTallies(*whole, *part, "rank");
+      lps::test::requireOk(mergeSearchTallies(*whole, *part, "rank"));
     }
     std::vector<GridPointScore> scores;
     for (const PanopticCounts& counts : whole->counts) {

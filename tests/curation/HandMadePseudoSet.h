@@ -13,6 +13,7 @@
 #include "model/core/PanopticLabels.h"
 #include "model/curation/PointConfidenceFile.h"
 #include "model/io/LabelFile.h"
+#include "tests/support/RequireOk.h"
 #include "tests/support/ScanFiles.h"
 #include "tests/support/TestData.h"
 
@@ -86,11 +87,11 @@ inline void writeHandMadeSet(const std::string& root, bool keep_network_output =
     // person (30 points) is gone.
     PanopticLabels written = network;
     for (std::size_t i = 80; i < 110; ++i) written.set(i, 0u);
-    writeLabelFile((seq / "labels" / (frame + ".label")).string(), written);
+    requireOk(writeLabelFile((seq / "labels" / (frame + ".label")).string(), written));
     if (keep_network_output) {
-      writeLabelFile((seq / "network_labels" / (frame + ".label")).string(), network);
-      writePointConfidenceFile((seq / "confidence" / (frame + ".conf")).string(),
-                               handMadeConfidence(scan));
+      requireOk(writeLabelFile((seq / "network_labels" / (frame + ".label")).string(), network));
+      requireOk(writePointConfidenceFile((seq / "confidence" / (frame + ".conf")).string(),
+                                         handMadeConfidence(scan)));
     }
     for (const HandMadeInstance& inst : handMadeInstances(scan)) {
       table << frame << "," << inst.id << "," << inst.name << "," << inst.raw_class << ","

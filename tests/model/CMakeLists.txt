@@ -8,6 +8,7 @@ lps_add_gtest(test_model_foundation
     test_knn_backprojection.cpp
     test_projection_exactness.cpp
     test_knn_exactness.cpp
+    test_result.cpp
   LIBS lps_model LABELS unit data)
 
 # PNG bytes from model/ (OpenCV is private to lps_model; the test decodes with OpenCV itself).

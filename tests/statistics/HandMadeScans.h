@@ -11,6 +11,7 @@
 #include "model/core/PanopticLabels.h"
 #include "model/core/Scan.h"
 #include "model/io/LabelFile.h"
+#include "tests/support/RequireOk.h"
 #include "tests/support/ScanFiles.h"
 
 namespace lps::test {
@@ -82,8 +83,8 @@ inline void writeDataset(const std::string& root, const std::string& sequence,
     char frame[32];
     std::snprintf(frame, sizeof frame, "%06zu", i);
     writeKittiBin((folder / "velodyne" / (std::string(frame) + ".bin")).string(), scans[i].points);
-    writeLabelFile((folder / "labels" / (std::string(frame) + ".label")).string(),
-                   scans[i].panoptic());
+    requireOk(writeLabelFile((folder / "labels" / (std::string(frame) + ".label")).string(),
+                             scans[i].panoptic()));
   }
 }
 

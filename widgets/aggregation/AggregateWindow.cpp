@@ -600,7 +600,7 @@ Result<std::size_t> AggregateWindow::save() {
 Result<std::size_t> AggregateWindow::linkInstances() {
   if (!annotation_) return badInput("no scans are aggregated");
   auto linked = annotation_->linkInstances();
-  afterEdit(linked.status());
+  (void)afterEdit(linked.status());  // the caller reads the same status in `linked`
   return linked;
 }
 
@@ -672,8 +672,9 @@ void AggregateWindow::heartbeatLocks() {
   for (std::size_t s = 0; s < holds_lock_.size(); ++s) {
     if (!holds_lock_[s]) continue;
     if (Status beat = locks_->heartbeat(scan_names_[s]); !beat) {
-      // Taken over while this window was silent: its edits here can no longer be saved.
-      locks_->release(scan_names_[s]);
+      // Taken over while this window was silent: its edits here can no longer be saved. The
+      // release only drops our row if one is left; the new holder's row is not ours to touch.
+      (void)locks_->release(scan_names_[s]);
       holds_lock_[s] = false;
       annotation_->setScanReadOnly(s, beat.message());
       lost = true;
@@ -689,7 +690,8 @@ void AggregateWindow::releaseLocks() {
   heartbeat_->stop();
   if (locks_) {
     for (std::size_t s = 0; s < holds_lock_.size(); ++s) {
-      if (holds_lock_[s]) locks_->release(scan_names_[s]);
+      // A lock that fails to go (database unreachable) turns stale and is taken over later.
+      if (holds_lock_[s]) (void)locks_->release(scan_names_[s]);
     }
   }
   holds_lock_.assign(holds_lock_.size(), false);
@@ -745,8 +747,9 @@ void AggregateWindow::closeEvent(QCloseEvent* event) {
     // then whatever else no save holds (a main-window edit on top refuses the group undo).
     while (annotation_->canUndo() && annotation_->undo()) {
     }
-    // Unreachable saved labels (rare: a save, undo, then a new edit) stay as they are.
-    annotation_->revertToSaved();
+    // Unreachable saved labels (rare: a save, undo, then a new edit) stay as they are; the
+    // window closes either way and the files on disk are untouched.
+    (void)annotation_->revertToSaved();
   }
   if (answer == "save") {
     auto saved = save();

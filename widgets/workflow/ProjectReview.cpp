@@ -194,8 +194,10 @@ void ProjectReview::leaveScan() {
   if (db_ && shown_ >= 0 && holds_lock_) {
     const std::string& scan = shown_scan_;
     const double seconds = shown_since_.isValid() ? shown_since_.elapsed() / 1000.0 : 0.0;
-    if (seconds > 0.0) db_->addTimeSpent(scan, me_.user, seconds);
-    locks_->release(scan);
+    // Nothing to show an error in while the window goes: a lost time entry or a lock left to
+    // turn stale (and be taken over) is the price of an unreachable database here.
+    if (seconds > 0.0) (void)db_->addTimeSpent(scan, me_.user, seconds);
+    (void)locks_->release(scan);
   }
   holds_lock_ = false;
   shown_ = -1;
@@ -237,7 +239,7 @@ void ProjectReview::heartbeat() {
   if (!db_ || shown_ < 0 || !holds_lock_) return;
   refreshColumns();  // states another process set since
   if (auto s = locks_->heartbeat(shown_scan_); !s) {
-    locks_->release(shown_scan_);  // this window's hold; the row is someone else's now
+    (void)locks_->release(shown_scan_);  // this window's hold; the row is someone else's now
     holds_lock_ = false;
     heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());
