@@ -7,7 +7,7 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_studio_window
     SOURCES studio_test_main.cpp test_studio_window.cpp test_studio_pieces.cpp
-      test_cloud_view_api.cpp
+      test_cloud_view_api.cpp test_studio_keymap.cpp test_action_table.cpp
     LIBS lps_widgets Qt5::Test LABELS gui data)
   # Window tests start a QApplication and a VTK window per test: give them room.
   set_target_properties(test_studio_window PROPERTIES AUTOMOC ON)

@@ -14,6 +14,7 @@
 #include "model/viewing/EditFilters.h"
 #include "model/viewing/HiddenReason.h"
 #include "model/viewing/InstanceBoxes.h"
+#include "widgets/actions/ActionTable.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/EditFilterDock.h"
@@ -57,9 +58,7 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
 
   createEditing();
   createActions();
-  createEditingActions();
-  createMenus();
-  createToolBar();
+  updateHistoryActions();
 
   connect(loader_, &ScanLoader::scanReady, this, &MainWindow::onScanReady);
   connect(loader_, &ScanLoader::loadFailed, this, &MainWindow::onLoadFailed);
@@ -96,6 +95,12 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
 }
 
 MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::undoAction() const { return actions_->action("UndoAction"); }
+QAction* MainWindow::redoAction() const { return actions_->action("RedoAction"); }
+QAction* MainWindow::clearSelectionAction() const {
+  return actions_->action("ClearSelectionAction");
+}
 
 RangeImageView* MainWindow::rangeView() const { return range_panel_->view(); }
 
@@ -486,8 +491,10 @@ void MainWindow::restoreSettings() {
   cloud_view_->setPointSize(settings.value("pointSize", 2.0).toDouble());
   const QColor background = settings.value("background").value<QColor>();
   if (background.isValid()) cloud_view_->setBackgroundColour(background);
-  all_classes_->setChecked(settings.value("paletteAllClasses", false).toBool());
-  fit_range_width_->setChecked(settings.value("rangeFitWidth", false).toBool());
+  actions_->action("PaletteAllClassesAction")
+      ->setChecked(settings.value("paletteAllClasses", false).toBool());
+  actions_->action("FitRangeWidthAction")
+      ->setChecked(settings.value("rangeFitWidth", false).toBool());
 }
 
 void MainWindow::saveSettings() {
@@ -499,8 +506,8 @@ void MainWindow::saveSettings() {
   settings.setValue("rowStretch", range_panel_->view()->rowStretch());
   settings.setValue("pointSize", cloud_view_->pointSize());
   settings.setValue("background", cloud_view_->backgroundColour());
-  settings.setValue("paletteAllClasses", all_classes_->isChecked());
-  settings.setValue("rangeFitWidth", fit_range_width_->isChecked());
+  settings.setValue("paletteAllClasses", actions_->action("PaletteAllClassesAction")->isChecked());
+  settings.setValue("rangeFitWidth", actions_->action("FitRangeWidthAction")->isChecked());
 }
 
 }  // namespace lps

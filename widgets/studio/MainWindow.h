@@ -19,15 +19,16 @@
 #include "model/viewing/EditFilters.h"
 #include "model/viewing/ScanCatalogue.h"
 #include "model/viewing/ScreenSelection.h"
+#include "widgets/actions/ActionSpec.h"
 #include "widgets/editing/AnnotationController.h"
 #include "widgets/studio/RecentDatasets.h"
 
-class QActionGroup;
 class QMenu;
 class QSplitter;
 
 namespace lps {
 
+class ActionTable;
 class ClassPaletteDock;
 class ClassPanelDock;
 class EditFilterDock;
@@ -197,12 +198,15 @@ class MainWindow : public QMainWindow {
   // Re-reads scan `index`'s label file into the cache, and into the views and a fresh document
   // when it is the scan on screen (its unsaved edits and journal are dropped).
   void reloadLabelsFromDisk(int index);
+  // The key map of the action table (F1), the mouse and the features' keys.
   QString keyMapText() const;
+  // Every action of the window with its keys, menu and key-map words (MainWindowActions.cpp).
+  const ActionTable& actionTable() const { return *actions_; }
   // The documents of the scans this window and the aggregation windows it opens show.
   const std::shared_ptr<AnnotationRegistry>& registry() const { return registry_; }
-  QAction* undoAction() const { return undo_; }
-  QAction* redoAction() const { return redo_; }
-  QAction* clearSelectionAction() const { return clear_selection_; }  // Esc
+  QAction* undoAction() const;
+  QAction* redoAction() const;
+  QAction* clearSelectionAction() const;  // Esc
 
  signals:
   // Scan `index` is the current one and its document is about to open (a lock decides here
@@ -220,9 +224,9 @@ class MainWindow : public QMainWindow {
 
  private:
   // MainWindowActions.cpp
+  ActionTableRows actionRows();
+  // The table's actions, menus and tool bar, and the features' menus.
   void createActions();
-  void createMenus();
-  void createToolBar();
   void rebuildRecentMenu();
   void chooseBackgroundColour();
   // MainWindow.cpp
@@ -244,8 +248,6 @@ class MainWindow : public QMainWindow {
   void saveSettings();
   // MainWindowEditing.cpp
   void createEditing();
-  void createEditingActions();
-  void addEditingMenus(QMenu* file, QMenu* edit, QMenu* help);
   void openDocument();
   bool resolveUnsavedChanges();  // false: the user cancelled (or saving failed)
   // The answer to a label file that changed on disk (StudioOptions::disk_change_answer).
@@ -288,36 +290,9 @@ class MainWindow : public QMainWindow {
   ScanLoader* loader_ = nullptr;
   ErrorReporter* errors_ = nullptr;
 
-  std::map<ColourMode, QAction*> mode_actions_;
-  QActionGroup* mode_group_ = nullptr;
+  std::unique_ptr<ActionTable> actions_;
+  std::map<ColourMode, QAction*> mode_actions_;  // of actions_
   QMenu* recent_menu_ = nullptr;
-  QAction* open_dataset_ = nullptr;
-  QAction* open_scan_ = nullptr;
-  QAction* save_screenshot_ = nullptr;
-  QAction* quit_ = nullptr;
-  QAction* previous_ = nullptr;
-  QAction* next_ = nullptr;
-  QAction* clear_selection_ = nullptr;
-  QAction* show_all_classes_ = nullptr;
-  QAction* toggle_boxes_ = nullptr;
-  QAction* bigger_points_ = nullptr;
-  QAction* smaller_points_ = nullptr;
-  QAction* taller_rows_ = nullptr;
-  QAction* shorter_rows_ = nullptr;
-  QAction* reset_range_view_ = nullptr;
-  QAction* fit_range_width_ = nullptr;  // QSettings "rangeFitWidth"
-  QAction* camera_birds_eye_ = nullptr;
-  QAction* camera_driver_ = nullptr;
-  QAction* camera_orbit_ = nullptr;
-  QAction* orbit_animation_ = nullptr;
-  QAction* background_ = nullptr;
-  QAction* pane_both_ = nullptr;
-  QAction* pane_range_ = nullptr;
-  QAction* pane_cloud_ = nullptr;
-  QAction* split_vertical_ = nullptr;
-  QAction* load_prediction_ = nullptr;
-  QAction* about_ = nullptr;
-  QAction* shortcuts_ = nullptr;
 
   // editing
   std::shared_ptr<AnnotationRegistry> registry_ = std::make_shared<AnnotationRegistry>();
@@ -344,18 +319,7 @@ class MainWindow : public QMainWindow {
   QFutureWatcher<Status>* export_watcher_ = nullptr;
   std::shared_ptr<std::atomic<std::size_t>> exported_count_;  // written by the export worker
   QString export_folder_;
-  std::map<EditTool, QAction*> tool_actions_;
-  QAction* undo_ = nullptr;
-  QAction* redo_ = nullptr;
-  QAction* save_ = nullptr;
-  QAction* save_as_ = nullptr;
-  QAction* export_ = nullptr;
-  QAction* visible_only_action_ = nullptr;
-  QAction* include_hidden_action_ = nullptr;
-  QAction* bigger_brush_ = nullptr;
-  QAction* smaller_brush_ = nullptr;
-  QAction* keys_ = nullptr;
-  QAction* all_classes_ = nullptr;  // palette mode, kept in QSettings "paletteAllClasses"
+  std::map<EditTool, QAction*> tool_actions_;  // of actions_
 };
 
 }  // namespace lps

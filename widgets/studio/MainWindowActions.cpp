@@ -9,6 +9,8 @@
 #include <QSplitter>
 #include <QToolBar>
 
+#include "widgets/actions/ActionTable.h"
+#include "widgets/actions/KeyMap.h"
 #include "widgets/aggregation/AggregationMenu.h"
 #include "widgets/assist/ClickSegmenting.h"
 #include "widgets/assist/ClusterPicking.h"
@@ -16,6 +18,10 @@
 #include "widgets/assist/LabelCarrying.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/InstancePanelDock.h"
+#include "widgets/editing/PaletteKeyActions.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #ifdef LPS_WITH_INFERENCE
 #include "widgets/prelabel/Prelabelling.h"
@@ -60,6 +66,14 @@ QString modeRequirement(ColourMode mode) {
   return QString();
 }
 
+QString colourModeActionId(ColourMode mode) {
+  return QString("ColourBy%1Action").arg(QString::fromStdString(colourModeName(mode)));
+}
+
+QString editToolActionId(MainWindow::EditTool tool) {
+  return QString("EditTool%1Action").arg(static_cast<int>(tool));
+}
+
 }  // namespace
 
 QString colourModeActionText(ColourMode mode, bool available) {
@@ -68,179 +82,338 @@ QString colourModeActionText(ColourMode mode, bool available) {
   return QObject::tr("%1 (%2)").arg(modeTitle(mode), requirement);
 }
 
-void MainWindow::createActions() {
-  auto make = [this](const QString& text, const QKeySequence& key = QKeySequence()) {
-    auto* action = new QAction(text, this);
-    if (!key.isEmpty()) action->setShortcut(key);
-    return action;
+// The window's action table: every action of the main window with its text, keys, place in
+// the menus and the tool bar, what it does and its words in the key map (F1, README).
+ActionTableRows MainWindow::actionRows() {
+  const QString file = tr("&File"), edit = tr("&Edit"), view = tr("&View"), model = tr("&Model"),
+                help = tr("&Help");
+  const QString colours = view + "/" + tr("&Colour by"), camera = view + "/" + tr("C&amera");
+  ActionTableRows rows;
+  auto add = [&rows](const QString& id, const QString& text) -> ActionSpec& {
+    rows.emplace_back(id, text);
+    return rows.back();
   };
-  open_dataset_ = make(tr("Open &dataset..."), QKeySequence::Open);
-  connect(open_dataset_, &QAction::triggered, this, [this] {
-    const QString dir =
-        QFileDialog::getExistingDirectory(this, tr("Open dataset"), folderBesideDataset());
-    if (!dir.isEmpty()) openPath(dir);
-  });
-  open_scan_ = make(tr("Open &scan..."), QKeySequence(tr("Ctrl+Shift+O")));
-  connect(open_scan_, &QAction::triggered, this, [this] {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Open scan"), sequenceFolder(), tr("Point clouds (*.bin *.pcd);;All files (*)"));
-    if (!file.isEmpty()) openPath(file);
-  });
-  save_screenshot_ = make(tr("Save screens&hot..."));
-  connect(save_screenshot_, &QAction::triggered, this, [this] {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "lps-studio.png",
-                                                      tr("PNG (*.png)"));
-    if (!file.isEmpty() && !screenshot().save(file)) {
-      errors_->report(file, tr("the image could not be written"));
+  // File
+  add("OpenDatasetAction", tr("Open &dataset..."))
+      .key(QKeySequence::Open)
+      .inMenu(file)
+      .toolBar(1)
+      .describe(tr("open dataset"))
+      .does([this] {
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Open dataset"), folderBesideDataset());
+        if (!dir.isEmpty()) openPath(dir);
+      });
+  add("OpenScanAction", tr("Open &scan..."))
+      .key(QKeySequence(tr("Ctrl+Shift+O")))
+      .inMenu(file)
+      .toolBar(1)
+      .describe(tr("open scan"))
+      .does([this] {
+        const QString file_name =
+            QFileDialog::getOpenFileName(this, tr("Open scan"), sequenceFolder(),
+                                         tr("Point clouds (*.bin *.pcd);;All files (*)"));
+        if (!file_name.isEmpty()) openPath(file_name);
+      });
+  add("SaveLabelsAction", tr("&Save labels"))
+      .key(QKeySequence(tr("Ctrl+S")))
+      .inMenu(file)
+      .describe(tr("save labels"))
+      .does([this] { (void)saveLabels(); });  // a failed save reports itself
+  add("SaveLabelsToDatasetAction", tr("Save labels &to dataset..."))
+      .key(QKeySequence(tr("Ctrl+Shift+S")))
+      .inMenu(file)
+      .describe(tr("save labels into another dataset"))
+      .does([this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Output dataset folder"),
+                                                              folderBesideDataset());
+        if (!dir.isEmpty()) saveLabelsToDataset(dir);
+      });
+  add("ExportEditedScansAction", tr("&Export edited scans..."))
+      .key(QKeySequence(tr("Ctrl+E")))
+      .inMenu(file)
+      .describe(tr("export the edited scans of the sequence"))
+      .does([this] {
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Export to folder"), folderBesideDataset());
+        if (!dir.isEmpty()) exportEditedScans(dir);
+      });
+  add("SaveScreenshotAction", tr("Save screens&hot...")).inMenu(file).separated().does([this] {
+    const QString file_name = QFileDialog::getSaveFileName(this, tr("Save screenshot"),
+                                                           "lps-studio.png", tr("PNG (*.png)"));
+    if (!file_name.isEmpty() && !screenshot().save(file_name)) {
+      errors_->report(file_name, tr("the image could not be written"));
     }
   });
-  quit_ = make(tr("&Quit"), QKeySequence::Quit);
-  connect(quit_, &QAction::triggered, this, &QWidget::close);
+  add("QuitAction", tr("&Quit"))
+      .key(QKeySequence::Quit)
+      .inMenu(file)
+      .separated()
+      .describe(tr("quit"))
+      .does([this] { close(); });
 
-  // Left/Right step through scans, as in point_labeler.
-  previous_ = make(tr("&Previous scan"), QKeySequence(Qt::Key_Left));
-  next_ = make(tr("&Next scan"), QKeySequence(Qt::Key_Right));
-  connect(previous_, &QAction::triggered, this, &MainWindow::showPrevious);
-  connect(next_, &QAction::triggered, this, &MainWindow::showNext);
-
-  clear_selection_ = make(tr("Clear &selection"), QKeySequence(Qt::Key_Escape));
-  connect(clear_selection_, &QAction::triggered, selection_, &ViewSelectionModel::clearSelection);
-  show_all_classes_ = make(tr("Show &all classes"));
-  connect(show_all_classes_, &QAction::triggered, class_panel_, &ClassPanelDock::showAll);
-
-  mode_group_ = new QActionGroup(this);
-  mode_group_->setExclusive(true);
-  int key = 1;
-  for (ColourMode mode : allColourModes()) {
-    QAction* action =
-        make(colourModeActionText(mode, false), QKeySequence(QString("Alt+%1").arg(key++)));
-    action->setCheckable(true);
-    action->setData(QString::fromStdString(colourModeName(mode)));
-    mode_group_->addAction(action);
-    connect(action, &QAction::triggered, this, [this, mode] { setColourMode(mode); });
-    mode_actions_[mode] = action;
+  // Edit
+  add("UndoAction", tr("&Undo"))
+      .key(QKeySequence(tr("Ctrl+Z")))
+      .inMenu(edit)
+      .describe(tr("undo (the Edit menu names the step)"))
+      .does([this] { editing_->undo(); });
+  add("RedoAction", tr("&Redo"))
+      .key(QKeySequence(tr("Ctrl+Shift+Z")))
+      .key(QKeySequence(tr("Ctrl+Y")))
+      .inMenu(edit)
+      .describe(tr("redo"))
+      .does([this] { editing_->redo(); });
+  add("ClearSelectionAction", tr("Clear &selection"))
+      .key(QKeySequence(Qt::Key_Escape))
+      .inMenu(edit)
+      .separated()
+      .describe(tr("clear the selection (with K on, also its clicks)"))
+      .does([this] { selection_->clearSelection(); });
+  add("ShowAllClassesAction", tr("Show &all classes")).inMenu(edit).does([this] {
+    class_panel_->showAll();
+  });
+  const std::pair<EditTool, QStringList> tools[] = {
+      {EditTool::kNavigate, {tr("&Navigate (camera)"), "0", tr("navigate (camera)")}},
+      {EditTool::kBrush, {tr("&Brush"), "1", tr("brush")}},
+      {EditTool::kPolygon, {tr("&Polygon / lasso"), "2", tr("polygon (lasso)")}},
+      {EditTool::kBox, {tr("Bo&x select (3D)"), "3", tr("box select (3D)")}},
+      {EditTool::kFill, {tr("Region &fill (range image)"), "4", tr("region fill (range image)")}}};
+  for (const auto& [tool, words] : tools) {
+    ActionSpec& row = add(editToolActionId(tool), words[0])
+                          .key(QKeySequence(words[1]))
+                          .inMenu(edit)
+                          .choice("tools", tool == edit_tool_, [this, t = tool] { setEditTool(t); })
+                          .describe(words[2]);
+    if (tool == EditTool::kNavigate) row.separated();
+  }
+  add("LargerBrushAction", tr("Larger brush"))
+      .key(QKeySequence(Qt::Key_BracketRight))
+      .inMenu(edit)
+      .describe(tr("larger brush"))
+      .does([this] { setBrushRadius(brush_radius_ + 1); });
+  add("SmallerBrushAction", tr("Smaller brush"))
+      .key(QKeySequence(Qt::Key_BracketLeft))
+      .inMenu(edit)
+      .describe(tr("smaller brush"))
+      .does([this] { setBrushRadius(brush_radius_ - 1); });
+  add("VisibleOnlyAction", tr("3D tools: &visible points only"))
+      .key(QKeySequence(tr("V")))
+      .inMenu(edit)
+      .describe(tr("3D tools: visible points only / through"))
+      .toggle(visible_only_, [this](bool on) { setVisibleOnly(on); });
+  add("IncludeHiddenAction", tr("Range image tools: include &hidden points"))
+      .key(QKeySequence(tr("H")))
+      .inMenu(edit)
+      .describe(tr("range-image tools: include hidden points"))
+      .toggle(include_hidden_, [this](bool on) { setIncludeHidden(on); });
+  add("PaletteAllClassesAction", tr("Palette: &all classes of the schema"))
+      .key(QKeySequence(tr("Ctrl+T")))
+      .inMenu(edit)
+      .describe(tr("palette: all classes of the schema / the 19 benchmark classes"))
+      .toggle(false, [this](bool on) {
+        palette_->setMode(on ? PaletteMode::kAllClasses : PaletteMode::kBenchmark);
+      });
+  for (ActionSpec& row :
+       paletteKeyRows(schema_, [this](uint32_t raw) { palette_->setCurrentClass(raw); })) {
+    rows.push_back(std::move(row));
   }
 
-  toggle_boxes_ = make(tr("Instance &boxes"), QKeySequence(tr("B")));
-  toggle_boxes_->setCheckable(true);
-  toggle_boxes_->setChecked(true);
-  connect(toggle_boxes_, &QAction::toggled, this, [this](bool on) {
-    cloud_view_->setBoxesVisible(on);
-    cloud_view_->requestRender();
-  });
-  bigger_points_ = make(tr("Larger points"), QKeySequence(tr("+")));
-  smaller_points_ = make(tr("Smaller points"), QKeySequence(tr("-")));
-  connect(bigger_points_, &QAction::triggered, this, [this] {
-    cloud_view_->setPointSize(cloud_view_->pointSize() + 1.0);
-    cloud_view_->requestRender();
-  });
-  connect(smaller_points_, &QAction::triggered, this, [this] {
-    cloud_view_->setPointSize(cloud_view_->pointSize() - 1.0);
-    cloud_view_->requestRender();
-  });
-  taller_rows_ = make(tr("Taller range-image rows"), QKeySequence(tr("Ctrl+Up")));
-  shorter_rows_ = make(tr("Shorter range-image rows"), QKeySequence(tr("Ctrl+Down")));
-  connect(taller_rows_, &QAction::triggered, this,
-          [this] { rangeView()->setRowStretch(rangeView()->rowStretch() + 1); });
-  connect(shorter_rows_, &QAction::triggered, this,
-          [this] { rangeView()->setRowStretch(rangeView()->rowStretch() - 1); });
-  reset_range_view_ = make(tr("Reset range-image zoom"), QKeySequence(tr("Ctrl+0")));
-  connect(reset_range_view_, &QAction::triggered, this, [this] { rangeView()->resetView(); });
-  fit_range_width_ = make(tr("Fit range image to &width"), QKeySequence(tr("W")));
-  fit_range_width_->setObjectName("FitRangeWidthAction");
-  fit_range_width_->setCheckable(true);  // off: one column per screen pixel, scrolling
-  connect(fit_range_width_, &QAction::toggled, this, [this](bool on) {
-    rangeView()->setScaleMode(on ? RangeScale::kFitWidth : RangeScale::kWholePixels);
-  });
-
-  camera_birds_eye_ = make(tr("&Bird's-eye view"), QKeySequence(tr("F5")));
-  camera_driver_ = make(tr("&Driver's view"), QKeySequence(tr("F6")));
-  camera_orbit_ = make(tr("&Orbit view"), QKeySequence(tr("F7")));
-  auto preset = [this](CameraPreset p) {
-    cloud_view_->applyCameraPreset(p);
-    cloud_view_->requestRender();
+  // View
+  const QString scan_help = tr("previous / next scan (asks first when there are unsaved edits)");
+  // Left/Right step through scans, as in point_labeler.
+  add("PreviousScanAction", tr("&Previous scan"))
+      .key(QKeySequence(Qt::Key_Left))
+      .inMenu(view)
+      .toolBar(2)
+      .describe(scan_help)
+      .does([this] { showPrevious(); });
+  add("NextScanAction", tr("&Next scan"))
+      .key(QKeySequence(Qt::Key_Right))
+      .inMenu(view)
+      .toolBar(2)
+      .describe(scan_help)
+      .does([this] { showNext(); });
+  int mode_key = 1;
+  for (ColourMode mode : allColourModes()) {
+    ActionSpec& row =
+        add(colourModeActionId(mode), colourModeActionText(mode, false))
+            .key(QKeySequence(QString("Alt+%1").arg(mode_key++)))
+            .inMenu(colours)
+            .toolBar(3)
+            .choice("colour modes", mode == mode_, [this, mode] { setColourMode(mode); })
+            .withData(QString::fromStdString(colourModeName(mode)))
+            .describe(tr("colour mode: semantic, instance, range, intensity, "
+                         "confidence, error, review errors (with a failure review "
+                         "open)"));
+    if (mode == allColourModes().front()) row.separated();
+  }
+  const QString camera_help = tr("bird's-eye, driver's view, orbit view, orbit animation");
+  const std::pair<CameraPreset, QStringList> presets[] = {
+      {CameraPreset::kBirdsEye, {"CameraBirdsEyeAction", tr("&Bird's-eye view"), "F5"}},
+      {CameraPreset::kDriver, {"CameraDriverAction", tr("&Driver's view"), "F6"}},
+      {CameraPreset::kOrbit, {"CameraOrbitAction", tr("&Orbit view"), "F7"}}};
+  for (const auto& [preset, words] : presets) {
+    add(words[0], words[1])
+        .key(QKeySequence(words[2]))
+        .inMenu(camera)
+        .toolBar(4)
+        .describe(camera_help)
+        .does([this, p = preset] {
+          cloud_view_->applyCameraPreset(p);
+          cloud_view_->requestRender();
+        });
+  }
+  add("OrbitAnimationAction", tr("Orbit &animation"))
+      .key(QKeySequence(tr("F8")))
+      .inMenu(camera)
+      .describe(camera_help)
+      .toggle(false, [this](bool on) { cloud_view_->setOrbiting(on); });
+  add("InstanceBoxesAction", tr("Instance &boxes"))
+      .key(QKeySequence(tr("B")))
+      .inMenu(view)
+      .toolBar(4)
+      .describe(tr("instance boxes on/off"))
+      .toggle(true, [this](bool on) {
+        cloud_view_->setBoxesVisible(on);
+        cloud_view_->requestRender();
+      });
+  const QString points_help = tr("larger / smaller points");
+  auto resize_points = [this](double step) {
+    return [this, step] {
+      cloud_view_->setPointSize(cloud_view_->pointSize() + step);
+      cloud_view_->requestRender();
+    };
   };
-  connect(camera_birds_eye_, &QAction::triggered, this,
-          [preset] { preset(CameraPreset::kBirdsEye); });
-  connect(camera_driver_, &QAction::triggered, this, [preset] { preset(CameraPreset::kDriver); });
-  connect(camera_orbit_, &QAction::triggered, this, [preset] { preset(CameraPreset::kOrbit); });
-  orbit_animation_ = make(tr("Orbit &animation"), QKeySequence(tr("F8")));
-  orbit_animation_->setCheckable(true);
-  connect(orbit_animation_, &QAction::toggled, cloud_view_, &PointCloudView::setOrbiting);
-  background_ = make(tr("Background &colour..."));
-  connect(background_, &QAction::triggered, this, &MainWindow::chooseBackgroundColour);
-
-  pane_both_ = make(tr("Show both views"), QKeySequence(tr("Ctrl+1")));
-  pane_range_ = make(tr("Maximise range image"), QKeySequence(tr("Ctrl+2")));
-  pane_cloud_ = make(tr("Maximise 3D view"), QKeySequence(tr("Ctrl+3")));
-  connect(pane_both_, &QAction::triggered, this, [this] { showPane(Pane::kBoth); });
-  connect(pane_range_, &QAction::triggered, this, [this] { showPane(Pane::kRangeImage); });
-  connect(pane_cloud_, &QAction::triggered, this, [this] { showPane(Pane::kPointCloud); });
-  split_vertical_ = make(tr("Range image above 3D view"));
-  split_vertical_->setCheckable(true);
-  split_vertical_->setChecked(true);
-  connect(split_vertical_, &QAction::toggled, this, [this](bool vertical) {
-    splitter_->setOrientation(vertical ? Qt::Vertical : Qt::Horizontal);
+  add("LargerPointsAction", tr("Larger points"))
+      .key(QKeySequence(tr("+")))
+      .inMenu(view)
+      .describe(points_help)
+      .does(resize_points(1.0));
+  add("SmallerPointsAction", tr("Smaller points"))
+      .key(QKeySequence(tr("-")))
+      .inMenu(view)
+      .describe(points_help)
+      .does(resize_points(-1.0));
+  add("BackgroundColourAction", tr("Background &colour...")).inMenu(view).does([this] {
+    chooseBackgroundColour();
   });
+  const QString rows_help = tr("taller / shorter range-image rows; mouse wheel zooms, drag pans");
+  add("TallerRowsAction", tr("Taller range-image rows"))
+      .key(QKeySequence(tr("Ctrl+Up")))
+      .inMenu(view)
+      .separated()
+      .describe(rows_help)
+      .does([this] { rangeView()->setRowStretch(rangeView()->rowStretch() + 1); });
+  add("ShorterRowsAction", tr("Shorter range-image rows"))
+      .key(QKeySequence(tr("Ctrl+Down")))
+      .inMenu(view)
+      .describe(rows_help)
+      .does([this] { rangeView()->setRowStretch(rangeView()->rowStretch() - 1); });
+  add("ResetRangeZoomAction", tr("Reset range-image zoom"))
+      .key(QKeySequence(tr("Ctrl+0")))
+      .inMenu(view)
+      .describe(tr("reset range-image zoom"))
+      .does([this] { rangeView()->resetView(); });
+  // Off: one column per screen pixel, scrolling (QSettings "rangeFitWidth").
+  add("FitRangeWidthAction", tr("Fit range image to &width"))
+      .key(QKeySequence(tr("W")))
+      .inMenu(view)
+      .describe(tr("range image: fit to width / one column per screen pixel (scroll bar)"))
+      .toggle(false, [this](bool on) {
+        rangeView()->setScaleMode(on ? RangeScale::kFitWidth : RangeScale::kWholePixels);
+      });
+  const QString panes_help = tr("both views, maximise range image, maximise 3D view");
+  const std::pair<Pane, QStringList> panes[] = {
+      {Pane::kBoth, {"ShowBothViewsAction", tr("Show both views"), "Ctrl+1"}},
+      {Pane::kRangeImage, {"MaximiseRangeImageAction", tr("Maximise range image"), "Ctrl+2"}},
+      {Pane::kPointCloud, {"MaximiseCloudViewAction", tr("Maximise 3D view"), "Ctrl+3"}}};
+  for (const auto& [pane, words] : panes) {
+    ActionSpec& row = add(words[0], words[1])
+                          .key(QKeySequence(words[2]))
+                          .inMenu(view)
+                          .describe(panes_help)
+                          .does([this, p = pane] { showPane(p); });
+    if (pane == Pane::kBoth) row.separated();
+  }
+  add("SplitVerticalAction", tr("Range image above 3D view"))
+      .inMenu(view)
+      .toggle(true, [this](bool vertical) {
+        splitter_->setOrientation(vertical ? Qt::Vertical : Qt::Horizontal);
+      });
 
-  load_prediction_ = make(tr("Load &predicted labels for this scan..."));
-  connect(load_prediction_, &QAction::triggered, this, [this] {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Predicted labels"), sequenceFolder(), tr("SemanticKITTI labels (*.label)"));
-    if (!file.isEmpty()) attachPrediction(file);
+  // Model
+  add("LoadPredictionAction", tr("Load &predicted labels for this scan..."))
+      .inMenu(model)
+      .does([this] {
+        const QString file_name = QFileDialog::getOpenFileName(
+            this, tr("Predicted labels"), sequenceFolder(), tr("SemanticKITTI labels (*.label)"));
+        if (!file_name.isEmpty()) attachPrediction(file_name);
+      });
+
+  // Help
+  add("KeysAction", tr("&Keys..."))
+      .key(QKeySequence(Qt::Key_F1))
+      .inMenu(help)
+      .describe(tr("Help -> Keys (the whole key map)"))
+      .does([this] {
+        auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keys"), keyMapText(),
+                                    QMessageBox::Close, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setModal(false);
+        box->show();
+      });
+  add("KeyboardShortcutsAction", tr("&Keyboard shortcuts")).inMenu(help).does([this] {
+    QMessageBox::information(this, tr("Keyboard shortcuts"), keyMapText());
   });
-
-  about_ = make(tr("&About LPS Studio"));
-  connect(about_, &QAction::triggered, this, [this] {
+  add("AboutAction", tr("&About LPS Studio")).inMenu(help).does([this] {
     QMessageBox::about(this, tr("About LPS Studio"),
                        tr("LPS Studio %1: LiDAR panoptic segmentation viewer and labeller.")
                            .arg(QApplication::applicationVersion()));
   });
-  shortcuts_ = make(tr("&Keyboard shortcuts"));
-  connect(shortcuts_, &QAction::triggered, this,
-          [this] { QMessageBox::information(this, tr("Keyboard shortcuts"), keyMapText()); });
+  return rows;
 }
 
-void MainWindow::createMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(open_dataset_);
-  file->addAction(open_scan_);
-  recent_menu_ = file->addMenu(tr("&Recent"));
-  recent_menu_->setObjectName("RecentMenu");
-  file->addSeparator();
-  file->addAction(save_screenshot_);
-  file->addSeparator();
-  file->addAction(quit_);
+void MainWindow::createActions() {
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("MainToolBar");
+  actions_ = std::make_unique<ActionTable>(actionRows(), this, bar);
+  for (ColourMode mode : allColourModes()) {
+    mode_actions_[mode] = actions_->action(colourModeActionId(mode));
+  }
+  for (EditTool tool : {EditTool::kNavigate, EditTool::kBrush, EditTool::kPolygon, EditTool::kBox,
+                        EditTool::kFill}) {
+    tool_actions_[tool] = actions_->action(editToolActionId(tool));
+  }
+  QAction* all_classes = actions_->action("PaletteAllClassesAction");
+  connect(palette_, &ClassPaletteDock::modeChanged, all_classes, [all_classes](PaletteMode mode) {
+    all_classes->setChecked(mode == PaletteMode::kAllClasses);
+  });
 
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  edit->addAction(clear_selection_);
-  edit->addAction(show_all_classes_);
+  QMenu* file = actions_->menu(tr("&File"));
+  recent_menu_ = new QMenu(tr("&Recent"), file);
+  recent_menu_->setObjectName("RecentMenu");
+  file->insertMenu(actions_->action("SaveLabelsAction"), recent_menu_);
+
+  QMenu* edit = actions_->menu(tr("&Edit"));
+  QMenu* panels = edit->addMenu(tr("&Panels"));
+  panels->addActions({palette_->toggleViewAction(), instance_panel_->toggleViewAction(),
+                      edit_filters_->toggleViewAction()});
   ProblemsDock::install(this, edit);  // consistency checks of the open scan, with quick fixes
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(previous_);
-  view->addAction(next_);
-  view->addSeparator();
-  QMenu* colours = view->addMenu(tr("&Colour by"));
-  for (ColourMode mode : allColourModes()) colours->addAction(mode_actions_[mode]);
-  QMenu* camera = view->addMenu(tr("C&amera"));
-  camera->addActions({camera_birds_eye_, camera_driver_, camera_orbit_, orbit_animation_});
-  view->addActions({toggle_boxes_, bigger_points_, smaller_points_, background_});
-  view->addSeparator();
-  view->addActions({taller_rows_, shorter_rows_, reset_range_view_, fit_range_width_});
-  view->addSeparator();
-  view->addActions({pane_both_, pane_range_, pane_cloud_, split_vertical_});
+  QMenu* view = actions_->menu(tr("&View"));
   view->addSeparator();
   view->addAction(navigator_->toggleViewAction());
   view->addAction(class_panel_->toggleViewAction());
   installAggregationAction(this, view);  // the aggregated view of a window of scans
 
-  QMenu* model = menuBar()->addMenu(tr("&Model"));
-  model->addAction(load_prediction_);
+  QMenu* model = actions_->menu(tr("&Model"));
   installModelWorkflowDocks(this);  // Review menu: failure review and pseudo-label curation
   ProjectReview::install(this);     // review state, scan locks: the project database
 #ifdef LPS_WITH_INFERENCE
   Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
+#else
+  (void)model;
 #endif
 
   QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
@@ -249,28 +422,35 @@ void MainWindow::createMenus() {
   ClickSegmenting::install(this, assist);  // positive / negative clicks select an object
   LabelCarrying::install(this, assist);    // the previous scan's labels onto this one
 
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(shortcuts_);
-  help->addAction(about_);
-  addEditingMenus(file, edit, help);
+  // Help stays last: the features above added their menus after it.
+  QAction* help = actions_->menu(tr("&Help"))->menuAction();
+  menuBar()->removeAction(help);
+  menuBar()->addAction(help);
   rebuildRecentMenu();
 }
 
-void MainWindow::createToolBar() {
-  QToolBar* bar = addToolBar(tr("Main"));
-  bar->setObjectName("MainToolBar");
-  bar->addAction(open_dataset_);
-  bar->addAction(open_scan_);
-  bar->addSeparator();
-  bar->addAction(previous_);
-  bar->addAction(next_);
-  bar->addSeparator();
-  for (ColourMode mode : allColourModes()) {
-    QAction* short_action = mode_actions_[mode];
-    bar->addAction(short_action);
-  }
-  bar->addSeparator();
-  bar->addActions({camera_birds_eye_, camera_driver_, camera_orbit_, toggle_boxes_});
+QString MainWindow::keyMapText() const {
+  QStringList text{lps::keyMapText(keyMapLines(actions_->rows()))};
+  text << tr(
+      "Drag with a tool: assign the palette class; Shift+drag: new instance of it;\n"
+      "  Ctrl+drag: add to the active instance (last made or picked in Instances)\n"
+      "Ctrl+wheel with a tool: brush radius; mouse wheel on the range image: zoom");
+  // The features' keys (pre-labelling, assistance, review, problems), as their actions say.
+  QStringList features;
+  std::function<void(const QList<QAction*>&)> collect = [&](const QList<QAction*>& list) {
+    for (QAction* action : list) {
+      if (action->menu()) collect(action->menu()->actions());
+      if (action->shortcut().isEmpty() || actions_->contains(action)) continue;
+      const QString line =
+          QString("%1: %2").arg(action->shortcut().toString(QKeySequence::PortableText),
+                                action->text().remove('&').remove("..."));
+      if (!features.contains(line)) features << line;
+    }
+  };
+  collect(menuBar()->actions());
+  collect(actions());
+  if (!features.isEmpty()) text << tr("Features:") << features;
+  return text.join('\n');
 }
 
 void MainWindow::rebuildRecentMenu() {

@@ -22,6 +22,7 @@
 #include "model/viewing/ColourPatch.h"
 #include "model/viewing/DrawnShape.h"
 #include "model/viewing/InstanceBoxes.h"
+#include "widgets/actions/ActionTable.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/CameraFraming.h"
 #include "widgets/cloudview/PointCloudView.h"
@@ -156,140 +157,6 @@ void MainWindow::runInstanceOperation(const Status& status) {
   refreshEditingPanels();
 }
 
-void MainWindow::createEditingActions() {
-  auto make = [this](const QString& text, const QList<QKeySequence>& keys = {}) {
-    auto* action = new QAction(text, this);
-    action->setShortcuts(keys);
-    addAction(action);  // keys work whichever pane has the focus
-    return action;
-  };
-  undo_ = make(tr("&Undo"), {QKeySequence(tr("Ctrl+Z"))});
-  redo_ = make(tr("&Redo"), {QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
-  connect(undo_, &QAction::triggered, editing_, &AnnotationController::undo);
-  connect(redo_, &QAction::triggered, editing_, &AnnotationController::redo);
-  save_ = make(tr("&Save labels"), {QKeySequence(tr("Ctrl+S"))});
-  connect(save_, &QAction::triggered, this, &MainWindow::saveLabels);
-  save_as_ = make(tr("Save labels &to dataset..."), {QKeySequence(tr("Ctrl+Shift+S"))});
-  connect(save_as_, &QAction::triggered, this, [this] {
-    const QString dir =
-        QFileDialog::getExistingDirectory(this, tr("Output dataset folder"), folderBesideDataset());
-    if (!dir.isEmpty()) saveLabelsToDataset(dir);
-  });
-  export_ = make(tr("&Export edited scans..."), {QKeySequence(tr("Ctrl+E"))});
-  connect(export_, &QAction::triggered, this, [this] {
-    const QString dir =
-        QFileDialog::getExistingDirectory(this, tr("Export to folder"), folderBesideDataset());
-    if (!dir.isEmpty()) exportEditedScans(dir);
-  });
-
-  auto* tools = new QActionGroup(this);
-  const std::pair<EditTool, QPair<QString, QString>> tool_list[] = {
-      {EditTool::kNavigate, {tr("&Navigate (camera)"), "0"}},
-      {EditTool::kBrush, {tr("&Brush"), "1"}},
-      {EditTool::kPolygon, {tr("&Polygon / lasso"), "2"}},
-      {EditTool::kBox, {tr("Bo&x select (3D)"), "3"}},
-      {EditTool::kFill, {tr("Region &fill (range image)"), "4"}}};
-  for (const auto& [tool, text] : tool_list) {
-    QAction* action = make(text.first, {QKeySequence(text.second)});
-    action->setCheckable(true);
-    tools->addAction(action);
-    const EditTool t = tool;
-    connect(action, &QAction::triggered, this, [this, t] { setEditTool(t); });
-    tool_actions_[tool] = action;
-  }
-  tool_actions_[EditTool::kNavigate]->setChecked(true);
-  bigger_brush_ = make(tr("Larger brush"), {QKeySequence(Qt::Key_BracketRight)});
-  smaller_brush_ = make(tr("Smaller brush"), {QKeySequence(Qt::Key_BracketLeft)});
-  connect(bigger_brush_, &QAction::triggered, this, [this] { setBrushRadius(brush_radius_ + 1); });
-  connect(smaller_brush_, &QAction::triggered, this, [this] { setBrushRadius(brush_radius_ - 1); });
-  visible_only_action_ = make(tr("3D tools: &visible points only"), {QKeySequence(tr("V"))});
-  visible_only_action_->setCheckable(true);
-  visible_only_action_->setChecked(visible_only_);
-  connect(visible_only_action_, &QAction::toggled, this, &MainWindow::setVisibleOnly);
-  include_hidden_action_ =
-      make(tr("Range image tools: include &hidden points"), {QKeySequence(tr("H"))});
-  include_hidden_action_->setCheckable(true);
-  connect(include_hidden_action_, &QAction::toggled, this, &MainWindow::setIncludeHidden);
-
-  // Keys for every class of the schema: in benchmark mode those of the other raw classes do
-  // nothing (the palette ignores classes it does not list).
-  for (const PaletteEntry& entry : paletteEntries(schema_, PaletteMode::kAllClasses)) {
-    if (entry.key.isEmpty()) continue;
-    const uint32_t raw = entry.raw;
-    QAction* action = make(tr("Class %1").arg(QString::fromStdString(schema_.rawName(raw))),
-                           withUsSymbol(entry.key));
-    connect(action, &QAction::triggered, this, [this, raw] { palette_->setCurrentClass(raw); });
-  }
-  all_classes_ = make(tr("Palette: &all classes of the schema"), {QKeySequence(tr("Ctrl+T"))});
-  all_classes_->setObjectName("PaletteAllClassesAction");
-  all_classes_->setCheckable(true);
-  connect(all_classes_, &QAction::toggled, this, [this](bool on) {
-    palette_->setMode(on ? PaletteMode::kAllClasses : PaletteMode::kBenchmark);
-  });
-  connect(palette_, &ClassPaletteDock::modeChanged, this,
-          [this](PaletteMode mode) { all_classes_->setChecked(mode == PaletteMode::kAllClasses); });
-  keys_ = make(tr("&Keys..."), {QKeySequence(Qt::Key_F1)});
-  connect(keys_, &QAction::triggered, this, [this] {
-    auto* box =
-        new QMessageBox(QMessageBox::NoIcon, tr("Keys"), keyMapText(), QMessageBox::Close, this);
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    box->setModal(false);
-    box->show();
-  });
-  updateHistoryActions();
-}
-
-void MainWindow::addEditingMenus(QMenu* file, QMenu* edit, QMenu* help) {
-  const QList<QAction*> file_actions = file->actions();
-  QAction* before = file_actions.size() > 3 ? file_actions[3] : nullptr;  // after Recent
-  file->insertActions(before, {save_, save_as_, export_});
-  file->insertSeparator(before);
-  QAction* first = edit->actions().isEmpty() ? nullptr : edit->actions().front();
-  edit->insertActions(first, {undo_, redo_});
-  edit->insertSeparator(first);
-  edit->addSeparator();
-  for (const auto& [tool, action] : tool_actions_) edit->addAction(action);
-  edit->addActions(
-      {bigger_brush_, smaller_brush_, visible_only_action_, include_hidden_action_, all_classes_});
-  QMenu* panels = edit->addMenu(tr("&Panels"));
-  panels->addActions({palette_->toggleViewAction(), instance_panel_->toggleViewAction(),
-                      edit_filters_->toggleViewAction()});
-  help->insertAction(help->actions().isEmpty() ? nullptr : help->actions().front(), keys_);
-}
-
-QString MainWindow::keyMapText() const {
-  return tr(
-      "Left / Right: previous / next scan\n"
-      "0: navigate (camera), 1: brush, 2: polygon / lasso, 3: box select (3D)\n"
-      "[ / ] or Ctrl+wheel: brush radius\n"
-      "Drag with a tool: assign the palette class; Shift+drag: new instance of it;\n"
-      "  Ctrl+drag: add to the active instance (last made or picked in Instances)\n"
-      "Shift+1..9, Shift+0: palette classes 1-10; Ctrl+Shift+1..9: classes 11-19;\n"
-      "  Ctrl+Shift+0: unlabelled\n"
-      "Ctrl+T: palette of all schema classes (moving-*, lane-marking, ...) or the 19 benchmark\n"
-      "  ones; all: Alt+Shift+1..9, 0 classes 20-29, Ctrl+Alt+Shift+1..9, 0 classes 30-39\n"
-      "V: 3D tools touch visible points only (off: through)\n"
-      "H: range-image tools include hidden points behind a pixel\n"
-      "Ctrl+Z: undo; Ctrl+Shift+Z or Ctrl+Y: redo\n"
-      "Ctrl+S: save labels; Ctrl+Shift+S: save to another dataset; Ctrl+E: export\n"
-      "Alt+1..7: colour modes; F5 / F6 / F7: cameras; F8: orbit; F9: problems\n"
-      "Ctrl+P / Ctrl+Shift+P: predict scan / sequence; P: show prediction; L: low confidence\n"
-      "  only; A / Shift+A / Alt+A: accept for unlabelled / all / selected instances;\n"
-      "  Ctrl+U: next uncertain scan\n"
-      "G: label the ground with the palette class; Shift+G: as road / sidewalk / terrain /\n"
-      "  parking where the prediction says so\n"
-      "C: cluster tool: the object under the cursor is previewed; click: new instance of the\n"
-      "  palette class; Shift+click: add to the active instance\n"
-      "K: click-to-segment: click adds the object there, Ctrl+click removes; Enter: the\n"
-      "  selection as a new instance of the palette class; Shift+Enter: add it to the active\n"
-      "  instance; Esc: discard the clicks\n"
-      "Ctrl+Shift+C: carry the previous scan's labels to this scan's unlabelled points\n"
-      "B: instance boxes; + / -: point size; Ctrl+Up / Down: row height\n"
-      "W: range image fit to width (off: one column per screen pixel, scrolling to the point\n"
-      "  picked in 3D); Ctrl+0: reset its zoom\n"
-      "Ctrl+1 / 2 / 3: both views, range image, 3D view; Esc: clear selection; F1: keys");
-}
-
 void MainWindow::setEditTool(EditTool tool) {
   edit_tool_ = tool;
   if (tool_actions_.count(tool)) tool_actions_[tool]->setChecked(true);
@@ -328,16 +195,12 @@ void MainWindow::setBrushRadius(float pixels) {
 
 void MainWindow::setVisibleOnly(bool on) {
   visible_only_ = on;
-  if (visible_only_action_ && visible_only_action_->isChecked() != on) {
-    visible_only_action_->setChecked(on);
-  }
+  actions_->action("VisibleOnlyAction")->setChecked(on);  // no signal when it already is
 }
 
 void MainWindow::setIncludeHidden(bool on) {
   include_hidden_ = on;
-  if (include_hidden_action_ && include_hidden_action_->isChecked() != on) {
-    include_hidden_action_->setChecked(on);
-  }
+  actions_->action("IncludeHiddenAction")->setChecked(on);
 }
 
 std::vector<uint32_t> MainWindow::rangeBrushPoints(int row, int col) {
@@ -755,14 +618,16 @@ void MainWindow::refreshEditingPanels() {
 void MainWindow::updateHistoryActions() {
   const AnnotationDocument* doc = editing_->document();
   const bool can_undo = doc && doc->canUndo(), can_redo = doc && doc->canRedo();
-  undo_->setEnabled(can_undo);
-  redo_->setEnabled(can_redo);
-  undo_->setText(can_undo ? tr("&Undo %1").arg(QString::fromStdString(doc->undoName()))
-                          : tr("&Undo"));
-  redo_->setText(can_redo ? tr("&Redo %1").arg(QString::fromStdString(doc->redoName()))
-                          : tr("&Redo"));
-  save_->setEnabled(doc != nullptr);
-  save_as_->setEnabled(doc != nullptr);
+  QAction* undo = undoAction();
+  QAction* redo = redoAction();
+  undo->setEnabled(can_undo);
+  redo->setEnabled(can_redo);
+  undo->setText(can_undo ? tr("&Undo %1").arg(QString::fromStdString(doc->undoName()))
+                         : tr("&Undo"));
+  redo->setText(can_redo ? tr("&Redo %1").arg(QString::fromStdString(doc->redoName()))
+                         : tr("&Redo"));
+  actions_->action("SaveLabelsAction")->setEnabled(doc != nullptr);
+  actions_->action("SaveLabelsToDatasetAction")->setEnabled(doc != nullptr);
   setWindowModified(doc && doc->isDirty());
 }
 
