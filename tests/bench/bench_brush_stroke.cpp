@@ -21,6 +21,7 @@
 #include "model/io/ResourcePaths.h"
 #include "tests/support/TestData.h"
 #include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/studio/MainWindow.h"
 
@@ -65,9 +66,9 @@ bool prepareWindow() {
 
 void BM_BrushStrokeSample(benchmark::State& state) {
   RangeImageView* view = g_window->rangeView();
-  g_window->setEditTool(MainWindow::EditTool::kBrush);
-  g_window->setBrushRadius(static_cast<float>(state.range(0)));
-  g_window->setIncludeHidden(true);
+  g_window->session()->setEditTool(MainWindow::EditTool::kBrush);
+  g_window->session()->setBrushRadius(static_cast<float>(state.range(0)));
+  g_window->session()->setIncludeHidden(true);
   const int width = view->imageWidth();
   int col = 100, samples = 0;
   std::size_t points = 0;
@@ -85,7 +86,7 @@ void BM_BrushStrokeSample(benchmark::State& state) {
   press();
   for (auto _ : state) {
     // Every sample relabels its whole disk: the class alternates between car and road.
-    g_window->palette()->setCurrentClass(samples % 2 ? 10u : 40u);
+    g_window->session()->palette()->setCurrentClass(samples % 2 ? 10u : 40u);
     col = 100 + (col - 99) % 1800;
     send(view, QEvent::MouseMove, view->pixelCentre(32 * width + col), Qt::NoButton,
          Qt::LeftButton);

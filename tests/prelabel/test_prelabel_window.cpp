@@ -251,8 +251,9 @@ TEST_F(PrelabelWindow, AcceptAllAndPerInstanceAreOneStepEach) {
   const std::vector<InstanceSummary> instances = listInstances(document().labels());
   ASSERT_FALSE(instances.empty()) << "the simulated scan has thing instances";
   const InstanceRef target = instances.front().ref;
-  window_->instancePanel()->selectInstances({target});
-  ASSERT_EQ(window_->instancePanel()->selectedInstances(), std::vector<InstanceRef>{target});
+  window_->session()->instancePanel()->selectInstances({target});
+  ASSERT_EQ(window_->session()->instancePanel()->selectedInstances(),
+            std::vector<InstanceRef>{target});
   std::vector<uint8_t> changed(original.size(), 0);
   for (uint32_t p : instanceMembers(document().labels(), target)) changed[p] = 1;
   bool differs = false;  // a random model does not predict this instance exactly

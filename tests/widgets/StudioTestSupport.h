@@ -10,6 +10,7 @@
 
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/studio/MainWindow.h"
 
 namespace lps::test {
@@ -35,7 +36,7 @@ inline bool waitForScan(MainWindow& window, QSignalSpy& shown, int index, int ti
 // Processes events until the window's debounced instance list and class counts have caught up
 // with the last edit; false on timeout.
 inline bool waitForEditingPanels(const MainWindow& window, int timeout_ms = 30000) {
-  return QTest::qWaitFor([&] { return !window.editingPanelsPending(); }, timeout_ms);
+  return QTest::qWaitFor([&] { return !window.session()->panelsPending(); }, timeout_ms);
 }
 
 }  // namespace lps::test

@@ -72,7 +72,7 @@ TEST(StudioInstanceSize, ProvenanceInPlainWordsAndSplitByGapsLeavesNoTinyPieces)
   test::TempDir dir;
   test::copyLabelledScans(dir, 1);
   auto window = test::openStudio(dir.path(), StudioOptions());
-  InstancePanelDock* panel = window->instancePanel();
+  InstancePanelDock* panel = window->session()->instancePanel();
   panel->raise();
   ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isVisible() && panel->rowCount() > 0; }));
   const AnnotationDocument* doc = window->editing()->document();
@@ -88,7 +88,7 @@ TEST(StudioInstanceSize, ProvenanceInPlainWordsAndSplitByGapsLeavesNoTinyPieces)
   EXPECT_EQ(min_points->value(), 20);
 
   // An annotator's new person reads "manual".
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->activateWindow();
   QTest::keyClick(window.get(), Qt::Key_2);
   RangeImageView* view = window->rangeView();

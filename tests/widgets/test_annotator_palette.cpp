@@ -23,7 +23,7 @@ TEST(StudioPalette, AllClassesOfferMovingCarWhoseRawIdSurvivesTheEditAndTheSave)
   test::TempDir dir;
   test::copyLabelledScans(dir, 1);
   auto window = test::openStudio(dir.path(), StudioOptions());
-  ClassPaletteDock* palette = window->palette();
+  ClassPaletteDock* palette = window->session()->palette();
   const LabelSchema& schema = window->schema();
   auto* list = palette->findChild<QListWidget*>();
   ASSERT_NE(list, nullptr);
@@ -82,7 +82,7 @@ TEST(StudioPalette, AllClassesOfferMovingCarWhoseRawIdSurvivesTheEditAndTheSave)
       << window->studioStatusBar()->cursorText().toStdString();
   // The instance list names it too.
   ASSERT_TRUE(test::waitForEditingPanels(*window));
-  InstancePanelDock* panel = window->instancePanel();
+  InstancePanelDock* panel = window->session()->instancePanel();
   int row = -1;
   for (int r = 0; r < panel->rowCount(); ++r) {
     if (panel->instanceAt(r) == InstanceRef{252, id}) row = r;

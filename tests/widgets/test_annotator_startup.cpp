@@ -128,11 +128,11 @@ TEST_F(StudioStartup, TheLastScanAndTheViewChoicesComeBack) {
     ASSERT_TRUE(test::waitForScan(*window, shown, 2));
     QTest::keyClick(window.get(), Qt::Key_T, Qt::ControlModifier);  // all classes
     QTest::keyClick(window.get(), Qt::Key_W);                       // fit to width
-    ASSERT_EQ(window->palette()->mode(), PaletteMode::kAllClasses);
+    ASSERT_EQ(window->session()->palette()->mode(), PaletteMode::kAllClasses);
     window->close();
   }
   auto again = makeWindow(StudioOptions().errorDialogs(false));
-  EXPECT_EQ(again->palette()->mode(), PaletteMode::kAllClasses);
+  EXPECT_EQ(again->session()->palette()->mode(), PaletteMode::kAllClasses);
   EXPECT_EQ(again->rangeView()->scaleMode(), RangeScale::kFitWidth);
   QSignalSpy shown(again.get(), &MainWindow::scanShown);
   ASSERT_TRUE(again->reopenLastScan());

@@ -63,7 +63,7 @@ TEST(StudioAccept, APredictedInstanceNeverTakesTheIdOfAnObjectOfAnotherClass) {
   AcceptOnRealScan data;
   ASSERT_NE(data.doc, nullptr);
   // The annotator makes a person out of 25 road points; its id is fresh.
-  data.window->palette()->setCurrentClass(30);
+  data.window->session()->palette()->setCurrentClass(30);
   const std::vector<uint32_t> person = firstOfClass(data.doc->labels(), 40, 25);
   ASSERT_EQ(person.size(), 25u);
   data.window->editing()->applyToPoints(StrokeMode::kNewInstance, person);
@@ -123,7 +123,7 @@ TEST(StudioAccept, APredictedInstanceBelowTheMinimumSizeJoinsTheNearestOrStaysUn
   }
   ASSERT_NE(nearest_label, 0u) << "the scan has car instances";
 
-  InstancePanelDock* panel = data.window->instancePanel();
+  InstancePanelDock* panel = data.window->session()->instancePanel();
   auto* min_points = panel->findChild<QSpinBox*>("MinInstancePoints");
   auto* rule = panel->findChild<QComboBox*>("SmallPieceRule");
   ASSERT_TRUE(min_points && rule);

@@ -49,9 +49,9 @@ TEST(StudioDocuments, AggregationEditsSurviveAnEditAndSaveOfTheSameScanInTheMain
   AnnotationController* editing = window->editing();
   ASSERT_TRUE(QTest::qWaitFor(
       [&] { return editing->document()->labels().values() == aggregated.values(); }, 10000));
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   editing->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
-  ASSERT_TRUE(window->saveLabels());
+  ASSERT_TRUE(window->session()->saveLabels());
   std::vector<uint32_t> expected = aggregated.values();
   for (uint32_t i : {10u, 11u, 12u}) expected[i] = PanopticLabels::compose(30, 0);
   EXPECT_EQ(readLabels(label_path).values(), expected);
@@ -69,7 +69,7 @@ TEST(StudioDocuments, OneDocumentPerScanIsSharedByTheMainAndTheAggregationWindow
   const std::string label_path = dir.file("sequences/00/labels/000000.label");
   const std::vector<uint32_t> before = readLabels(label_path).values();
   auto window = test::openStudio(dir.path(), StudioOptions());
-  window->palette()->setCurrentClass(70);  // vegetation
+  window->session()->palette()->setCurrentClass(70);  // vegetation
 
   AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
   ASSERT_NE(aggregate, nullptr);
@@ -91,12 +91,12 @@ TEST(StudioDocuments, OneDocumentPerScanIsSharedByTheMainAndTheAggregationWindow
   }
 
   // A main-window edit on top, saved from the main window: the file holds both edits.
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   editing->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
   std::vector<uint32_t> expected = aggregated;
   for (uint32_t i : {10u, 11u, 12u}) expected[i] = PanopticLabels::compose(30, 0);
   EXPECT_EQ(aggregate->annotation()->document(0).labels().values(), expected);
-  ASSERT_TRUE(window->saveLabels());
+  ASSERT_TRUE(window->session()->saveLabels());
   EXPECT_EQ(readLabels(label_path).values(), expected);
   // The aggregation window saves the other scans; scan 0 is clean and equal to its file.
   ASSERT_TRUE(aggregate->save());
@@ -115,7 +115,7 @@ TEST(StudioDocuments, UndoInTheMainWindowReachesTheAggregationStepOfItsScan) {
   test::TempDir dir;
   test::copyRunScans(dir, 3);
   auto window = test::openStudio(dir.path(), StudioOptions());
-  window->palette()->setCurrentClass(70);
+  window->session()->palette()->setCurrentClass(70);
   const std::vector<uint32_t> before = window->editing()->document()->labels().values();
   AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
   ASSERT_NE(aggregate, nullptr);
@@ -125,7 +125,7 @@ TEST(StudioDocuments, UndoInTheMainWindowReachesTheAggregationStepOfItsScan) {
   ASSERT_TRUE(aggregate->annotation()->document(0).isDirty());
   const std::vector<uint32_t> aggregated = window->editing()->document()->labels().values();
 
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
   window->undoAction()->trigger();
   EXPECT_EQ(window->editing()->document()->labels().values(), aggregated);
@@ -154,7 +154,7 @@ TEST(StudioDocuments, DiscardInTheMainWindowTakesTheEditsOutOfTheAggregationToo)
   auto window = test::openStudio(dir.path(), StudioOptions().unsavedAnswer("discard"));
   AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
   ASSERT_NE(aggregate, nullptr);
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
   const AnnotationDocument& shared = aggregate->annotation()->document(0);
   ASSERT_NE(shared.labels().values(), on_disk) << "the aggregation shows the main window's edit";
@@ -181,7 +181,7 @@ TEST(StudioDocuments, DiscardInTheAggregationWindowLeavesTheMainWindowOnTheSaved
   const std::string label_path = dir.file("sequences/00/labels/000000.label");
   const std::vector<uint32_t> on_disk = readLabels(label_path).values();
   auto window = test::openStudio(dir.path(), StudioOptions().unsavedAnswer("discard"));
-  window->palette()->setCurrentClass(70);
+  window->session()->palette()->setCurrentClass(70);
   AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
   ASSERT_NE(aggregate, nullptr);
   ASSERT_TRUE(QTest::qWaitForWindowExposed(aggregate));
@@ -189,7 +189,7 @@ TEST(StudioDocuments, DiscardInTheAggregationWindowLeavesTheMainWindowOnTheSaved
   test::dragAggregateBox(*aggregate, aggregate->view()->rect().adjusted(200, 150, -200, -150));
   AnnotationController* editing = window->editing();
   ASSERT_NE(editing->document()->labels().values(), on_disk) << "the box edited scan 0";
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   editing->applyToPoints(StrokeMode::kAssignClass, {10, 11, 12});
 
   QPointer<AggregateWindow> closing(aggregate);
@@ -211,7 +211,7 @@ struct ChangedOnDisk {
   explicit ChangedOnDisk(const QString& answer) {
     test::copyLabelledScans(dir, 1);
     window = test::openStudio(dir.path(), StudioOptions().diskChangeAnswer(answer));
-    window->palette()->setCurrentClass(30);
+    window->session()->palette()->setCurrentClass(30);
     window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
     theirs = PanopticLabels(window->editing()->document()->size(), PanopticLabels::compose(70, 0));
     EXPECT_TRUE(writeLabelFile(label_path, theirs));
@@ -222,7 +222,7 @@ TEST(StudioDocuments, ASaveOverAFileChangedOnDiskIsRefusedWithoutAnAnswer) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
   ChangedOnDisk data{QString()};  // no dialogs in tests: nobody to ask, so nothing is replaced
-  EXPECT_FALSE(data.window->saveLabels());
+  EXPECT_FALSE(data.window->session()->saveLabels());
   EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
   EXPECT_TRUE(data.window->editing()->isDirty());  // the edits are kept
   EXPECT_EQ(data.window->editing()->document()->labels().semantic(5), 30u);
@@ -237,7 +237,7 @@ TEST(StudioDocuments, SaveACopyKeepsTheirFileAndWritesTheEditsBesideIt) {
   ChangedOnDisk data{"copy"};
   AnnotationController* editing = data.window->editing();
   const std::vector<uint32_t> mine = editing->document()->labels().values();
-  ASSERT_TRUE(data.window->saveLabels());
+  ASSERT_TRUE(data.window->session()->saveLabels());
   EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
   const std::string copy = data.dir.file("sequences/00/labels/000000.mine.label");
   EXPECT_EQ(readLabels(copy).values(), mine);
@@ -247,7 +247,7 @@ TEST(StudioDocuments, SaveACopyKeepsTheirFileAndWritesTheEditsBesideIt) {
   EXPECT_FALSE(data.window->catalogue()->state(0).saved);
 
   // Another edit, then undo to the labels read: the navigator follows both.
-  data.window->palette()->setCurrentClass(40);
+  data.window->session()->palette()->setCurrentClass(40);
   editing->applyToPoints(StrokeMode::kAssignClass, {7});
   EXPECT_TRUE(data.window->catalogue()->state(0).edited);
   data.window->undoAction()->trigger();
@@ -269,10 +269,10 @@ TEST(StudioDocuments, TheNavigatorFollowsAScanSavedIntoAnotherDataset) {
   auto window = test::openStudio(dir.path(), StudioOptions());
   const std::vector<uint32_t> read =
       readLabels(dir.file("sequences/00/labels/000000.label")).values();
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
   ASSERT_TRUE(window->catalogue()->state(0).edited);
-  ASSERT_TRUE(window->saveLabelsToDataset(QString::fromStdString(dir.file("out"))));
+  ASSERT_TRUE(window->session()->saveLabelsToDataset(QString::fromStdString(dir.file("out"))));
   EXPECT_FALSE(window->catalogue()->state(0).edited);
   EXPECT_TRUE(window->catalogue()->state(0).saved);
   EXPECT_EQ(readLabels(dir.file("sequences/00/labels/000000.label")).values(), read);
@@ -286,7 +286,7 @@ TEST(StudioDocuments, KeepTheirsReloadsTheFileAndDropsTheEdits) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
   ChangedOnDisk data{"theirs"};
-  ASSERT_TRUE(data.window->saveLabels());
+  ASSERT_TRUE(data.window->session()->saveLabels());
   EXPECT_EQ(readLabels(data.label_path).values(), data.theirs.values());
   EXPECT_EQ(data.window->editing()->document()->labels().values(), data.theirs.values());
   EXPECT_FALSE(data.window->editing()->isDirty());
@@ -297,7 +297,7 @@ TEST(StudioDocuments, OverwriteReplacesTheirFileWithTheEdits) {
   LPS_REQUIRE_SHARED_DATA();
   ChangedOnDisk data{"overwrite"};
   const std::vector<uint32_t> mine = data.window->editing()->document()->labels().values();
-  ASSERT_TRUE(data.window->saveLabels());
+  ASSERT_TRUE(data.window->session()->saveLabels());
   EXPECT_EQ(readLabels(data.label_path).values(), mine);
 }
 

@@ -25,9 +25,9 @@ TEST(StudioExport, PcdScansAndAggregationSavesExportAsVerifiedKittiBins) {
   test::copyRunScans(dir, kScans);
   auto window = test::openStudio(dir.path(), StudioOptions());
   // Scan 0 edited and saved in the main window.
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
-  ASSERT_TRUE(window->saveLabels());
+  ASSERT_TRUE(window->session()->saveLabels());
 
   // A box over the whole aggregated view edits all four scans; they are saved there.
   AggregateWindow* aggregate = test::openAggregationFromMenu(*window, kScans);
@@ -43,9 +43,9 @@ TEST(StudioExport, PcdScansAndAggregationSavesExportAsVerifiedKittiBins) {
   ASSERT_EQ(*saved, static_cast<std::size_t>(kScans));
   aggregate->close();
 
-  QSignalSpy finished(window.get(), &MainWindow::exportFinished);
+  QSignalSpy finished(window->session(), &EditingSession::exportFinished);
   const std::string out = dir.file("export");
-  ASSERT_TRUE(window->exportEditedScans(QString::fromStdString(out)));
+  ASSERT_TRUE(window->session()->exportEditedScans(QString::fromStdString(out)));
   ASSERT_TRUE(finished.wait(60000));
   ASSERT_TRUE(finished.front().at(0).toBool()) << finished.front().at(1).toString().toStdString();
   EXPECT_TRUE(

@@ -49,7 +49,7 @@ TEST(StudioInstancesPanel, RightShowsTheNextScansInstancesAndDropsTheSelection) 
   test::TempDir dir;
   test::copyLabelledScans(dir, 2);
   auto window = test::openStudio(dir.path(), StudioOptions());
-  InstancePanelDock* panel = window->instancePanel();
+  InstancePanelDock* panel = window->session()->instancePanel();
   panel->raise();
   ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isVisible() && panel->rowCount() > 0; }));
   // Each real scan's instances have their own ids (cars 208-219, a motorcyclist 1, ...), with

@@ -49,7 +49,7 @@ TEST(NavigatorStates, MarksHoldTogetherThroughEditSavePredictAndUndo) {
   EXPECT_EQ(navigator->statusText(0), "labelled");
   EXPECT_EQ(shown(navigator, 0), "L··· | labelled");
 
-  window->palette()->setCurrentClass(81);
+  window->session()->palette()->setCurrentClass(81);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
   EXPECT_EQ(shown(navigator, 0), "L·E· | labelled, edited (unsaved)");
   EXPECT_EQ(shown(navigator, 1), "L··· | labelled") << "only the edited scan";
@@ -80,10 +80,10 @@ TEST(NavigatorStates, AnUnlabelledScanBecomesLabelledWhenSaved) {
   auto window = test::openStudio(dir.path(), StudioOptions());
   ScanNavigatorDock* navigator = window->navigator();
   EXPECT_EQ(shown(navigator, 0), "···· | unlabelled");
-  window->palette()->setCurrentClass(40);
+  window->session()->palette()->setCurrentClass(40);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
   EXPECT_EQ(shown(navigator, 0), "··E· | unlabelled, edited (unsaved)");
-  ASSERT_TRUE(window->saveLabels());
+  ASSERT_TRUE(window->session()->saveLabels());
   EXPECT_EQ(shown(navigator, 0), "L··S | labelled, saved");
 }
 
@@ -94,7 +94,7 @@ TEST(NavigatorStates, DiscardedEditsLeaveNoMark) {
   test::copyLabelledScans(dir, 2);
   auto window = test::openStudio(dir.path(), StudioOptions().unsavedAnswer("discard"));
   ScanNavigatorDock* navigator = window->navigator();
-  window->palette()->setCurrentClass(81);
+  window->session()->palette()->setCurrentClass(81);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
   EXPECT_EQ(shown(navigator, 0), "L·E· | labelled, edited (unsaved)");
   QSignalSpy shown_spy(window.get(), &MainWindow::scanShown);
@@ -115,7 +115,7 @@ TEST(NavigatorStates, ARecoveredJournalShowsAsUnsavedEdits) {
     QSignalSpy shown_spy(window.get(), &MainWindow::scanShown);
     window->showScan(1);
     ASSERT_TRUE(test::waitForScan(*window, shown_spy, 1));
-    window->palette()->setCurrentClass(81);
+    window->session()->palette()->setCurrentClass(81);
     window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6, 7});
     ASSERT_TRUE(QTest::qWaitFor([&] { return fs::exists(journalPathFor(label_path)); }));
     window->editing()->close(false);

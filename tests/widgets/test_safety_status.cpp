@@ -35,10 +35,10 @@ TEST(StudioStatusBarInfo, NamesTheToolAndRadiusAndFollowsAnEditUnderTheCursor) {
 
   QTest::keyClick(window.get(), Qt::Key_1);
   EXPECT_EQ(status->toolText(),
-            QString("tool: brush, radius %1 px").arg(double(window->brushRadius())));
+            QString("tool: brush, radius %1 px").arg(double(window->session()->brushRadius())));
   QTest::keyClick(window.get(), Qt::Key_BracketRight);
   EXPECT_EQ(status->toolText(),
-            QString("tool: brush, radius %1 px").arg(double(window->brushRadius())));
+            QString("tool: brush, radius %1 px").arg(double(window->session()->brushRadius())));
   QTest::keyClick(window.get(), Qt::Key_2);
   EXPECT_EQ(status->toolText(), "tool: polygon");
   QTest::keyClick(window.get(), Qt::Key_0);
@@ -57,7 +57,7 @@ TEST(StudioStatusBarInfo, NamesTheToolAndRadiusAndFollowsAnEditUnderTheCursor) {
   ASSERT_TRUE(status->cursorText().contains(QString("point %1,").arg(point)))
       << status->cursorText().toStdString();
   EXPECT_FALSE(status->cursorText().contains("traffic-sign"));
-  window->palette()->setCurrentClass(81);
+  window->session()->palette()->setCurrentClass(81);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {point});
   EXPECT_TRUE(status->cursorText().contains("traffic-sign (81)"))
       << status->cursorText().toStdString();
@@ -108,7 +108,7 @@ TEST(StudioStatusBarInfo, AFillAndAnUndoUnderTheStillMouseShowAtOnce) {
   ASSERT_TRUE(status->cursorText().contains(
       QString("point %1, %2").arg(target.point).arg(className(*window, before))))
       << status->cursorText().toStdString();
-  window->palette()->setCurrentClass(81);
+  window->session()->palette()->setCurrentClass(81);
   // A click where the mouse is: press and release, no move.
   RangeImageView* view = window->rangeView();
   const QPointF at = view->pixelCentre(target.pixel);
@@ -192,7 +192,7 @@ TEST(StudioStatusBarInfo, SaysWhenTheHoveredPointIsHiddenByAFilter) {
 
   // "Only unlabelled points" in the Edit filters dock.
   QCheckBox* unlabelled_only = nullptr;
-  for (QCheckBox* box : window->editFilters()->findChildren<QCheckBox*>()) {
+  for (QCheckBox* box : window->session()->editFilters()->findChildren<QCheckBox*>()) {
     if (box->text() == "Only unlabelled points") unlabelled_only = box;
   }
   ASSERT_NE(unlabelled_only, nullptr);
@@ -212,7 +212,7 @@ TEST(StudioStatusBarInfo, ToolTextFollowsTheWheelAndTheMenu) {
   StudioStatusBar* status = window->studioStatusBar();
   EXPECT_EQ(status->toolText(), "tool: navigate") << "named before any tool was chosen";
   QTest::keyClick(window.get(), Qt::Key_1);
-  const float radius = window->brushRadius();
+  const float radius = window->session()->brushRadius();
   EXPECT_EQ(status->toolText(), QString("tool: brush, radius %1 px").arg(double(radius)));
   // Ctrl+wheel over the range image: two notches up.
   RangeImageView* view = window->rangeView();
@@ -220,7 +220,7 @@ TEST(StudioStatusBarInfo, ToolTextFollowsTheWheelAndTheMenu) {
   QWheelEvent wheel(at, view->mapToGlobal(at.toPoint()), QPoint(), QPoint(0, 240), Qt::NoButton,
                     Qt::ControlModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(view, &wheel);
-  ASSERT_EQ(window->brushRadius(), radius + 2);
+  ASSERT_EQ(window->session()->brushRadius(), radius + 2);
   EXPECT_EQ(status->toolText(), QString("tool: brush, radius %1 px").arg(double(radius + 2)));
   for (QAction* a : window->findChildren<QAction*>()) {
     if (a->text() == "Region &fill (range image)") a->trigger();
@@ -320,9 +320,9 @@ TEST(StudioStatusBarInfo, AnUnlabelledScanWithAPredictionOffersNoErrorMode) {
   EXPECT_NE(window->colourMode(), ColourMode::kError);
 
   // Once the scan is labelled and saved, its labels are there to compare with.
-  window->palette()->setCurrentClass(40);
+  window->session()->palette()->setCurrentClass(40);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {0, 1, 2});
-  ASSERT_TRUE(window->saveLabels());
+  ASSERT_TRUE(window->session()->saveLabels());
   EXPECT_EQ(error->text(), "&Error");
   EXPECT_TRUE(error->isEnabled());
 }
@@ -339,9 +339,9 @@ TEST(StudioStatusBarInfo, ALongMessageDoesNotWidenTheWindow) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return window->width() == 1400; }));
   std::string deep = dir.file("out");
   for (int k = 0; k < 8; ++k) deep += "/a-rather-long-folder-name-for-the-output-dataset";
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {5, 6});
-  ASSERT_TRUE(window->saveLabelsToDataset(QString::fromStdString(deep)));
+  ASSERT_TRUE(window->session()->saveLabelsToDataset(QString::fromStdString(deep)));
   StudioStatusBar* status = window->studioStatusBar();
   ASSERT_TRUE(status->warningText().contains(QString::fromStdString(deep)));
   // The layout request that would widen the window runs from the event loop.

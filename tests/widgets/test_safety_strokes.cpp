@@ -40,8 +40,8 @@ TEST(StudioBrushStrokes, AFastDragInTheRangeImageEditsEveryPixelAlongThePath) {
   const PanopticLabels original = window->editing()->document()->labels();
 
   QTest::keyClick(window.get(), Qt::Key_1);
-  window->palette()->setCurrentClass(81);  // traffic-sign
-  window->setBrushRadius(2.f);
+  window->session()->palette()->setCurrentClass(81);  // traffic-sign
+  window->session()->setBrushRadius(2.f);
   RangeImageView* view = window->rangeView();
   // One sample at (row 30, column 900), the next at (row 34, column 960): 60 columns at once.
   const QPointF a(900.5, 30.5), b(960.5, 34.5);
@@ -91,9 +91,9 @@ TEST(StudioBrushStrokes, AFastDragInThe3DViewEditsEveryPointAlongThePath) {
   const PanopticLabels original = window->editing()->document()->labels();
 
   QTest::keyClick(window.get(), Qt::Key_1);
-  window->setVisibleOnly(false);  // through: every point under the path, no depth test
-  window->palette()->setCurrentClass(81);
-  window->setBrushRadius(5.f);  // 20 screen pixels in 3D
+  window->session()->setVisibleOnly(false);  // through: every point under the path, no depth test
+  window->session()->palette()->setCurrentClass(81);
+  window->session()->setBrushRadius(5.f);  // 20 screen pixels in 3D
   const double radius = 20.0;
   const QRect area = cloud->rect();
   const QPointF a(area.width() * 0.3, area.height() * 0.5);

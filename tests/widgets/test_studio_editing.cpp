@@ -105,9 +105,9 @@ TEST(StudioEditing, LassoInTheRangeImageThenSaveWritesExactlyThosePoints) {
 
   // Ctrl+Shift+3 picks palette class 13 (building), key 2 the polygon tool.
   QTest::keyClick(window.get(), Qt::Key_3, Qt::ControlModifier | Qt::ShiftModifier);
-  EXPECT_EQ(window->palette()->currentClass(), 50u);
+  EXPECT_EQ(window->session()->palette()->currentClass(), 50u);
   QTest::keyClick(window.get(), Qt::Key_2);
-  ASSERT_EQ(window->editTool(), MainWindow::EditTool::kPolygon);
+  ASSERT_EQ(window->session()->editTool(), MainWindow::EditTool::kPolygon);
   RangeImageView* view = window->rangeView();
   view->setZoom(4.0, view->pixelCentre(image.pixelIndex(30, 1000)));
   const QPointF a = view->pixelCentre(image.pixelIndex(26, 990)) + QPointF(0.3, 0.3);
@@ -213,10 +213,10 @@ TEST(StudioEditing, BrushIn3DVisibleOnlySparesOccludedPointsAndThroughModeReache
   PointCloudView* cloud = walls->cloud;
 
   QTest::keyClick(window.get(), Qt::Key_1);
-  ASSERT_EQ(window->editTool(), MainWindow::EditTool::kBrush);
-  window->palette()->setCurrentClass(10);  // car
-  window->setBrushRadius(10.f);            // 40 screen pixels in 3D
-  ASSERT_TRUE(window->visibleOnly());
+  ASSERT_EQ(window->session()->editTool(), MainWindow::EditTool::kBrush);
+  window->session()->palette()->setCurrentClass(10);  // car
+  window->session()->setBrushRadius(10.f);            // 40 screen pixels in 3D
+  ASSERT_TRUE(window->session()->visibleOnly());
   const int32_t centre = static_cast<int32_t>(10 * 21 + 10);  // the front wall's middle point
   const QPointF pos = cloud->widgetPositionOf(centre);
   ASSERT_TRUE(cloud->rect().contains(pos.toPoint()));
@@ -244,8 +244,8 @@ TEST(StudioEditing, BrushIn3DVisibleOnlySparesOccludedPointsAndThroughModeReache
 
   // Through mode (V) reaches the wall behind: the same stroke now paints its points too.
   QTest::keyClick(window.get(), Qt::Key_V);
-  ASSERT_FALSE(window->visibleOnly());
-  window->palette()->setCurrentClass(50);
+  ASSERT_FALSE(window->session()->visibleOnly());
+  window->session()->palette()->setCurrentClass(50);
   sendMouse(cloud, QEvent::MouseButtonPress, pos, Qt::LeftButton, Qt::LeftButton);
   sendMouse(cloud, QEvent::MouseButtonRelease, pos, Qt::LeftButton, Qt::NoButton);
   int back_hit = 0;
@@ -265,8 +265,8 @@ TEST(StudioEditing, BoxAndLassoIn3DSelectWhatTheRectangleCovers) {
   PointCloudView* cloud = walls->cloud;
   const AnnotationDocument* doc = window->editing()->document();
   QTest::keyClick(window.get(), Qt::Key_3);
-  ASSERT_EQ(window->editTool(), MainWindow::EditTool::kBox);
-  window->palette()->setCurrentClass(50);
+  ASSERT_EQ(window->session()->editTool(), MainWindow::EditTool::kBox);
+  window->session()->palette()->setCurrentClass(50);
   // A rectangle over a quarter of the walls, in VTK's display mapping.
   const QPointF centre = cloud->widgetPositionOf(10 * 21 + 10);
   const QPointF corner = cloud->widgetPositionOf(20 * 21 + 20);
@@ -295,7 +295,7 @@ TEST(StudioEditing, BoxAndLassoIn3DSelectWhatTheRectangleCovers) {
   // The same outline as a lasso in through mode reaches both walls.
   QTest::keyClick(window.get(), Qt::Key_V);
   QTest::keyClick(window.get(), Qt::Key_2);
-  window->palette()->setCurrentClass(70);
+  window->session()->palette()->setCurrentClass(70);
   ASSERT_EQ(cloud->widgetPositionOf(10 * 21 + 10), centre);  // the view did not move
   const std::vector<QPointF> outline = {box.topLeft(), box.topRight(), box.bottomRight(),
                                         box.bottomLeft()};
@@ -364,7 +364,7 @@ TEST(StudioEditing, ThreeDToolsDrawTheirOutlineWhileDragging) {
   // Brush: a circle of the 3D brush radius (4 screen pixels per range-image pixel) around the
   // hovering cursor, following the [ and ] keys.
   QTest::keyClick(window.get(), Qt::Key_1);
-  window->setBrushRadius(10.f);
+  window->session()->setBrushRadius(10.f);
   sendMouse(cloud, QEvent::MouseMove, centre, Qt::NoButton, Qt::NoButton);
   ASSERT_TRUE(outline.visible());
   auto radius = [&] {
@@ -391,7 +391,7 @@ TEST(StudioEditing, SavingWhereTheLabelsFolderIsAFileReportsAndKeepsTheEdits) {
   QSignalSpy errors(window->errors(), &ErrorReporter::errorOccurred);
   AnnotationController* editing = window->editing();
   ASSERT_TRUE(editing->hasDocument());
-  window->palette()->setCurrentClass(40);
+  window->session()->palette()->setCurrentClass(40);
   editing->applyToPoints(StrokeMode::kAssignClass, {1, 2, 3, 500});
   const PanopticLabels edited = editing->document()->labels();
   QTest::keyClick(window.get(), Qt::Key_S, Qt::ControlModifier);
@@ -400,7 +400,7 @@ TEST(StudioEditing, SavingWhereTheLabelsFolderIsAFileReportsAndKeepsTheEdits) {
   EXPECT_TRUE(editing->isDirty());
   EXPECT_EQ(editing->document()->labels().values(), edited.values());
   // Save As to another dataset folder works and writes the edits.
-  ASSERT_TRUE(window->saveLabelsToDataset(QString::fromStdString(dir.file("out"))));
+  ASSERT_TRUE(window->session()->saveLabelsToDataset(QString::fromStdString(dir.file("out"))));
   const PanopticLabels saved =
       readLabels(dir.file("out/sequences/00/labels/000000.label"), edited.size());
   EXPECT_EQ(saved.values(), edited.values());
@@ -413,11 +413,11 @@ TEST(StudioEditing, ExportWritesTheSavedScansInSemanticKittiLayout) {
   test::TempDir dir;
   copyRealScan(dir);
   auto window = openWindow(dir.path(), StudioOptions());
-  window->palette()->setCurrentClass(30);
+  window->session()->palette()->setCurrentClass(30);
   window->editing()->applyToPoints(StrokeMode::kNewInstance, {100, 101, 102});
-  ASSERT_TRUE(window->saveLabels());
-  QSignalSpy finished(window.get(), &MainWindow::exportFinished);
-  ASSERT_TRUE(window->exportEditedScans(QString::fromStdString(dir.file("export"))));
+  ASSERT_TRUE(window->session()->saveLabels());
+  QSignalSpy finished(window->session(), &EditingSession::exportFinished);
+  ASSERT_TRUE(window->session()->exportEditedScans(QString::fromStdString(dir.file("export"))));
   ASSERT_TRUE(finished.wait(30000));
   EXPECT_TRUE(finished.front().at(0).toBool()) << finished.front().at(1).toString().toStdString();
   const std::string out = dir.file("export/sequences/00");
@@ -430,7 +430,7 @@ TEST(StudioEditing, ExportWritesTheSavedScansInSemanticKittiLayout) {
   EXPECT_GT(exported.instance(101), 0u);
   // The instance panel lists the new person instance (it refreshes on a short timer after edits,
   // which the export may outrun: wait for that refresh).
-  InstancePanelDock* panel = window->instancePanel();
+  InstancePanelDock* panel = window->session()->instancePanel();
   auto listed = [&] {
     for (int r = 0; r < panel->rowCount(); ++r) {
       if (panel->instanceAt(r).semantic == 30 &&
@@ -458,9 +458,9 @@ TEST(StudioEditing, FiltersKeepToolsOffHiddenPointsAndHiddenOptionReachesBehindP
 
   window->classPanel()->setClassVisible(40, false);  // road: hidden, so untouchable
   QTest::keyClick(window.get(), Qt::Key_H);          // hidden points behind a pixel too
-  ASSERT_TRUE(window->includeHidden());
+  ASSERT_TRUE(window->session()->includeHidden());
   QTest::keyClick(window.get(), Qt::Key_4, Qt::ControlModifier | Qt::ShiftModifier);  // fence
-  ASSERT_EQ(window->palette()->currentClass(), 51u);
+  ASSERT_EQ(window->session()->palette()->currentClass(), 51u);
   QTest::keyClick(window.get(), Qt::Key_2);
   // A 12 x 40 pixel window where road and other classes meet (most of both).
   int best = -1, top = 0, left = 0;
@@ -519,7 +519,8 @@ TEST(StudioEditing, FiltersKeepToolsOffHiddenPointsAndHiddenOptionReachesBehindP
   }
 
   // The height filter hides the points below it from the 3D view (and so from the tools).
-  window->editFilters()->setFilters(EditFilters().hideBelowHeight(true).groundHeightM(-1.0f));
+  window->session()->editFilters()->setFilters(
+      EditFilters().hideBelowHeight(true).groundHeightM(-1.0f));
   for (int32_t i : window->cloudView()->shownPointIds()) {
     ASSERT_GE(scan->points[i].z, -1.0f);
     ASSERT_NE(now.semantic(i), 40u);
@@ -563,8 +564,8 @@ TEST(StudioEditing, RegionFillClickFollowsRangeContinuity) {
     }
   }
   QTest::keyClick(window.get(), Qt::Key_4);
-  ASSERT_EQ(window->editTool(), MainWindow::EditTool::kFill);
-  window->palette()->setCurrentClass(51);  // fence
+  ASSERT_EQ(window->session()->editTool(), MainWindow::EditTool::kFill);
+  window->session()->palette()->setCurrentClass(51);  // fence
   RangeImageView* view = window->rangeView();
   view->setZoom(4.0, view->pixelCentre(seed));
   sendMouse(view, QEvent::MouseButtonPress, view->pixelCentre(seed), Qt::LeftButton,
@@ -588,7 +589,7 @@ TEST(StudioEditing, PaletteKeysBrushRadiusKeysAndTheKeyMap) {
   test::TempDir dir;
   copyRealScan(dir);
   auto window = openWindow(dir.path(), StudioOptions());
-  ClassPaletteDock* palette = window->palette();
+  ClassPaletteDock* palette = window->session()->palette();
   QTest::keyClick(window.get(), Qt::Key_0, Qt::ShiftModifier);
   EXPECT_EQ(palette->currentClass(), 44u);                           // learning class 10: parking
   QTest::keyClick(window.get(), Qt::Key_Exclam, Qt::ShiftModifier);  // Shift+1 on a US keyboard
@@ -601,17 +602,17 @@ TEST(StudioEditing, PaletteKeysBrushRadiusKeysAndTheKeyMap) {
   EXPECT_EQ(palette->currentClass(), 0u);
   EXPECT_EQ(palette->entries().size(), 20u);
 
-  const float radius = window->brushRadius();
+  const float radius = window->session()->brushRadius();
   QTest::keyClick(window.get(), Qt::Key_BracketRight);
-  EXPECT_EQ(window->brushRadius(), radius + 1);
+  EXPECT_EQ(window->session()->brushRadius(), radius + 1);
   QTest::keyClick(window.get(), Qt::Key_BracketLeft);
   QTest::keyClick(window.get(), Qt::Key_BracketLeft);
-  EXPECT_EQ(window->brushRadius(), radius - 1);
+  EXPECT_EQ(window->session()->brushRadius(), radius - 1);
   QTest::keyClick(window.get(), Qt::Key_1);
   QWheelEvent wheel(QPointF(50, 20), window->rangeView()->mapToGlobal(QPoint(50, 20)), QPoint(),
                     QPoint(0, 240), Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(window->rangeView(), &wheel);
-  EXPECT_EQ(window->brushRadius(), radius + 1);
+  EXPECT_EQ(window->session()->brushRadius(), radius + 1);
   EXPECT_EQ(window->rangeView()->zoom(), 1.0);  // Ctrl+wheel with a tool sizes the brush only
   for (const char* key : {"1: brush", "2: polygon", "Ctrl+Z", "Ctrl+Shift+Z", "Ctrl+S", "Left"}) {
     EXPECT_TRUE(window->keyMapText().contains(key)) << key;
@@ -632,7 +633,7 @@ TEST(StudioEditing, InstancePanelMergesSplitsFramesAndDeletes) {
   auto window = openWindow(dir.path(), StudioOptions());
   AnnotationController* editing = window->editing();
   const AnnotationDocument* doc = editing->document();
-  window->palette()->setCurrentClass(30);  // person
+  window->session()->palette()->setCurrentClass(30);  // person
   QTest::keyClick(window.get(), Qt::Key_2);
   RangeImageView* view = window->rangeView();
   const int w = view->imageWidth();
@@ -656,7 +657,7 @@ TEST(StudioEditing, InstancePanelMergesSplitsFramesAndDeletes) {
   const InstanceRef second{30, doc->labels().instance(parts[1][0])};
   ASSERT_NE(first.id, second.id);
   ASSERT_TRUE(test::waitForEditingPanels(*window));  // the panel refreshes after the stroke
-  InstancePanelDock* panel = window->instancePanel();
+  InstancePanelDock* panel = window->session()->instancePanel();
   auto button = [&](const QString& text) {
     for (QPushButton* b : panel->findChildren<QPushButton*>()) {
       if (b->text() == text) return b;
@@ -726,7 +727,7 @@ TEST(StudioEditing, UnsavedEditsPromptCancelsDiscardsOrSaves) {
   }
   {
     auto window = openWindow(dir.path(), StudioOptions().unsavedAnswer("discard"));
-    window->palette()->setCurrentClass(50);
+    window->session()->palette()->setCurrentClass(50);
     window->editing()->applyToPoints(StrokeMode::kAssignClass, {7, 8});
     const std::string journal = window->editing()->document()->journalPath();
     EXPECT_TRUE(fs::exists(journal));
@@ -737,7 +738,7 @@ TEST(StudioEditing, UnsavedEditsPromptCancelsDiscardsOrSaves) {
   }
   auto window = openWindow(dir.path(), StudioOptions().unsavedAnswer("save"));
   EXPECT_NE(window->editing()->document()->labels().semantic(7), 50u);
-  window->palette()->setCurrentClass(50);
+  window->session()->palette()->setCurrentClass(50);
   window->editing()->applyToPoints(StrokeMode::kAssignClass, {7, 8});
   EXPECT_TRUE(window->close());
   EXPECT_EQ(readLabels(label_path, window->currentScan()->pointCount()).semantic(8), 50u);
@@ -753,7 +754,7 @@ TEST(StudioCrashChild, EditsWaitsForTheAutosaveAndHangs) {
                               EditingOptions().autosaveSyncSeconds(0.05).autosaveTimerMs(20)));
   // A range-image brush stroke across a few pixels, through the real mouse events.
   QTest::keyClick(window.get(), Qt::Key_1);
-  window->palette()->setCurrentClass(70);
+  window->session()->palette()->setCurrentClass(70);
   RangeImageView* view = window->rangeView();
   const int width = view->imageWidth();
   view->setZoom(4.0, view->pixelCentre(40 * width + 500));
@@ -810,7 +811,7 @@ TEST(StudioEditing, KilledSessionIsRecoveredFromTheAutosaveJournal) {
   EXPECT_EQ(doc->labels().values(), expected.values());
   EXPECT_TRUE(doc->isDirty());
   // The recovered edit can be undone, and a save makes it final and removes the journal.
-  ASSERT_TRUE(window->saveLabels());
+  ASSERT_TRUE(window->session()->saveLabels());
   EXPECT_FALSE(fs::exists(journal));
   EXPECT_EQ(readLabels(label_path, doc->size()).values(), expected.values());
 }
@@ -833,7 +834,7 @@ TEST(StudioScreenshot, EditInProgress) {
   // Relabel a stretch of the scene as a new "other-vehicle" instance with the range brush.
   QTest::keyClick(window.get(), Qt::Key_5, Qt::ShiftModifier);
   QTest::keyClick(window.get(), Qt::Key_1);
-  window->setBrushRadius(4.f);
+  window->session()->setBrushRadius(4.f);
   sendMouse(view, QEvent::MouseButtonPress, view->pixelCentre(36 * w + 980), Qt::LeftButton,
             Qt::LeftButton, Qt::ShiftModifier);
   for (int c = 980; c <= 1090; c += 2) {

@@ -128,7 +128,7 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
                                                     std::to_string(alice.pid()) + ")"),
             std::string::npos)
       << review->bannerText().toStdString();
-  EXPECT_FALSE(window->saveLabels());
+  EXPECT_FALSE(window->session()->saveLabels());
   EXPECT_FALSE(holderOf(db_path, "00/000000"));  // released on leaving it
 
   // Next scan to do after 00/000001: the rejected 00/000002, its comment's points selected.
@@ -241,11 +241,11 @@ TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
   refused("new instance stroke");
   // The instance panel's operations.
   const InstanceRef car1{test::kCarId, 1}, car2{test::kCarId, 2};
-  emit window->instancePanel()->deleteRequested(car1);
+  emit window->session()->instancePanel()->deleteRequested(car1);
   refused("delete instance");
-  emit window->instancePanel()->mergeRequested({car1, car2});
+  emit window->session()->instancePanel()->mergeRequested({car1, car2});
   refused("merge instances");
-  emit window->instancePanel()->splitRequested(car1, 0.05f);
+  emit window->session()->instancePanel()->splitRequested(car1, 0.05f);
   refused("split instance");
   // The ground tool (Assist menu).
   window->editing()->setCurrentClass(72);  // terrain
@@ -253,7 +253,7 @@ TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
   refused("label ground");
   EXPECT_FALSE(window->editing()->undo());
   refused("undo");
-  EXPECT_FALSE(window->saveLabels());
+  EXPECT_FALSE(window->session()->saveLabels());
   refused("save");
 
   // Released by its holder and shown again: the same stroke edits (it was refused, not invalid).

@@ -7,6 +7,7 @@
 
 #include "widgets/aggregation/AggregateWindow.h"
 #include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/studio/MainWindow.h"
 #include "widgets/workflow/ProjectReview.h"
 
@@ -47,19 +48,20 @@ void openAggregate(MainWindow* window) {
   const QString unsaved = studio.unsaved_answer.isEmpty() && !studio.error_dialogs
                               ? QString("cancel")  // nobody to ask: keep the edits
                               : studio.unsaved_answer;
-  auto* aggregate = new AggregateWindow(window->schema(),
-                                        AggregateWindowOptions()
-                                            .registryToShare(window->registry())
-                                            .scanLocks(review ? review->scanLocks() : nullptr)
-                                            .startClass(window->palette()->currentClass())
-                                            .unsavedAnswer(unsaved),
-                                        window);
+  auto* aggregate =
+      new AggregateWindow(window->schema(),
+                          AggregateWindowOptions()
+                              .registryToShare(window->session()->registry())
+                              .scanLocks(review ? review->scanLocks() : nullptr)
+                              .startClass(window->session()->palette()->currentClass())
+                              .unsavedAnswer(unsaved),
+                          window);
   aggregate->setObjectName("AggregateWindow");
   aggregate->setWindowFlag(Qt::Window);
   aggregate->setAttribute(Qt::WA_DeleteOnClose);
   // Scans saved here are edited scans of the dataset: Export includes them.
-  QObject::connect(aggregate, &AggregateWindow::labelFilesSaved, window,
-                   &MainWindow::noteSavedLabelFiles);
+  QObject::connect(aggregate, &AggregateWindow::labelFilesSaved, window->session(),
+                   &EditingSession::noteSavedLabelFiles);
   aggregate->show();
   aggregate->openWindow(QString::fromStdString(catalogue->path()),
                         QString::fromStdString(current.sequence), range.first, range.last);

@@ -9,6 +9,7 @@
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/MainWindow.h"
@@ -55,7 +56,7 @@ ClickSegmenting::ClickSegmenting(MainWindow* window, QMenu* menu)
     discard();
     if (active_) prepare();
   });
-  connect(window, &MainWindow::editToolChanged, this, [this](MainWindow::EditTool tool) {
+  connect(window->session(), &EditingSession::editToolChanged, this, [this](EditTool tool) {
     if (tool != MainWindow::EditTool::kNavigate) setActive(false);
   });
   if (ClusterPicking* clusters = ClusterPicking::of(window)) {
@@ -88,10 +89,10 @@ void ClickSegmenting::setActive(bool on) {
     ClusterPicking* clusters = ClusterPicking::of(window_);
     if (clusters && clusters->isActive()) clusters->setActive(false);
     // Clicks must reach the tool, not a brush or lasso.
-    window_->setEditTool(MainWindow::EditTool::kNavigate);
+    window_->session()->setEditTool(MainWindow::EditTool::kNavigate);
     prepare();
-  } else if (window_->editTool() == MainWindow::EditTool::kNavigate) {
-    window_->setEditTool(MainWindow::EditTool::kNavigate);  // the status bar's tool text
+  } else if (window_->session()->editTool() == MainWindow::EditTool::kNavigate) {
+    window_->session()->setEditTool(MainWindow::EditTool::kNavigate);  // the status bar's tool text
   }
   showStatus();
 }

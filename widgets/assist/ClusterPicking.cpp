@@ -6,6 +6,7 @@
 
 #include "widgets/assist/GroundLabelling.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/MainWindow.h"
@@ -45,7 +46,7 @@ void ClusterPicking::setActive(bool on) {
   active_ = on;
   if (tool_->isChecked() != on) tool_->setChecked(on);
   // Clicks must reach the tool, not a brush or lasso.
-  if (on) window_->setEditTool(MainWindow::EditTool::kNavigate);
+  if (on) window_->session()->setEditTool(MainWindow::EditTool::kNavigate);
   if (!on) preview_.clear();
   onHover();
 }

@@ -12,6 +12,7 @@
 #include "model/assist/LabelCarryOver.h"
 #include "model/assist/ScanIcp.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/studio/MainWindow.h"
 #include "widgets/studio/StudioStatusBar.h"
 
@@ -138,7 +139,7 @@ bool LabelCarrying::carryFromPrevious(bool replace_labelled) {
   const ScanEntry source_entry = catalogue->entry(index - 1);
   // A window's open document of the source has the latest edits, saved or not.
   std::shared_ptr<const SourceScan> shared;
-  if (auto doc = window_->registry()->find(source_entry.label_path)) {
+  if (auto doc = window_->session()->registry()->find(source_entry.label_path)) {
     shared = std::make_shared<const SourceScan>(SourceScan{doc->scan(), doc->labels()});
   }
   auto outcome = std::make_shared<Outcome>();

@@ -9,6 +9,7 @@
 
 #include "model/io/ResourcePaths.h"
 #include "model/prelabel/PredictionAcceptance.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/prelabel/PredictionProgress.h"
 #include "widgets/prelabel/PredictionRun.h"
@@ -297,7 +298,7 @@ bool Prelabelling::acceptPoints(std::vector<uint32_t> points, const QString& nam
   points = keepEditable(std::move(points), window_->editing()->editable());
   std::vector<uint32_t> labels = acceptedLabels(doc->labels(), p->labels, points);
   enforceMinimumInstanceSize(doc->scan().points, doc->labels(), points, labels,
-                             window_->instancePanel()->minimumInstanceSize());
+                             window_->session()->instancePanel()->minimumInstanceSize());
   const uint64_t before = doc->revision();
   if (!window_->editing()->check(
           doc->adoptLabels(points, labels, Provenance::kPredicted, name.toStdString()))) {
@@ -326,7 +327,8 @@ bool Prelabelling::acceptSelectedInstances() {
   const AnnotationDocument* doc = window_->editing()->document();
   ScanPredictionPtr p = currentPrediction();
   if (!doc || !p) return false;
-  const std::vector<InstanceRef> instances = window_->instancePanel()->selectedInstances();
+  const std::vector<InstanceRef> instances =
+      window_->session()->instancePanel()->selectedInstances();
   if (!instances.empty()) {
     return acceptPoints(membersOfInstances(doc->labels(), instances),
                         tr("Accept prediction (instances)"));

@@ -18,6 +18,7 @@
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
@@ -56,9 +57,12 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
   status_ = new StudioStatusBar(this);
   setStatusBar(status_);
 
-  createEditing();
+  session_ = EditingSession::install(this);  // palette, instances, filters, tools, saving
+  connect(session_->controller(), &AnnotationController::labelsChanged, this,
+          &MainWindow::onLabelsChanged);
+  connect(session_->editFilters(), &EditFilterDock::filtersChanged, this, &MainWindow::recolour);
   createActions();
-  updateHistoryActions();
+  session_->updateHistoryActions();
 
   connect(loader_, &ScanLoader::scanReady, this, &MainWindow::onScanReady);
   connect(loader_, &ScanLoader::loadFailed, this, &MainWindow::onLoadFailed);
@@ -91,10 +95,11 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
   splitter_->setSizes({64 * rangeView()->rowStretch() + 40, 700});
   if (options_.use_settings) restoreSettings();
   updateModeActions();
-  updateToolInfo();  // the tool is named from the start, not only once it changes
 }
 
 MainWindow::~MainWindow() = default;
+
+AnnotationController* MainWindow::editing() const { return session_->controller(); }
 
 QAction* MainWindow::undoAction() const { return actions_->action("UndoAction"); }
 QAction* MainWindow::redoAction() const { return actions_->action("RedoAction"); }
@@ -166,13 +171,13 @@ QStringList MainWindow::scansWithJournals() const {
 
 void MainWindow::showScan(int index) {
   if (!catalogue_ || index < 0 || index >= static_cast<int>(catalogue_->size())) return;
-  if (index != current_index_ && !resolveUnsavedChanges()) {
+  if (index != current_index_ && !session_->resolveUnsavedChanges()) {
     if (current_index_ >= 0) navigator_->setCurrent(static_cast<std::size_t>(current_index_));
     return;
   }
   // No row (or selection) of this scan's instances outlives the switch: Merge or Delete must
   // never act on the next scan's instances of the same ids. The rows come back with the scan.
-  if (index != current_index_) instance_panel_->clear();
+  if (index != current_index_) session_->instancePanel()->clear();
   loader_->request(index);
 }
 
@@ -213,8 +218,8 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
       schema_);
   if (!colourModeAvailable(mode_, *current_)) mode_ = preferredColourMode(*current_);
   emit scanOpening(index);
-  openDocument();
-  if (!editing_->document()) {
+  session_->openDocument();
+  if (!editing()->document()) {
     const PanopticLabels* shown = current_->displayedLabels();  // openDocument may replace it
     if (shown) class_panel_->setCounts(countPointsPerClass(*shown));
   }
@@ -232,60 +237,11 @@ void MainWindow::onScanReady(int index, ViewedScanPtr scan) {
 
 void MainWindow::onLoadFailed(int index, const QString& file, const QString& message) {
   status_->setLoading(QString());
-  refreshEditingPanels();  // the scan on screen stays: so do its instances
+  session_->refreshEditingPanels();  // the scan on screen stays: so do its instances
   if (index >= 0 && index < static_cast<int>(catalogue_ ? catalogue_->size() : 0)) {
     navigator_->setCurrent(static_cast<std::size_t>(index));
   }
   errors_->report(file, message);
-}
-
-void MainWindow::recolour() {
-  if (!current_) return;
-  // While editing, the document's labels are the ones on screen.
-  const AnnotationDocument* doc = editing_->document();
-  const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels();
-  const bool override_labels = display_labels_ &&
-                               display_labels_->size() == current_->pointCount() &&
-                               (mode_ == ColourMode::kSemantic || mode_ == ColourMode::kInstance);
-  point_colours_ = colourPoints(mode_, *current_, override_labels ? display_labels_.get() : labels,
-                                schema_, colouring_);
-  editable_ =
-      editablePoints(current_->scan, labels, class_panel_->visibility(), edit_filters_->filters());
-  if (display_mask_.size() == editable_.size()) {
-    for (std::size_t i = 0; i < editable_.size(); ++i) editable_[i] &= display_mask_[i];
-  }
-  editing_->setEditable(editable_);
-  const RangeImage& image = current_->image;
-  range_panel_->view()->setImage(pixelColours(image, point_colours_, editable_), image.height(),
-                                 image.width());
-  fillLegend(*range_panel_->legend(), mode_, *current_, schema_, colouring_);
-  cloud_view_->setPointColours(point_colours_);
-  cloud_view_->setVisiblePoints(editable_);
-  cloud_view_->requestRender();
-  updateCursorInfo();  // the hovered point's colour, labels or visibility may have changed
-}
-
-void MainWindow::setColourMode(ColourMode mode) {
-  if (current_ && !colourModeAvailable(mode, *current_)) return;
-  mode_ = mode;
-  if (mode_actions_.count(mode)) mode_actions_[mode]->setChecked(true);
-  recolour();
-  emit colourModeChosen(mode);
-}
-
-bool MainWindow::isColourModeEnabled(ColourMode mode) const {
-  auto it = mode_actions_.find(mode);
-  return it != mode_actions_.end() && it->second->isEnabled();
-}
-
-void MainWindow::updateModeActions() {
-  for (auto& [mode, action] : mode_actions_) {
-    const bool available = current_ && colourModeAvailable(mode, *current_);
-    action->setEnabled(available);
-    // "(needs a model)" only while it does.
-    action->setText(colourModeActionText(mode, available));
-    if (mode == mode_) action->setChecked(true);
-  }
 }
 
 bool MainWindow::attachPrediction(const QString& label_path) {
@@ -354,13 +310,6 @@ void MainWindow::changeScanState(int index, const std::function<void(ScanState&)
   navigator_->setState(i, state);
 }
 
-void MainWindow::setDisplayOverride(std::shared_ptr<const PanopticLabels> labels,
-                                    std::vector<uint8_t> mask) {
-  display_labels_ = std::move(labels);
-  display_mask_ = std::move(mask);
-  recolour();
-}
-
 QString MainWindow::describePoint(int32_t i) const {
   if (i < 0 || static_cast<std::size_t>(i) >= current_->pointCount()) return QString();
   const LidarPoint& p = current_->scan.points[i];
@@ -369,7 +318,7 @@ QString MainWindow::describePoint(int32_t i) const {
   };
   QString label = tr("no labels");
   // While editing, the document's labels are the ones on screen (as in recolour).
-  const AnnotationDocument* doc = editing_->document();
+  const AnnotationDocument* doc = editing()->document();
   if (const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels()) {
     label = tr("%1, instance %2").arg(class_name(labels->semantic(i))).arg(labels->instance(i));
   }
@@ -393,11 +342,11 @@ QString MainWindow::describePoint(int32_t i) const {
 QString MainWindow::hiddenText(int32_t i) const {
   const auto point = static_cast<std::size_t>(i);
   if (point >= editable_.size() || editable_[point]) return QString();
-  const AnnotationDocument* doc = editing_->document();
+  const AnnotationDocument* doc = editing()->document();
   const PanopticLabels* labels = doc ? &doc->labels() : current_->displayedLabels();
   const bool have = labels && labels->size() == current_->pointCount();
   switch (hiddenReason(current_->scan.points[point], have ? labels->raw(point) : 0u, have,
-                       class_panel_->visibility(), edit_filters_->filters())) {
+                       class_panel_->visibility(), session_->editFilters()->filters())) {
     case HiddenReason::kClassSwitchedOff:
       return tr("hidden: class switched off in the class panel");
     case HiddenReason::kGroundHidden:
@@ -470,11 +419,11 @@ QImage MainWindow::screenshot() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!resolveUnsavedChanges()) {
+  if (!session_->resolveUnsavedChanges()) {
     event->ignore();
     return;
   }
-  editing_->close(false);
+  editing()->close(false);
   if (options_.use_settings) saveSettings();
   cloud_view_->setOrbiting(false);
   event->accept();

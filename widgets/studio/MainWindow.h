@@ -4,11 +4,8 @@
 // the class panel as docks. It wires the pieces together; each piece lives in its own class.
 
 #include <QAction>
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QStringList>
-#include <QTimer>
-#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -21,6 +18,7 @@
 #include "model/viewing/ScreenSelection.h"
 #include "widgets/actions/ActionSpec.h"
 #include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/EditTool.h"
 #include "widgets/studio/RecentDatasets.h"
 
 class QMenu;
@@ -29,10 +27,8 @@ class QSplitter;
 namespace lps {
 
 class ActionTable;
-class ClassPaletteDock;
 class ClassPanelDock;
-class EditFilterDock;
-class InstancePanelDock;
+class EditingSession;
 class ErrorReporter;
 class PointCloudView;
 class RangeImagePanel;
@@ -94,7 +90,7 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   enum class Pane { kBoth, kRangeImage, kPointCloud };
-  enum class EditTool { kNavigate, kBrush, kPolygon, kBox, kFill };
+  using EditTool = lps::EditTool;
 
   explicit MainWindow(LabelSchema schema, StudioOptions options = StudioOptions(),
                       QWidget* parent = nullptr);
@@ -162,62 +158,34 @@ class MainWindow : public QMainWindow {
   StudioStatusBar* studioStatusBar() const { return status_; }
   const LabelSchema& schema() const { return schema_; }
 
-  // --- editing (MainWindowEditing.cpp) ------------------------------------------------------
-  AnnotationController* editing() const { return editing_; }
-  ClassPaletteDock* palette() const { return palette_; }
-  InstancePanelDock* instancePanel() const { return instance_panel_; }
-  // True while the instance list and class counts wait for their debounced refresh after an
-  // edit (tests wait for false instead of sleeping).
-  bool editingPanelsPending() const;
-  EditFilterDock* editFilters() const { return edit_filters_; }
-  void setEditTool(EditTool tool);
-  EditTool editTool() const { return edit_tool_; }
-  void setBrushRadius(float pixels);  // range-image pixels; the 3D brush uses 4x screen pixels
-  float brushRadius() const { return brush_radius_; }
-  // 3D tools: only the points the rendered depth shows (true) or every point under the shape.
-  void setVisibleOnly(bool on);
-  bool visibleOnly() const { return visible_only_; }
-  // Range-image tools: also the points hidden behind a pixel within the range tolerance.
-  void setIncludeHidden(bool on);
-  bool includeHidden() const { return include_hidden_; }
-  bool saveLabels();
-  // While `reason` is not empty, the open scan is read-only: every edit (through its document)
-  // and every save of it is refused with `reason` in the status bar (another process holds the
-  // scan's lock: widgets/workflow/ProjectReview).
-  void setReadOnly(const QString& reason);
-  const QString& readOnlyReason() const { return save_blocked_; }
-  // Saves into another dataset folder (DATASET/sequences/NN/labels/NNNNNN.label).
-  bool saveLabelsToDataset(const QString& dataset_folder);
-  // Writes the scans edited in this session (of the current scan's sequence) in SemanticKITTI
-  // layout under `folder`, off the UI thread; exportFinished follows.
-  bool exportEditedScans(const QString& folder);
-  bool exportRunning() const;
-  // Label files of dataset scans saved by another window (the aggregation window): they are
-  // edited scans for Export. Paths that are no scan's label file are ignored.
-  void noteSavedLabelFiles(const QStringList& label_paths);
-  // Re-reads scan `index`'s label file into the cache, and into the views and a fresh document
-  // when it is the scan on screen (its unsaved edits and journal are dropped).
-  void reloadLabelsFromDisk(int index);
+  // --- editing: the session holds the tools, the docks, saving and export ---------------------
+  EditingSession* session() const { return session_; }
+  AnnotationController* editing() const;  // the session's controller
   // The key map of the action table (F1), the mouse and the features' keys.
   QString keyMapText() const;
   // Every action of the window with its keys, menu and key-map words (MainWindowActions.cpp).
   const ActionTable& actionTable() const { return *actions_; }
-  // The documents of the scans this window and the aggregation windows it opens show.
-  const std::shared_ptr<AnnotationRegistry>& registry() const { return registry_; }
   QAction* undoAction() const;
   QAction* redoAction() const;
   QAction* clearSelectionAction() const;  // Esc
+
+  // For the editing session (widgets/editing/EditingSession): the scan on screen with other
+  // data (labels, a prediction): into the cache, the selection (hover and selection stay) and
+  // the colour-mode actions.
+  void replaceCurrentScan(ViewedScanPtr scan);
+  // One scan's marks in the catalogue and the navigator (the navigator only when they change).
+  void changeScanState(int index, const std::function<void(ScanState&)>& change);
+  // The views' colours and visible points from the scan, its document and the filters.
+  void recolour();
 
  signals:
   // Scan `index` is the current one and its document is about to open (a lock decides here
   // whether it opens read-only, before a journal recovery is offered).
   void scanOpening(int index);
   void scanShown(int index);
-  void editToolChanged(EditTool tool);
   // setColourMode was called (by a Colour-by action or by code); not sent when a scan without
   // the data of the mode falls back to another.
   void colourModeChosen(ColourMode mode);
-  void exportFinished(bool ok, QString message);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -232,13 +200,7 @@ class MainWindow : public QMainWindow {
   // MainWindow.cpp
   void onScanReady(int index, ViewedScanPtr scan);
   void onLoadFailed(int index, const QString& file, const QString& message);
-  void recolour();
   void updateModeActions();
-  // The scan on screen with other data (labels, a prediction): into the cache, the selection
-  // (hover and selection stay) and the colour-mode actions.
-  void replaceCurrentScan(ViewedScanPtr scan);
-  // One scan's marks in the catalogue and the navigator (the navigator only when they change).
-  void changeScanState(int index, const std::function<void(ScanState&)>& change);
   QString describePoint(int32_t point) const;
   QString hiddenText(int32_t point) const;  // why the point is not drawn; empty when it is
   QString selectionText() const;            // the selected points; empty without any
@@ -246,33 +208,12 @@ class MainWindow : public QMainWindow {
   void updateSelectionMarks();
   void restoreSettings();
   void saveSettings();
-  // MainWindowEditing.cpp
-  void createEditing();
-  void openDocument();
-  bool resolveUnsavedChanges();  // false: the user cancelled (or saving failed)
-  // The answer to a label file that changed on disk (StudioOptions::disk_change_answer).
-  QString askAboutDiskChange(const QString& label_path);
+  // MainWindowColours.cpp: the edited points' new colours
   void onLabelsChanged(const std::vector<uint32_t>& points);
-  // Another window edited a shared document: the navigator marks its scan edited.
-  void onSharedDocumentChanged(const std::string& label_path, const DocumentChange& change);
-  int indexOfLabelFile(const std::string& label_path) const;
-  void updateToolInfo();  // the status bar's active tool and brush radius
-  void refreshEditingPanels();
-  void updateHistoryActions();
-  void connectRangeTools();
-  void connectCloudTools();
-  std::vector<uint32_t> rangeBrushPoints(int row, int col);  // advances the stroke's sample
-  void beginCloudStroke();
-  void frameInstance(const InstanceRef& instance);
-  void runInstanceOperation(const Status& status);
 
   LabelSchema schema_;
   StudioOptions options_;
   std::optional<ScanCatalogue> catalogue_;
-  // Label file key (AnnotationRegistry::keyOf) -> catalogue index, built on first use for the
-  // catalogue of that path and size: canonical paths cost a file-system call each.
-  mutable std::map<std::string, int> label_file_index_;
-  mutable std::string label_file_index_of_;
   ViewedScanPtr current_;
   int current_index_ = -1;
   ColourMode mode_ = ColourMode::kSemantic;
@@ -294,32 +235,11 @@ class MainWindow : public QMainWindow {
   std::map<ColourMode, QAction*> mode_actions_;  // of actions_
   QMenu* recent_menu_ = nullptr;
 
-  // editing
-  std::shared_ptr<AnnotationRegistry> registry_ = std::make_shared<AnnotationRegistry>();
-  AnnotationController* editing_ = nullptr;
-  ClassPaletteDock* palette_ = nullptr;
-  InstancePanelDock* instance_panel_ = nullptr;
-  EditFilterDock* edit_filters_ = nullptr;
-  EditTool edit_tool_ = EditTool::kNavigate;
-  float brush_radius_ = 3.f;
-  bool visible_only_ = true;
-  bool include_hidden_ = false;
-  QString save_blocked_;
+  EditingSession* session_ = nullptr;
   std::vector<Rgb> point_colours_;  // what the views were drawn with, patched per edit
   std::shared_ptr<const PanopticLabels> display_labels_;  // setDisplayOverride
   std::vector<uint8_t> display_mask_;
   std::vector<uint8_t> editable_;
-  ScreenProjection stroke_projection_;  // 3D stroke: screen positions fixed at its start
-  std::vector<uint8_t> stroke_eligible_;
-  // A brush stroke's previous sample: range image (x = column, y = row) and 3D view (widget).
-  std::optional<QPoint> last_range_sample_;
-  QPointF last_cloud_sample_;
-  std::map<int, std::string> edited_scans_;  // index -> saved label file: what Export writes
-  QTimer* panel_refresh_ = nullptr;
-  QFutureWatcher<Status>* export_watcher_ = nullptr;
-  std::shared_ptr<std::atomic<std::size_t>> exported_count_;  // written by the export worker
-  QString export_folder_;
-  std::map<EditTool, QAction*> tool_actions_;  // of actions_
 };
 
 }  // namespace lps

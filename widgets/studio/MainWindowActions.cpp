@@ -20,6 +20,7 @@
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/editing/PaletteKeyActions.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
@@ -70,10 +71,6 @@ QString colourModeActionId(ColourMode mode) {
   return QString("ColourBy%1Action").arg(QString::fromStdString(colourModeName(mode)));
 }
 
-QString editToolActionId(MainWindow::EditTool tool) {
-  return QString("EditTool%1Action").arg(static_cast<int>(tool));
-}
-
 }  // namespace
 
 QString colourModeActionText(ColourMode mode, bool available) {
@@ -119,7 +116,7 @@ ActionTableRows MainWindow::actionRows() {
       .key(QKeySequence(tr("Ctrl+S")))
       .inMenu(file)
       .describe(tr("save labels"))
-      .does([this] { (void)saveLabels(); });  // a failed save reports itself
+      .does([this] { (void)session_->saveLabels(); });  // a failed save reports itself
   add("SaveLabelsToDatasetAction", tr("Save labels &to dataset..."))
       .key(QKeySequence(tr("Ctrl+Shift+S")))
       .inMenu(file)
@@ -127,7 +124,7 @@ ActionTableRows MainWindow::actionRows() {
       .does([this] {
         const QString dir = QFileDialog::getExistingDirectory(this, tr("Output dataset folder"),
                                                               folderBesideDataset());
-        if (!dir.isEmpty()) saveLabelsToDataset(dir);
+        if (!dir.isEmpty()) session_->saveLabelsToDataset(dir);
       });
   add("ExportEditedScansAction", tr("&Export edited scans..."))
       .key(QKeySequence(tr("Ctrl+E")))
@@ -136,7 +133,7 @@ ActionTableRows MainWindow::actionRows() {
       .does([this] {
         const QString dir =
             QFileDialog::getExistingDirectory(this, tr("Export to folder"), folderBesideDataset());
-        if (!dir.isEmpty()) exportEditedScans(dir);
+        if (!dir.isEmpty()) session_->exportEditedScans(dir);
       });
   add("SaveScreenshotAction", tr("Save screens&hot...")).inMenu(file).separated().does([this] {
     const QString file_name = QFileDialog::getSaveFileName(this, tr("Save screenshot"),
@@ -157,13 +154,13 @@ ActionTableRows MainWindow::actionRows() {
       .key(QKeySequence(tr("Ctrl+Z")))
       .inMenu(edit)
       .describe(tr("undo (the Edit menu names the step)"))
-      .does([this] { editing_->undo(); });
+      .does([this] { (void)editing()->undo(); });
   add("RedoAction", tr("&Redo"))
       .key(QKeySequence(tr("Ctrl+Shift+Z")))
       .key(QKeySequence(tr("Ctrl+Y")))
       .inMenu(edit)
       .describe(tr("redo"))
-      .does([this] { editing_->redo(); });
+      .does([this] { (void)editing()->redo(); });
   add("ClearSelectionAction", tr("Clear &selection"))
       .key(QKeySequence(Qt::Key_Escape))
       .inMenu(edit)
@@ -183,7 +180,8 @@ ActionTableRows MainWindow::actionRows() {
     ActionSpec& row = add(editToolActionId(tool), words[0])
                           .key(QKeySequence(words[1]))
                           .inMenu(edit)
-                          .choice("tools", tool == edit_tool_, [this, t = tool] { setEditTool(t); })
+                          .choice("tools", tool == session_->editTool(),
+                                  [this, t = tool] { session_->setEditTool(t); })
                           .describe(words[2]);
     if (tool == EditTool::kNavigate) row.separated();
   }
@@ -191,31 +189,31 @@ ActionTableRows MainWindow::actionRows() {
       .key(QKeySequence(Qt::Key_BracketRight))
       .inMenu(edit)
       .describe(tr("larger brush"))
-      .does([this] { setBrushRadius(brush_radius_ + 1); });
+      .does([this] { session_->setBrushRadius(session_->brushRadius() + 1); });
   add("SmallerBrushAction", tr("Smaller brush"))
       .key(QKeySequence(Qt::Key_BracketLeft))
       .inMenu(edit)
       .describe(tr("smaller brush"))
-      .does([this] { setBrushRadius(brush_radius_ - 1); });
+      .does([this] { session_->setBrushRadius(session_->brushRadius() - 1); });
   add("VisibleOnlyAction", tr("3D tools: &visible points only"))
       .key(QKeySequence(tr("V")))
       .inMenu(edit)
       .describe(tr("3D tools: visible points only / through"))
-      .toggle(visible_only_, [this](bool on) { setVisibleOnly(on); });
+      .toggle(session_->visibleOnly(), [this](bool on) { session_->setVisibleOnly(on); });
   add("IncludeHiddenAction", tr("Range image tools: include &hidden points"))
       .key(QKeySequence(tr("H")))
       .inMenu(edit)
       .describe(tr("range-image tools: include hidden points"))
-      .toggle(include_hidden_, [this](bool on) { setIncludeHidden(on); });
+      .toggle(session_->includeHidden(), [this](bool on) { session_->setIncludeHidden(on); });
   add("PaletteAllClassesAction", tr("Palette: &all classes of the schema"))
       .key(QKeySequence(tr("Ctrl+T")))
       .inMenu(edit)
       .describe(tr("palette: all classes of the schema / the 19 benchmark classes"))
       .toggle(false, [this](bool on) {
-        palette_->setMode(on ? PaletteMode::kAllClasses : PaletteMode::kBenchmark);
+        session_->palette()->setMode(on ? PaletteMode::kAllClasses : PaletteMode::kBenchmark);
       });
-  for (ActionSpec& row :
-       paletteKeyRows(schema_, [this](uint32_t raw) { palette_->setCurrentClass(raw); })) {
+  for (ActionSpec& row : paletteKeyRows(
+           schema_, [this](uint32_t raw) { session_->palette()->setCurrentClass(raw); })) {
     rows.push_back(std::move(row));
   }
 
@@ -381,14 +379,11 @@ void MainWindow::createActions() {
   for (ColourMode mode : allColourModes()) {
     mode_actions_[mode] = actions_->action(colourModeActionId(mode));
   }
-  for (EditTool tool : {EditTool::kNavigate, EditTool::kBrush, EditTool::kPolygon, EditTool::kBox,
-                        EditTool::kFill}) {
-    tool_actions_[tool] = actions_->action(editToolActionId(tool));
-  }
   QAction* all_classes = actions_->action("PaletteAllClassesAction");
-  connect(palette_, &ClassPaletteDock::modeChanged, all_classes, [all_classes](PaletteMode mode) {
-    all_classes->setChecked(mode == PaletteMode::kAllClasses);
-  });
+  connect(session_->palette(), &ClassPaletteDock::modeChanged, all_classes,
+          [all_classes](PaletteMode mode) {
+            all_classes->setChecked(mode == PaletteMode::kAllClasses);
+          });
 
   QMenu* file = actions_->menu(tr("&File"));
   recent_menu_ = new QMenu(tr("&Recent"), file);
@@ -397,8 +392,9 @@ void MainWindow::createActions() {
 
   QMenu* edit = actions_->menu(tr("&Edit"));
   QMenu* panels = edit->addMenu(tr("&Panels"));
-  panels->addActions({palette_->toggleViewAction(), instance_panel_->toggleViewAction(),
-                      edit_filters_->toggleViewAction()});
+  panels->addActions({session_->palette()->toggleViewAction(),
+                      session_->instancePanel()->toggleViewAction(),
+                      session_->editFilters()->toggleViewAction()});
   ProblemsDock::install(this, edit);  // consistency checks of the open scan, with quick fixes
 
   QMenu* view = actions_->menu(tr("&View"));

@@ -12,6 +12,7 @@
 
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/EditingSession.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/review/ReviewMenu.h"
 #include "widgets/selection/ViewSelectionModel.h"
@@ -228,7 +229,7 @@ void ProjectReview::lockScan(int index) {
                    QString::fromStdString(attempt->takeover_reason)));
     }
   }
-  window_->setReadOnly(read_only_reason_);
+  window_->session()->setReadOnly(read_only_reason_);
   if (banner_) {
     banner_label_->setText(read_only_reason_);
     banner_->setVisible(!read_only_reason_.isEmpty());
@@ -243,7 +244,7 @@ void ProjectReview::heartbeat() {
     holds_lock_ = false;
     heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());
-    window_->setReadOnly(read_only_reason_);
+    window_->session()->setReadOnly(read_only_reason_);
     if (banner_) {
       banner_label_->setText(read_only_reason_);
       banner_->show();
@@ -253,7 +254,7 @@ void ProjectReview::heartbeat() {
 
 void ProjectReview::onScanOpening(int index) {
   if (!ensureDatabase(false)) {
-    window_->setReadOnly({});
+    window_->session()->setReadOnly({});
     return;
   }
   if (index != shown_) {
@@ -261,7 +262,7 @@ void ProjectReview::onScanOpening(int index) {
     shown_ = index;
     lockScan(index);
   } else {
-    window_->setReadOnly(read_only_reason_);  // the same scan reloaded: same lock
+    window_->session()->setReadOnly(read_only_reason_);  // the same scan reloaded: same lock
   }
 }
 
