@@ -19,7 +19,6 @@
 #include "model/viewing/ColourMode.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/review/ReviewMenu.h"
 #include "widgets/studio/MainWindow.h"
 
 namespace lps {
@@ -152,11 +151,10 @@ CurationDock::CurationDock(MainWindow* window)
 
 CurationDock::~CurationDock() { watcher_->waitForFinished(); }
 
-CurationDock* CurationDock::install(MainWindow* window) {
+CurationDock* CurationDock::install(MainWindow* window, QMenu* menu) {
   auto* dock = new CurationDock(window);
   window->addDockWidget(Qt::RightDockWidgetArea, dock);
   dock->hide();
-  QMenu* menu = reviewMenu(window);
   menu->addAction(tr("Open &pseudo-label set..."), dock, &CurationDock::chooseAndOpen);
   menu->addAction(tr("E&xport curated set..."), dock, &CurationDock::chooseAndExport);
   menu->addAction(dock->toggleViewAction());

@@ -15,6 +15,7 @@
 #include "model/curation/CurationSession.h"
 
 class QLabel;
+class QMenu;
 class QSlider;
 class QTableWidget;
 class QListWidget;
@@ -29,7 +30,8 @@ class CurationDock : public QDockWidget {
   explicit CurationDock(MainWindow* window);
   ~CurationDock() override;
 
-  static CurationDock* install(MainWindow* window);
+  // Adds the dock to the window and its entries to `review_menu` (the window's Review menu).
+  static CurationDock* install(MainWindow* window, QMenu* review_menu);
 
   // Reads the set and opens its scans in the main window; false (reported) when it cannot.
   bool openSet(const QString& root);

@@ -8,6 +8,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -25,7 +26,6 @@
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/review/BorderIoUChart.h"
 #include "widgets/review/ConfusionHeatMap.h"
-#include "widgets/review/ReviewMenu.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/MainWindow.h"
 
@@ -176,11 +176,10 @@ ReviewDock::~ReviewDock() {
   watcher_->waitForFinished();
 }
 
-ReviewDock* ReviewDock::install(MainWindow* window) {
+ReviewDock* ReviewDock::install(MainWindow* window, QMenu* menu) {
   auto* dock = new ReviewDock(window);
   window->addDockWidget(Qt::RightDockWidgetArea, dock);
   dock->hide();
-  QMenu* menu = reviewMenu(window);
   menu->addAction(tr("Open &review (GT + predictions)..."), dock, &ReviewDock::chooseAndOpen);
   QAction* map = menu->addAction(tr("&Error map over the baseline"));
   map->setCheckable(true);

@@ -17,6 +17,7 @@
 #include "model/viewing/ColourMode.h"
 
 class QAction;
+class QMenu;
 class QCheckBox;
 class QComboBox;
 class QDialog;
@@ -37,8 +38,8 @@ class ReviewDock : public QDockWidget {
   explicit ReviewDock(MainWindow* window);
   ~ReviewDock() override;
 
-  // Adds the dock to the window and its entries to the window's Review menu.
-  static ReviewDock* install(MainWindow* window);
+  // Adds the dock to the window and its entries to `review_menu` (the window's Review menu).
+  static ReviewDock* install(MainWindow* window, QMenu* review_menu);
 
   // Scores the review in a worker thread; reviewReady or reviewFailed follow.
   void openReview(const ReviewOptions& options);

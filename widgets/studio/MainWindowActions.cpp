@@ -27,7 +27,8 @@
 #ifdef LPS_WITH_INFERENCE
 #include "widgets/prelabel/Prelabelling.h"
 #endif
-#include "widgets/review/ReviewMenu.h"
+#include "widgets/curation/CurationDock.h"
+#include "widgets/review/ReviewDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/ErrorReporter.h"
 #include "widgets/studio/MainWindow.h"
@@ -404,8 +405,11 @@ void MainWindow::createActions() {
   installAggregationAction(this, view);  // the aggregated view of a window of scans
 
   QMenu* model = actions_->menu(tr("&Model"));
-  installModelWorkflowDocks(this);  // Review menu: failure review and pseudo-label curation
-  ProjectReview::install(this);     // review state, scan locks: the project database
+  QMenu* review = menuBar()->addMenu(tr("Re&view"));
+  review->setObjectName("ReviewMenu");
+  ReviewDock::install(this, review);     // failure review of a model's predictions
+  CurationDock::install(this, review);   // pseudo-label curation
+  ProjectReview::install(this, review);  // review state, scan locks: the project database
 #ifdef LPS_WITH_INFERENCE
   Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
 #else

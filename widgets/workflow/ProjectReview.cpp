@@ -14,7 +14,6 @@
 #include "widgets/editing/AnnotationController.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
-#include "widgets/review/ReviewMenu.h"
 #include "widgets/selection/ViewSelectionModel.h"
 #include "widgets/studio/MainWindow.h"
 #include "widgets/studio/StudioStatusBar.h"
@@ -33,7 +32,7 @@ ProjectReview::ProjectReview(MainWindow* window)
 
 ProjectReview::~ProjectReview() { leaveScan(); }
 
-ProjectReview* ProjectReview::install(MainWindow* window) {
+ProjectReview* ProjectReview::install(MainWindow* window, QMenu* menu) {
   auto* review = new ProjectReview(window);
   review->banner_ = new QToolBar(tr("Read-only"), window);
   review->banner_->setObjectName("ReadOnlyBanner");
@@ -51,7 +50,6 @@ ProjectReview* ProjectReview::install(MainWindow* window) {
   connect(review->comments_dock_, &ScanCommentsDock::commentActivated, review,
           &ProjectReview::restoreComment);
 
-  QMenu* menu = reviewMenu(window);
   menu->addSeparator();
   QAction* approve = menu->addAction(tr("&Approve scan..."));
   connect(approve, &QAction::triggered, review, [review, window] {

@@ -24,6 +24,7 @@
 #include "model/workflow/ScanLocks.h"
 
 class QLabel;
+class QMenu;
 class QTimer;
 class QToolBar;
 
@@ -38,8 +39,8 @@ class ProjectReview : public QObject {
   explicit ProjectReview(MainWindow* window);
   ~ProjectReview() override;
 
-  // Adds the controller, its banner and its Review menu entries to the window.
-  static ProjectReview* install(MainWindow* window);
+  // Adds the controller and its banner to the window and its entries to `review_menu`.
+  static ProjectReview* install(MainWindow* window, QMenu* review_menu);
   static ProjectReview* of(MainWindow* window);  // the installed one, or null
 
   // Who acts (default: $LPS_USER or the login name) and when a silent lock counts as stale.
