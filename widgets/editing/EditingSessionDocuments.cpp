@@ -6,6 +6,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 
+#include "model/annotation/LabelFileStamp.h"
 #include "model/io/LabelFile.h"
 #include "widgets/editing/AnnotationController.h"
 #include "widgets/editing/EditedScansExport.h"
