@@ -9,6 +9,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QToolBar>
+#include <string>
 #include <vector>
 
 #include "tests/widgets/StudioTestSupport.h"
@@ -18,10 +19,11 @@
 namespace lps {
 namespace {
 
-QStringList texts(const QList<QAction*>& actions) {
+// The actions' texts, "|" for a separator, one string (readable when a check fails).
+std::string texts(const QList<QAction*>& actions) {
   QStringList out;
   for (const QAction* action : actions) out << (action->isSeparator() ? "|" : action->text());
-  return out;
+  return out.join(", ").toStdString();
 }
 
 TEST(ActionTable, BuildsMenusToolBarAndWindowKeysFromItsRows) {
@@ -54,12 +56,12 @@ TEST(ActionTable, BuildsMenusToolBarAndWindowKeysFromItsRows) {
   rows.push_back(ActionSpec("KeyOnlyAction", "Key only").key(QKeySequence("K")));
   ActionTable table(rows, &window, bar);
 
-  EXPECT_EQ(texts(window.menuBar()->actions()), QStringList({"&File", "&View"}));
-  EXPECT_EQ(texts(table.menu("&File")->actions()), QStringList({"&Open", "|", "&Quit"}));
+  EXPECT_EQ(texts(window.menuBar()->actions()), "&File, &View");
+  EXPECT_EQ(texts(table.menu("&File")->actions()), "&Open, |, &Quit");
   // A's separator goes before the new submenu, in the View menu.
-  EXPECT_EQ(texts(table.menu("&View")->actions()), QStringList({"Zoom", "|", "&Mode", "Grid"}));
-  EXPECT_EQ(texts(table.menu("&View/&Mode")->actions()), QStringList({"A", "B"}));
-  EXPECT_EQ(texts(bar->actions()), QStringList({"&Open", "|", "A", "B", "Grid"}));
+  EXPECT_EQ(texts(table.menu("&View")->actions()), "Zoom, |, &Mode, Grid");
+  EXPECT_EQ(texts(table.menu("&View/&Mode")->actions()), "A, B");
+  EXPECT_EQ(texts(bar->actions()), "&Open, |, A, B, Grid");
   EXPECT_EQ(table.menu("&Edit"), nullptr);
 
   QAction* key_only = table.action("KeyOnlyAction");
@@ -92,19 +94,19 @@ TEST(ActionTable, BuildsMenusToolBarAndWindowKeysFromItsRows) {
 }
 
 TEST(KeyMap, WritesRunsOfDigitKeysAlternativesAndSharedLines) {
+  // The keys written for one single-key row per name.
   auto keys = [](std::initializer_list<const char*> names) {
     std::vector<QList<QKeySequence>> out;
     for (const char* name : names) out.push_back({QKeySequence(name)});
-    return out;
+    return keysText(out).toStdString();
   };
-  EXPECT_EQ(keysText(keys({"Alt+1", "Alt+2", "Alt+3"})), "Alt+1..3");
-  EXPECT_EQ(keysText(keys({"Alt+1", "Alt+2"})), "Alt+1 / Alt+2");  // two are no run
-  EXPECT_EQ(keysText(keys({"Shift+1", "Shift+2", "Shift+3", "Shift+4", "Shift+0"})),
-            "Shift+1..4 / Shift+0");
-  EXPECT_EQ(keysText(keys({"1", "2", "3", "F5", "F6", "F7"})), "1..3 / F5 / F6 / F7");
-  EXPECT_EQ(keysText(keys({"Alt+1", "Ctrl+2", "Alt+3"})), "Alt+1 / Ctrl+2 / Alt+3");
-  EXPECT_EQ(keysText(keys({"3", "4", "6"})), "3 / 4 / 6");
-  EXPECT_EQ(keysText({{QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")}}),
+  EXPECT_EQ(keys({"Alt+1", "Alt+2", "Alt+3"}), "Alt+1..3");
+  EXPECT_EQ(keys({"Alt+1", "Alt+2"}), "Alt+1 / Alt+2");  // two are no run
+  EXPECT_EQ(keys({"Shift+1", "Shift+2", "Shift+3", "Shift+4", "Shift+0"}), "Shift+1..4 / Shift+0");
+  EXPECT_EQ(keys({"1", "2", "3", "F5", "F6", "F7"}), "1..3 / F5 / F6 / F7");
+  EXPECT_EQ(keys({"Alt+1", "Ctrl+2", "Alt+3"}), "Alt+1 / Ctrl+2 / Alt+3");
+  EXPECT_EQ(keys({"3", "4", "6"}), "3 / 4 / 6");
+  EXPECT_EQ(keysText({{QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")}}).toStdString(),
             "Ctrl+Shift+Z or Ctrl+Y");
 
   ActionTableRows rows;
@@ -115,10 +117,10 @@ TEST(KeyMap, WritesRunsOfDigitKeysAlternativesAndSharedLines) {
   rows.push_back(ActionSpec("Next", "Next").key(QKeySequence("Right")).describe("scans"));
   const std::vector<KeyMapLine> lines = keyMapLines(rows);
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0].keys, "Left / Right");
-  EXPECT_EQ(lines[0].help, "scans");
-  EXPECT_EQ(lines[1].keys, "Ctrl+Z");
-  EXPECT_EQ(keyMapText(lines), "Left / Right: scans\nCtrl+Z: undo");
+  EXPECT_EQ(lines[0].keys.toStdString(), "Left / Right");
+  EXPECT_EQ(lines[0].help.toStdString(), "scans");
+  EXPECT_EQ(lines[1].keys.toStdString(), "Ctrl+Z");
+  EXPECT_EQ(keyMapText(lines).toStdString(), "Left / Right: scans\nCtrl+Z: undo");
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ TEST(StudioKeyMap, ReadmeKeyTablesMatchTheActionTable) {
                       << " is no key of the action table";
         continue;
       }
-      EXPECT_EQ(row.words, found->second)
+      EXPECT_EQ(row.words.toStdString(), found->second.toStdString())
           << "README.md:" << row.line << ": the words for " << key.toStdString();
       readme_words[key] = row.words;
     }

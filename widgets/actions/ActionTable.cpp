@@ -33,6 +33,12 @@ ActionTable::ActionTable(ActionTableRows rows, QMainWindow* window, QToolBar* to
       }
     }
     window->addAction(action);  // keys work whichever pane has the focus
+    actions_.insert(row.id, action);
+  }
+  // Placed once all exist: the menu bar (made by the first menu) comes after them among the
+  // window's children, as code and tests that search the window's actions expect.
+  for (const ActionSpec& row : rows_) {
+    QAction* action = actions_.value(row.id);
     if (!row.menu.isEmpty()) {
       QMenu* menu = menuFor(row.menu, row.separator_before);
       if (row.separator_before && !menu->actions().isEmpty()) menu->addSeparator();
@@ -43,7 +49,6 @@ ActionTable::ActionTable(ActionTableRows rows, QMainWindow* window, QToolBar* to
       tool_bar->addAction(action);
       last_tool_group = row.tool_bar;
     }
-    actions_.insert(row.id, action);
   }
 }
 
