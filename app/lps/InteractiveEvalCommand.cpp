@@ -117,6 +117,10 @@ void addInteractiveEvalCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--region-penalty", options->graph.region_penalty,
                   "Edge cost, metres, between ground and not ground")
       ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--uncertain-penalty", options->graph.uncertain_penalty,
+                  "Edge cost, metres, into or out of the points the ground's upright step took "
+                  "out (model/assist/ClickGroundPrior.h)")
+      ->check(CLI::Range(0.0, 100.0));
   addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: iou_at_1, iou_at_3, iou_at_5, noc_80, noc_85, noc_90, "

@@ -1,5 +1,6 @@
 #include "model/assist/DrawnPointsGraph.h"
 
+#include "model/assist/ClickGroundPrior.h"
 #include "model/assist/GroundSegmentation.h"
 
 namespace lps {
@@ -18,11 +19,16 @@ std::function<PointGraph()> drawnPointsGraphBuilder(const SequenceAggregate& agg
   for (std::size_t s = 0; s < aggregate.scanCount(); ++s) scans.push_back(aggregate.sharedScan(s));
   return [positions = std::move(positions), refs = std::move(refs), scans = std::move(scans),
           options]() {
-    std::vector<std::vector<uint8_t>> ground;
-    for (const auto& scan : scans) ground.push_back(segmentGround(*scan).is_ground);
+    std::vector<ClickGroundPrior> priors;
+    for (const auto& scan : scans) priors.push_back(clickGroundPrior(segmentGround(*scan)));
     std::vector<uint32_t> region(refs.size());
-    for (std::size_t v = 0; v < refs.size(); ++v) region[v] = ground[refs[v].scan][refs[v].point];
-    return PointGraph::build(positions, region, options);
+    std::vector<uint8_t> uncertain(refs.size());
+    for (std::size_t v = 0; v < refs.size(); ++v) {
+      const ClickGroundPrior& prior = priors[refs[v].scan];
+      region[v] = prior.region[refs[v].point];
+      uncertain[v] = prior.uncertain[refs[v].point];
+    }
+    return PointGraph::build(positions, region, options, uncertain);
   };
 }
 

@@ -353,10 +353,12 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
           BeamGroundGrowthOptions{o.grow_slope_degrees, o.grow_max_gap, o.min_range, o.max_range});
     }
     if (o.upright_lean_degrees > 0.f) {
+      out.upright_cleared = out.is_ground;
       clearVerticalFeet(scan, beams, out.is_ground,
                         VerticalFeetOptions()
                             .maxLeanDegrees(o.upright_lean_degrees)
                             .minHeight(o.upright_min_height));
+      for (std::size_t i = 0; i < pts.size(); ++i) out.upright_cleared[i] &= !out.is_ground[i];
     }
   }
   if (o.foot_cell > 0.f) clearStandingFeet(pts, o, out.is_ground);

@@ -141,8 +141,12 @@ struct GroundPlane {
 
 struct GroundSegmentation {
   std::vector<uint8_t> is_ground;  // per point, 1 = ground
-  float sensor_height = 0.f;       // as given or estimated
-  std::vector<GroundPlane> bins;   // per concentric bin (zone-major, ring, sector)
+  // Per point, 1 = taken into the ground by the plane band (or the growth) and out again by the
+  // upright step: the foot of something upright, or the ground right in front of it (under a
+  // car's side), which the beams cannot tell apart. Empty when the upright step is off.
+  std::vector<uint8_t> upright_cleared;
+  float sensor_height = 0.f;      // as given or estimated
+  std::vector<GroundPlane> bins;  // per concentric bin (zone-major, ring, sector)
   std::size_t groundCount() const;
 };
 

@@ -9,7 +9,8 @@
 namespace lps {
 
 PointGraph PointGraph::build(const std::vector<Eigen::Vector3f>& points,
-                             const std::vector<uint32_t>& region, const PointGraphOptions& o) {
+                             const std::vector<uint32_t>& region, const PointGraphOptions& o,
+                             const std::vector<uint8_t>& uncertain) {
   // Small cells: the k-nearest search widens only where the points are sparse.
   const PointGrid grid(points, 0.2f);
   const std::vector<Eigen::Vector3f> normals = pointNormals(grid, o.normal_radius);
@@ -45,7 +46,10 @@ PointGraph PointGraph::build(const std::vector<Eigen::Vector3f>& points,
     const bool have_normals = !normals[a].isZero() && !normals[b].isZero();
     const float bend = have_normals ? 1.f - std::abs(normals[a].dot(normals[b])) : 0.f;
     float cost = length * (1.f + o.normal_weight * bend);
-    if (regions && region[a] != region[b]) cost += o.region_penalty;
+    if (regions && region[a] != region[b]) {
+      const bool soft = uncertain.size() == points.size() && (uncertain[a] || uncertain[b]);
+      cost += soft ? o.uncertain_penalty : o.region_penalty;
+    }
     g.targets_.push_back(b);
     g.costs_.push_back(cost);
     g.lengths_.push_back(length);

@@ -1,5 +1,6 @@
 #include "model/assist/ScanPointGraph.h"
 
+#include "model/assist/ClickGroundPrior.h"
 #include "model/assist/GroundSegmentation.h"
 #include "model/assist/ScanIcp.h"
 
@@ -7,13 +8,13 @@ namespace lps {
 
 PointGraph scanPointGraph(const Scan& scan, const std::vector<uint32_t>& classes,
                           const PointGraphOptions& options) {
-  const GroundSegmentation ground = segmentGround(scan);
-  const bool with_classes = classes.size() == ground.is_ground.size();
-  std::vector<uint32_t> region(ground.is_ground.size());
-  for (std::size_t i = 0; i < region.size(); ++i) {
-    region[i] = ground.is_ground[i] + (with_classes ? 2u * classes[i] : 0u);
+  ClickGroundPrior prior = clickGroundPrior(segmentGround(scan));
+  if (classes.size() == prior.region.size()) {
+    for (std::size_t i = 0; i < classes.size(); ++i) {
+      prior.region[i] += ClickGroundPrior::kRegions * classes[i];
+    }
   }
-  return PointGraph::build(scanPositions(scan), region, options);
+  return PointGraph::build(scanPositions(scan), prior.region, options, prior.uncertain);
 }
 
 }  // namespace lps

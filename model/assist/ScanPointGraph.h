@@ -1,7 +1,8 @@
 #pragma once
-// The click-to-segment graph of one scan: its points, with the scan's ground (segmentGround) as
-// the region prior and, where a network predicted the scan, its classes too (a region is a pair
-// of ground flag and class), so that a selection stops where either changes. Shared by
+// The click-to-segment graph of one scan: its points, with the scan's ground (segmentGround, as
+// ClickGroundPrior.h turns it into regions) as the region prior and, where a network predicted
+// the scan, its classes too (a region is a pair of ground region and class), so that a
+// selection stops where either changes. Shared by
 // `lps interactive-eval` and the window's click tool.
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // Click-to-segment: the graph against brute-force k nearest neighbours, the seeded growth
 // against Bellman-Ford distances from every click, the click robot and the measure on two
-// touching boxes.
+// touching boxes, and the ground prior (ClickGroundPrior.h) on a box standing on the ground.
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,13 @@
 #include <random>
 #include <set>
 
+#include "model/assist/ClickGroundPrior.h"
 #include "model/assist/ClickSegmentation.h"
+#include "model/assist/GroundSegmentation.h"
 #include "model/assist/InteractiveScore.h"
 #include "model/assist/PointGraph.h"
+#include "model/assist/ScanPointGraph.h"
+#include "tests/assist/BeamScene.h"
 #include "tests/assist/HandMadeGround.h"
 #include "tests/support/KittiSchema.h"
 
@@ -182,6 +186,139 @@ TEST(InteractiveScore, TwoTouchingBoxesAreSeparatedByClicks) {
   EXPECT_DOUBLE_EQ(s.iou_at_5, (touching[0].iou[4] + touching[1].iou[4]) / 2);
   EXPECT_DOUBLE_EQ(s.noc_85,
                    (touching[0].clicksTo(0.85, 20) + touching[1].clicksTo(0.85, 20)) / 2.0);
+}
+
+// A box (a car's body) standing on a flat ground, as the click graph's prior sees it after the
+// ground's upright step: the ground 1, the box 0, and the strip of ground right in front of the
+// box's sides, which the upright step takes out (the box stands straight above it), 2. By
+// construction the answer is the box: every point of it, bottom row included, and no ground.
+struct BoxOnGround {
+  std::vector<Eigen::Vector3f> points;
+  std::vector<uint32_t> region;
+  std::vector<uint8_t> box, strip;
+};
+
+BoxOnGround boxOnGround() {
+  BoxOnGround s;
+  const auto add = [&](float x, float y, float z, uint32_t region, bool box) {
+    s.points.emplace_back(x, y, z);
+    s.region.push_back(region);
+    s.box.push_back(box);
+    s.strip.push_back(region == 2);
+  };
+  const float x0 = 0.f, x1 = 2.f, y0 = 0.f, y1 = 1.f;  // the box's footprint
+  for (int i = -25; i <= 45; ++i) {
+    for (int j = -25; j <= 35; ++j) {
+      const float x = 0.1f * i + 0.05f, y = 0.1f * j + 0.05f;
+      if (x > x0 && x < x1 && y > y0 && y < y1) continue;  // under the box: not seen
+      const float gap = std::max({x0 - x, x - x1, y0 - y, y - y1});
+      add(x, y, 0.f, gap < 0.15f ? 2 : 1, false);
+    }
+  }
+  test::TaggedScene box;
+  test::addBox(box, x0, y0, 0.05f, x1, y1, 1.2f, 0.1f);
+  for (const LidarPoint& p : box.scan.points) add(p.x, p.y, p.z, 0, true);
+  return s;
+}
+
+// The click robot's clicks on the box, up to `clicks`; the selection after each.
+std::vector<std::vector<uint8_t>> robotOnTheBox(const PointGraph& g, const BoxOnGround& s,
+                                                int clicks) {
+  std::vector<std::vector<uint8_t>> out;
+  std::vector<Click> made;
+  std::vector<uint8_t> selected(g.size(), 0);
+  for (int k = 0; k < clicks; ++k) {
+    Click c;
+    if (!nextSimulatedClick(g, s.box, selected, c)) break;
+    made.push_back(c);
+    selected = segmentFromClicks(g, made);
+    out.push_back(selected);
+  }
+  return out;
+}
+
+std::size_t boxMissed(const BoxOnGround& s, const std::vector<uint8_t>& selected) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < selected.size(); ++i) n += s.box[i] && !selected[i];
+  return n;
+}
+
+std::size_t groundTaken(const BoxOnGround& s, const std::vector<uint8_t>& selected) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < selected.size(); ++i) n += !s.box[i] && selected[i];
+  return n;
+}
+
+TEST(ClickGroundPrior, AnObjectOnTheGroundIsSelectedExactlyAndKeepsItsBottom) {
+  const BoxOnGround s = boxOnGround();
+  ASSERT_GT(std::count(s.strip.begin(), s.strip.end(), 1), 50);
+  // The strip uncertain, as ClickGroundPrior marks it: the first click takes the whole box and
+  // may take some of the strip (entering it costs half a click's reach, and the click sits on
+  // the box's top, a metre from its foot), never the ground beyond; the robot's negative click on
+  // that strip gives it back and leaves the box whole, so two clicks give exactly the box.
+  const PointGraph soft = PointGraph::build(s.points, s.region, {}, s.strip);
+  const auto with_prior = robotOnTheBox(soft, s, 5);
+  ASSERT_EQ(with_prior.size(), 2u);
+  EXPECT_EQ(boxMissed(s, with_prior[0]), 0u);
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (with_prior[0][i] && !s.box[i]) EXPECT_TRUE(s.strip[i]) << "ground beyond the strip";
+  }
+  EXPECT_EQ(boxMissed(s, with_prior[1]), 0u);
+  EXPECT_EQ(groundTaken(s, with_prior[1]), 0u);
+  // The strip as plain "not ground" (the box's region): the first click takes it with the box,
+  // and the robot's negative click on it, at the box's foot, takes the box's bottom back.
+  std::vector<uint32_t> hard = s.region;
+  for (uint32_t& r : hard) r = r == 2 ? 0 : r;
+  const auto without = robotOnTheBox(PointGraph::build(s.points, hard), s, 2);
+  ASSERT_EQ(without.size(), 2u);
+  EXPECT_EQ(boxMissed(s, without[0]), 0u);
+  EXPECT_GT(groundTaken(s, without[0]), 50u);
+  EXPECT_GT(boxMissed(s, without[1]), 20u);
+}
+
+TEST(ClickGroundPrior, TheUncertainRegionIsWhatTheUprightStepTookOut) {
+  // Ray-cast: a wall and a car body on the tilted ground with a curb (tests/assist/BeamScene.h).
+  test::BeamScene s;
+  s.top_degrees = -2.f;
+  s.max_range = 60.f;
+  s.azimuths = 2048;
+  const float wall = s.groundHeight(10.f, 0.f), car = s.groundHeight(-15.f, 0.f);
+  s.boxes.push_back({10.f, -3.f, wall - 0.5f, 10.3f, 3.f, wall + 2.f});
+  s.boxes.push_back({-17.f, -1.f, car + 0.25f, -15.f, 1.f, car + 1.5f});
+  const Scan scan = test::scanOf(test::castBeams(s), false);
+  const GroundSegmentation ground = segmentGround(scan);
+  const ClickGroundPrior prior = clickGroundPrior(ground);
+  // Independent: the ground before the upright step (it and the column step after it off)
+  // against the ground with the upright step alone.
+  const auto before =
+      segmentGround(scan, GroundSegmentationOptions().uprightLeanDegrees(0.f).footCell(0.f));
+  const auto after = segmentGround(scan, GroundSegmentationOptions().footCell(0.f));
+  std::size_t uncertain = 0;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const bool cleared = before.is_ground[i] && !after.is_ground[i];
+    ASSERT_EQ(prior.uncertain[i], cleared ? 1 : 0) << i;
+    EXPECT_EQ(prior.region[i], cleared ? 2u : ground.is_ground[i]) << i;
+    uncertain += cleared;
+  }
+  EXPECT_GE(uncertain, 20u);  // the feet of the wall at least
+  // The scan's click graph crosses into the uncertain region at the lower cost, elsewhere
+  // between regions at the full one (costs are length x (1 + 2 bend) <= 3 length, + penalty).
+  const PointGraph g = scanPointGraph(scan);
+  const PointGraphOptions o;
+  for (uint32_t i = 0; i < g.size(); ++i) {
+    for (uint32_t e = g.edgeBegin(i); e < g.edgeEnd(i); ++e) {
+      const uint32_t j = g.target(e);
+      if (prior.region[i] == prior.region[j]) continue;
+      const float penalty =
+          prior.uncertain[i] || prior.uncertain[j] ? o.uncertain_penalty : o.region_penalty;
+      ASSERT_GE(g.cost(e), g.length(e) + penalty - 1e-4f);
+      ASSERT_LE(g.cost(e), 3 * g.length(e) + penalty + 1e-4f);
+    }
+  }
+  // Without the upright step nothing is uncertain and the regions are the ground flag.
+  const auto off =
+      clickGroundPrior(segmentGround(scan, GroundSegmentationOptions().uprightLeanDegrees(0.f)));
+  EXPECT_EQ(std::count(off.uncertain.begin(), off.uncertain.end(), 1), 0);
 }
 
 }  // namespace
