@@ -261,7 +261,9 @@ TEST(ClickGroundPrior, AnObjectOnTheGroundIsSelectedExactlyAndKeepsItsBottom) {
   ASSERT_EQ(with_prior.size(), 2u);
   EXPECT_EQ(boxMissed(s, with_prior[0]), 0u);
   for (std::size_t i = 0; i < s.points.size(); ++i) {
-    if (with_prior[0][i] && !s.box[i]) EXPECT_TRUE(s.strip[i]) << "ground beyond the strip";
+    if (with_prior[0][i] && !s.box[i]) {
+      EXPECT_TRUE(s.strip[i]) << "ground beyond the strip";
+    }
   }
   EXPECT_EQ(boxMissed(s, with_prior[1]), 0u);
   EXPECT_EQ(groundTaken(s, with_prior[1]), 0u);
