@@ -76,6 +76,11 @@ TEST(InteractiveEvalCli, PrintsTheDocumentedKeys) {
   EXPECT_EQ(j["instances"], 33);  // 30 cars and 3 motorcyclists with >= 50 points
   EXPECT_TRUE(j["classes"].contains("car"));
   EXPECT_LE(j["noc_90"].get<double>(), 5.0);
+  // The goals, which the ground prior once missed (0.848 after 5 clicks when the road in
+  // front of the cars joined them; README, click-to-segment). The clicks before the 5th are the
+  // same with --max-clicks 5 as with 20.
+  EXPECT_GE(j["iou_at_5"].get<double>(), 0.85);
+  EXPECT_LE(j["classes"]["car"]["noc_85"].get<double>(), 3.0);
 }
 
 }  // namespace
