@@ -1,6 +1,7 @@
 // `lps status`: review progress of a dataset from its project database (model/workflow):
 // per sequence and per person, every scan with its state, assignee, reviewer and comments
-// (--json), and changes: --set SCAN STATE [--comment], --assign SCAN NAME, --review-by SCAN NAME.
+// (--json), the scan locks of the annotators editing now, and changes: --set SCAN STATE
+// [--comment], --assign SCAN NAME, --review-by SCAN NAME, --unlock SCAN (a stale lock only).
 // The label files are only listed, never opened for writing.
 
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include "app/lps/Subcommands.h"
 #include "model/io/SemanticKittiDataset.h"
 #include "model/workflow/ProjectDatabase.h"
+#include "model/workflow/ScanLockList.h"
+#include "model/workflow/ScanLocks.h"
 #include "model/workflow/UserIdentity.h"
 
 namespace lps::cli {
@@ -26,6 +29,8 @@ struct StatusOptions {
   std::vector<std::string> assign;     // SCAN NAME
   std::vector<std::string> review_by;  // SCAN NAME
   std::string comment;
+  std::string unlock;  // SCAN
+  double stale_after_s = kDefaultStaleLockMs / 1000.0;
   std::string user;
   std::string role = "annotator";
   bool json = false;
@@ -67,10 +72,51 @@ void printCounts(std::ostream& out, const nlohmann::json& counts) {
   }
 }
 
+int64_t staleAfterMs(const StatusOptions& o) {
+  return static_cast<int64_t>(o.stale_after_s * 1000.0);
+}
+
+nlohmann::json lockJson(const ScanLock& lock, int64_t now_ms, int64_t stale_after_ms) {
+  const int64_t silent_ms = now_ms - lock.heartbeat_ms;
+  return {{"user", lock.owner.user},
+          {"host", lock.owner.host},
+          {"pid", lock.owner.pid},
+          {"acquired_ms", lock.acquired_ms},
+          {"heartbeat_ms", lock.heartbeat_ms},
+          {"silent_s", silent_ms / 1000.0},
+          {"stale", silent_ms > stale_after_ms}};
+}
+
+// Clears the lock of a scan whose holder went silent or whose process ended, the way a second
+// studio would take it over (recorded in the history), and lets go at once. A live lock stays.
+Status unlockScan(ProjectDatabase& db, const std::string& scan, const UserIdentity& me,
+                  int64_t stale_after_ms) {
+  auto attempt = acquireScanLock(db, scan, me, stale_after_ms);
+  if (!attempt) return attempt.status();
+  if (!attempt->acquired) {
+    const ScanLock& holder = *attempt->holder;
+    return badInput(scan + " is locked by " + describeLockOwner(holder.owner) +
+                    ", whose last heartbeat was " +
+                    std::to_string((db.now() - holder.heartbeat_ms) / 1000) +
+                    " s ago: a live lock is not cleared (it goes stale after " +
+                    std::to_string(stale_after_ms / 1000) + " s of silence)");
+  }
+  if (auto released = releaseScanLock(db, scan, me); !released) return released;
+  if (attempt->taken_over) {
+    std::cerr << scan << ": cleared the lock of " << describeLockOwner(attempt->taken_over->owner)
+              << " (" << attempt->takeover_reason << ")\n";
+  } else {
+    std::cerr << scan << ": was not locked\n";
+  }
+  return Status::ok();
+}
+
 Status applyChanges(const StatusOptions& o, const std::set<std::string>& known_scans) {
   auto role = projectRoleFromName(o.role);
   if (!role) return badInput("--role must be annotator or reviewer, not '" + o.role + "'");
-  for (const auto* pair : {&o.set, &o.assign, &o.review_by}) {
+  const std::vector<std::string> unlock =
+      o.unlock.empty() ? std::vector<std::string>() : std::vector<std::string>{o.unlock};
+  for (const auto* pair : {&o.set, &o.assign, &o.review_by, &unlock}) {
     if (!pair->empty() && !known_scans.count(pair->front())) {
       return badInput(pair->front() + ": no such scan in " + o.dataset +
                       " (scans are named SEQUENCE/FRAME, e.g. 00/000042)");
@@ -89,6 +135,9 @@ Status applyChanges(const StatusOptions& o, const std::set<std::string>& known_s
   auto db = ProjectDatabase::open(o.db_path);
   if (!db) return db.error();
   const std::string user = o.user.empty() ? systemUserName() : o.user;
+  if (!o.unlock.empty()) {
+    if (auto s = unlockScan(*db, o.unlock, currentIdentity(user), staleAfterMs(o)); !s) return s;
+  }
   if (!o.assign.empty()) {
     if (auto s = db->setAssignee(o.assign[0], o.assign[1], user); !s) return s;
   }
@@ -113,7 +162,8 @@ int runStatus(StatusOptions o) {
   std::set<std::string> known;
   for (const auto& e : entries) known.insert(scanId(e));
 
-  const bool changes = !o.set.empty() || !o.assign.empty() || !o.review_by.empty();
+  const bool changes =
+      !o.set.empty() || !o.assign.empty() || !o.review_by.empty() || !o.unlock.empty();
   if (changes) {
     if (auto s = applyChanges(o, known); !s) return fail(s.error());
   } else if (!o.comment.empty()) {
@@ -124,6 +174,7 @@ int runStatus(StatusOptions o) {
   std::map<std::string, ScanReview> reviews;
   for (const auto& id : known) reviews[id].scan = id;
   std::map<std::string, std::vector<ScanComment>> comments;
+  std::map<std::string, nlohmann::json> locks;
   std::error_code ec;
   const bool have_db = std::filesystem::exists(o.db_path, ec);
   if (have_db) {
@@ -140,6 +191,11 @@ int runStatus(StatusOptions o) {
       auto c = db->comments(r.scan);
       if (!c) return fail(c.error());
       comments[r.scan] = std::move(*c);
+    }
+    auto held = allScanLocks(*db);
+    if (!held) return fail(held.error());
+    for (const ScanLock& lock : *held) {
+      if (known.count(lock.scan)) locks[lock.scan] = lockJson(lock, db->now(), staleAfterMs(o));
     }
   } else {
     warn(o.db_path + ": no project database yet, every scan is to do (--set creates it)");
@@ -164,7 +220,8 @@ int runStatus(StatusOptions o) {
                        {"assignee", optionalJson(r.assignee)},
                        {"reviewer", optionalJson(r.reviewer)},
                        {"seconds_spent", r.seconds_spent},
-                       {"comments", c}});
+                       {"comments", c},
+                       {"lock", locks.count(id) ? locks[id] : nlohmann::json(nullptr)}});
     }
     nlohmann::json sequences = nlohmann::json::object(), people = nlohmann::json::object();
     for (const auto& [name, list] : by_sequence) {
@@ -187,6 +244,12 @@ int runStatus(StatusOptions o) {
     return kSuccess;
   }
   std::cout << "database " << o.db_path << "\n";
+  for (const auto& [scan, lock] : locks) {
+    std::cout << "locked " << scan << " by " << lock["user"].get<std::string>() << " on "
+              << lock["host"].get<std::string>() << " (pid " << lock["pid"] << "), heartbeat "
+              << std::fixed << std::setprecision(0) << lock["silent_s"].get<double>() << " s ago"
+              << (lock["stale"].get<bool>() ? " (stale: --unlock clears it)" : "") << "\n";
+  }
   for (const auto& [name, list] : by_sequence) {
     const auto counts = stateCounts(list);
     const int approved = counts["approved"];
@@ -227,11 +290,17 @@ void addStatusCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--review-by", options->review_by,
                   "SCAN NAME: make NAME the reviewer of SCAN (then only NAME approves/rejects it)")
       ->expected(2);
+  cmd->add_option("--unlock", options->unlock,
+                  "SCAN: clear a stale lock (its holder silent for --stale-after, or its process "
+                  "ended); a live lock is refused");
+  cmd->add_option("--stale-after", options->stale_after_s,
+                  "Seconds of silence after which a lock is stale")
+      ->capture_default_str();
   cmd->add_option("--user", options->user, "Who makes the change (default: $LPS_USER or $USER)");
   cmd->add_option("--role", options->role, "annotator or reviewer")->capture_default_str();
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: `scans` (scan, status, assignee, reviewer, "
-                "seconds_spent, comments), `sequences` and `people` (counts per state)");
+                "seconds_spent, comments, lock), `sequences` and `people` (counts per state)");
 }
 
 }  // namespace lps::cli

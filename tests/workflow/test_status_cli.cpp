@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "model/workflow/ProjectDatabase.h"
+#include "model/workflow/ScanLocks.h"
 #include "tests/support/RunCommand.h"
 #include "tests/workflow/DatasetFiles.h"
 
@@ -105,6 +107,54 @@ TEST(StatusCli, SetAssignReviewAndReportPerSequenceAndPerson) {
       << r.out;
   EXPECT_NE(r.out.find("person alice  2 scans  todo 1  approved 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("person (unassigned)  1 scans  todo 1"), std::string::npos) << r.out;
+}
+
+// Another annotator's studio holds 00/000001: status names the holder; --unlock refuses a live
+// lock and clears it once it counts as stale, through the same takeover a second studio makes.
+TEST(StatusCli, LocksAreListedAndOnlyAStaleOneIsCleared) {
+  test::TempDir dir;
+  writeDataset(dir.path());
+  const std::string d = "'" + dir.path() + "'";
+  const UserIdentity alice{"alice", "other-host", 4242};
+  {
+    auto db = ProjectDatabase::open(dir.file("lps-project.sqlite"));
+    ASSERT_TRUE(db.isOk()) << db.message();
+    auto lock = acquireScanLock(*db, "00/000001", alice);
+    ASSERT_TRUE(lock.isOk() && lock->acquired);
+  }
+  auto r = runStatus(d + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["scans"][0]["lock"].is_null());
+  const auto& lock = j["scans"][1]["lock"];
+  ASSERT_TRUE(lock.is_object()) << j["scans"][1].dump();
+  EXPECT_EQ(lock["user"], "alice");
+  EXPECT_EQ(lock["host"], "other-host");
+  EXPECT_EQ(lock["pid"], 4242);
+  EXPECT_EQ(lock["stale"], false);
+  EXPECT_GE(lock["silent_s"].get<double>(), 0.0);
+
+  r = runStatus(d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("locked 00/000001 by alice on other-host (pid 4242)"), std::string::npos)
+      << r.out;
+
+  r = runStatus(d + " --unlock 00/000001");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("00/000001 is locked by alice on other-host (pid 4242)"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(runStatus(d + " --unlock 07/000001").exit_code, 2);  // no such scan
+
+  // With a stale timeout of 0 s the lock is already stale.
+  r = runStatus(d + " --unlock 00/000001 --stale-after 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("cleared the lock of alice on other-host (pid 4242)"), std::string::npos)
+      << r.err;
+  j = nlohmann::json::parse(runStatus(d + " --json").out);
+  EXPECT_TRUE(j["scans"][1]["lock"].is_null());
+  r = runStatus(d + " --unlock 00/000001");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("00/000001: was not locked"), std::string::npos) << r.err;
 }
 
 TEST(StatusCli, OtherDatabasePathAndBadArguments) {
