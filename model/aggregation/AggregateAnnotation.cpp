@@ -378,6 +378,34 @@ Result<std::vector<std::size_t>> AggregateAnnotation::scansChangedOnDisk() const
   return changed;
 }
 
+Status AggregateAnnotation::keepLabelsOnDisk(const std::vector<std::size_t>& scans) {
+  GroupStep step{kKeepLabelsOnDiskStep, {}};
+  std::string problems;
+  for (std::size_t s : scans) {
+    AnnotationDocument& doc = *documents_[s];
+    const std::size_t before = doc.history().position();
+    const Status status =
+        isScanReadOnly(s)
+            ? badInput(doc.labelPath() + " is read-only in this window (" + read_only_[s] + ")")
+            : doc.keepLabelsOnDisk();
+    if (!status) {
+      // Unlike an edit, no roll back: the scans reloaded already stay in the group step, which
+      // one Undo takes back.
+      problems += (problems.empty() ? "" : "; ") + status.message();
+    } else if (doc.history().position() != before) {
+      step.scans.push_back({s, doc.history().position()});
+    }
+  }
+  if (!step.scans.empty()) {
+    steps_.resize(position_);  // a document step drops that document's redo tail
+    steps_.push_back(std::move(step));
+    ++position_;
+    ++revision_;
+  }
+  if (!problems.empty()) return badInput("not reloaded: " + problems);
+  return Status::ok();
+}
+
 Result<std::string> AggregateAnnotation::saveCopy(std::size_t scan) const {
   const std::string path = mineCopyPath(documents_[scan]->labelPath());
   if (auto s = writeLabelFile(path, documents_[scan]->labels()); !s) return s.error();

@@ -99,6 +99,11 @@ class AggregateAnnotation {
   Result<std::size_t> save(const std::vector<std::size_t>& overwrite = {});
   // Dirty editable scans whose label file changed on disk since it was read or last written.
   Result<std::vector<std::size_t>> scansChangedOnDisk() const;
+  // "Keep theirs" for these scans: each reloads its label file (AnnotationDocument::
+  // keepLabelsOnDisk: their labels, the scan clean), together one group step that undo takes
+  // back. A read-only scan, or one whose file cannot be read, is left as it is and named in the
+  // error; the others are reloaded all the same.
+  Status keepLabelsOnDisk(const std::vector<std::size_t>& scans);
   // Writes the scan's labels to mineCopyPath of its label file (atomic); the scan stays dirty and
   // bound to its own file, which may be shared with other windows. Returns the copy's path.
   Result<std::string> saveCopy(std::size_t scan) const;

@@ -11,6 +11,33 @@
 #include "model/io/PointCloudReaders.h"
 
 namespace lps {
+namespace {
+
+// The provenance saved beside `label_path` when it matches `labels`, else `loaded_as` for the
+// points with a class; `note` says why a provenance file was not used.
+std::vector<Provenance> provenanceOnDisk(const std::string& label_path,
+                                         const PanopticLabels& labels, Provenance loaded_as,
+                                         std::string& note) {
+  if (!label_path.empty()) {
+    auto kept = readProvenanceFile(label_path, labels);
+    if (!kept) note = kept.message() + "; provenance starts from the labels";
+    if (kept && !kept->empty()) return std::move(*kept);  // empty: no provenance file
+  }
+  std::vector<Provenance> provenance(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    provenance[i] = labels.semantic(i) == 0 ? Provenance::kUnlabelled : loaded_as;
+  }
+  return provenance;
+}
+
+// The label file's labels, or every point unlabelled when there is no file.
+Result<PanopticLabels> labelsOnDisk(const std::string& label_path, std::size_t point_count) {
+  std::error_code ec;
+  if (!std::filesystem::exists(label_path, ec)) return PanopticLabels(point_count, 0);
+  return readLabelFile(label_path, point_count);
+}
+
+}  // namespace
 
 Result<AnnotationDocument> AnnotationDocument::create(std::shared_ptr<const Scan> scan,
                                                       PanopticLabels labels, LabelSchema schema,
@@ -27,20 +54,8 @@ Result<AnnotationDocument> AnnotationDocument::create(std::shared_ptr<const Scan
                     " provenance entries for " + std::to_string(labels.size()) + " points");
   }
   std::string provenance_note;
-  if (provenance.empty() && !label_path.empty()) {
-    auto kept = readProvenanceFile(label_path, labels);
-    if (kept) {
-      provenance = std::move(*kept);
-    } else {
-      provenance_note = kept.message() + "; provenance starts from the labels";
-    }
-  }
-  if (provenance.empty()) {
-    provenance.resize(labels.size());
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      provenance[i] = labels.semantic(i) == 0 ? Provenance::kUnlabelled : loaded_as;
-    }
-  }
+  if (provenance.empty())
+    provenance = provenanceOnDisk(label_path, labels, loaded_as, provenance_note);
   AnnotationDocument doc;
   doc.scan_ = std::move(scan);
   doc.schema_ = std::move(schema);
@@ -61,15 +76,9 @@ Result<AnnotationDocument> AnnotationDocument::open(const std::string& scan_path
                                                     LabelSchema schema, Provenance loaded_as) {
   auto scan = readPointCloud(scan_path);
   if (!scan) return scan.error();
-  const std::size_t n = scan->size();
-  PanopticLabels labels(n, 0);
-  std::error_code ec;
-  if (std::filesystem::exists(label_path, ec)) {
-    auto read = readLabelFile(label_path, n);
-    if (!read) return read.error();
-    labels = std::move(*read);
-  }
-  return create(std::make_shared<const Scan>(std::move(*scan)), std::move(labels),
+  auto labels = labelsOnDisk(label_path, scan->size());
+  if (!labels) return labels.error();
+  return create(std::make_shared<const Scan>(std::move(*scan)), std::move(*labels),
                 std::move(schema), label_path, {}, loaded_as);
 }
 
@@ -166,6 +175,42 @@ Status AnnotationDocument::revertToSaved() {
   }
   while (history_.position() > *clean) moveInHistory(false);
   while (history_.position() < *clean) moveInHistory(true);
+  return Status::ok();
+}
+
+Status AnnotationDocument::keepLabelsOnDisk() {
+  if (auto s = checkWritable(); !s) return s;
+  if (label_path_.empty()) return badInput("no label file to read the labels from");
+  auto theirs = labelsOnDisk(label_path_, size());
+  if (!theirs) return theirs.error();
+  std::string note;
+  const std::vector<Provenance> their_provenance =
+      provenanceOnDisk(label_path_, *theirs, Provenance::kGroundTruth, note);
+  LabelDiff diff;
+  for (std::size_t i = 0; i < size(); ++i) {
+    diff.add({static_cast<uint32_t>(i), labels_.raw(i), theirs->raw(i), provenance_[i],
+              their_provenance[i]});
+  }
+  // The label file holds the document's labels from now on: as after a save, the journal of
+  // the edits before has done its job (an undo starts a new one from the file's labels).
+  if (journal_) {
+    autosave_status_ = journal_->remove();
+    journal_.reset();
+  }
+  stroke_has_step_ = false;
+  std::vector<uint32_t> points = diff.points();
+  if (!diff.empty()) {
+    diff.applyForward(labels_, provenance_);
+    history_.record(kKeepLabelsOnDiskStep, std::move(diff), false);
+    ++revision_;
+  }
+  // Stamped after reading: if the file was written again in between, the stamp is of the labels
+  // read, so that the next save sees that write.
+  Result<LabelFileStamp> stamp = stampLabelFile(label_path_);
+  disk_stamp_ = stamp ? *stamp : LabelFileStamp{};
+  noteLabelsWereRead(*theirs);
+  history_.markClean();
+  notify(DocumentChange::Kind::kEdit, std::move(points));
   return Status::ok();
 }
 

@@ -42,6 +42,9 @@ struct SplitPlane {
   float offset = 0.f;
 };
 
+// The undo step keepLabelsOnDisk makes ("Undo Reload labels from disk").
+inline constexpr char kKeepLabelsOnDiskStep[] = "Reload labels from disk";
+
 struct DocumentChange {
   enum class Kind { kEdit, kUndo, kRedo, kRecovered, kSaved };
   Kind kind = Kind::kEdit;
@@ -151,6 +154,13 @@ class AnnotationDocument {
   // "Discard" of a document another window shows too. Fails, changing nothing, when those labels
   // can no longer be reached through the history.
   Status revertToSaved();
+  // "Keep theirs": the labels now in the label file (another annotator's save; every point
+  // unlabelled when the file went away) replace the document's as one undo step named
+  // kKeepLabelsOnDiskStep, with the provenance saved beside them when it fits (else ground
+  // truth), and the document counts as saved with that file (clean, stamped, journal removed).
+  // Undoing the step brings the edits back as unsaved edits over their file: having seen their
+  // labels, the next save then replaces them without asking again. Refused when read-only.
+  Status keepLabelsOnDisk();
   // Whether the label file differs from what the document read or last wrote there.
   Result<bool> labelFileChangedOnDisk() const;
   // The labels the document starts from were read from its label file earlier (a cached scan):

@@ -355,5 +355,37 @@ TEST_F(AggregateEditing, SaveLeavesAFileChangedOnDiskSinceItWasRead) {
   EXPECT_FALSE(group_->isDirty());
 }
 
+// Keep theirs over the window: the changed scan takes its file's labels point by point, as one
+// group step that undo takes back; the other edited scans save as usual.
+TEST_F(AggregateEditing, KeepTheirsReloadsTheChangedScanAsOneGroupStep) {
+  const auto selection = aggregateInBox({{4.0, -4.0, -3.0}, {14.0, 4.0, 0.5}});
+  ASSERT_TRUE(group_->assignClass(selection, 72));
+  ASSERT_GE(group_->dirtyScans().size(), 2u);
+  const PanopticLabels mine = group_->document(2).labels();
+  PanopticLabels theirs = original_[2];
+  for (std::size_t i = 0; i < theirs.size(); i += 3) theirs.set(i, PanopticLabels::compose(48, 0));
+  ASSERT_TRUE(writeLabelFile(sim.labelPath(kFirst + 2), theirs));
+  ASSERT_EQ(*group_->scansChangedOnDisk(), (std::vector<std::size_t>{2}));
+
+  ASSERT_TRUE(group_->keepLabelsOnDisk({2}));
+  EXPECT_EQ(group_->undoName(), kKeepLabelsOnDiskStep);
+  ASSERT_EQ(group_->document(2).size(), theirs.size());
+  for (std::size_t i = 0; i < theirs.size(); ++i) {
+    ASSERT_EQ(group_->document(2).labels().raw(i), theirs.raw(i)) << "point " << i;
+  }
+  EXPECT_FALSE(group_->document(2).isDirty());
+  auto saved = group_->save();
+  ASSERT_TRUE(saved) << saved.message();
+  for (std::size_t s = 0; s < aggregate_->scanCount(); ++s) {
+    EXPECT_EQ(*readLabelFile(sim.labelPath(kFirst + s)), group_->document(s).labels()) << s;
+  }
+  EXPECT_EQ(*readLabelFile(sim.labelPath(kFirst + 2)), theirs);
+
+  // Undo of the group step: this window's edits of scan 2 again, unsaved.
+  ASSERT_TRUE(group_->undo());
+  EXPECT_EQ(group_->document(2).labels(), mine);
+  EXPECT_EQ(group_->dirtyScans(), (std::vector<std::size_t>{2}));
+}
+
 }  // namespace
 }  // namespace lps
