@@ -25,6 +25,10 @@ Status HeldScanLocks::heartbeat(const std::string& scan) {
   return heartbeatScanLock(*db_, scan, me_);
 }
 
+Result<std::optional<ScanLock>> HeldScanLocks::liveHolder(const std::string& scan) const {
+  return liveScanLockHolder(*db_, scan, me_, stale_after_ms_);
+}
+
 int HeldScanLocks::holds(const std::string& scan) const {
   const auto it = holds_.find(scan);
   return it == holds_.end() ? 0 : it->second;

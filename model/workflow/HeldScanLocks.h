@@ -36,6 +36,8 @@ class HeldScanLocks {
   Status release(const std::string& scan);
   // Refreshes the heartbeat; fails when the lock is no longer this process's (taken over).
   Status heartbeat(const std::string& scan);
+  // Who would refuse this process the scan now (liveScanLockHolder); nothing when it is free.
+  Result<std::optional<ScanLock>> liveHolder(const std::string& scan) const;
   // How many holders this process has for the scan.
   int holds(const std::string& scan) const;
   std::vector<std::string> heldScans() const;

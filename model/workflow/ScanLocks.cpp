@@ -24,6 +24,18 @@ Result<std::optional<ScanLock>> readLock(const SqliteConnection& connection,
   return std::optional<ScanLock>(lock);
 }
 
+// Why `me` may take `held` over at `now`; empty while its holder is alive.
+std::string takeoverReason(const ScanLock& held, const UserIdentity& me, int64_t now,
+                           int64_t stale_after_ms) {
+  if (held.owner.host == me.host && !processIsRunning(held.owner.pid)) {
+    return "its process has ended";
+  }
+  if (now - held.heartbeat_ms > stale_after_ms) {
+    return "silent for " + std::to_string((now - held.heartbeat_ms) / 1000) + " s";
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string describeLockOwner(const UserIdentity& owner) {
@@ -45,15 +57,12 @@ Result<ScanLockAttempt> acquireScanLock(ProjectDatabase& db, const std::string& 
     if (sameOwner(held.owner, me)) {
       acquired_ms = held.acquired_ms;
     } else {
-      const bool ended = held.owner.host == me.host && !processIsRunning(held.owner.pid);
-      if (!ended && now - held.heartbeat_ms <= stale_after_ms) {
+      attempt.takeover_reason = takeoverReason(held, me, now, stale_after_ms);
+      if (attempt.takeover_reason.empty()) {
         attempt.holder = held;
         return attempt;  // the transaction rolls back: nothing was written
       }
       attempt.taken_over = held;
-      attempt.takeover_reason =
-          ended ? "its process has ended"
-                : "silent for " + std::to_string((now - held.heartbeat_ms) / 1000) + " s";
       const std::string detail =
           "from " + describeLockOwner(held.owner) + ", " + attempt.takeover_reason;
       if (auto s = db.recordEvent(scan, me.user, "lock_taken_over", detail); !s) return s.error();
@@ -111,6 +120,18 @@ Status releaseScanLock(ProjectDatabase& db, const std::string& scan, const UserI
       .bind(3, me.host)
       .bind(4, me.pid)
       .run("cannot release the lock of " + scan);
+}
+
+Result<std::optional<ScanLock>> liveScanLockHolder(const ProjectDatabase& db,
+                                                   const std::string& scan, const UserIdentity& me,
+                                                   int64_t stale_after_ms) {
+  auto held = readLock(db.connection(), scan);
+  if (!held) return held.error();
+  if (!*held || sameOwner((*held)->owner, me) ||
+      !takeoverReason(**held, me, db.now(), stale_after_ms).empty()) {
+    return std::optional<ScanLock>();
+  }
+  return held;
 }
 
 Result<std::optional<ScanLock>> scanLockHolder(const ProjectDatabase& db, const std::string& scan) {

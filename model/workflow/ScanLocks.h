@@ -46,6 +46,12 @@ Result<ScanLockAttempt> acquireScanLock(ProjectDatabase& db, const std::string& 
 Status heartbeatScanLock(ProjectDatabase& db, const std::string& scan, const UserIdentity& me);
 // Drops the lock when `me` holds it (nothing happens otherwise).
 Status releaseScanLock(ProjectDatabase& db, const std::string& scan, const UserIdentity& me);
+// The holder that would refuse `me` the scan now (acquireScanLock's rule: another owner, alive
+// and not stale), without writing; nothing when `me` could take it (free, its own, or stale).
+// For a read-only window to tell its user that the scan is free now.
+Result<std::optional<ScanLock>> liveScanLockHolder(const ProjectDatabase& db,
+                                                   const std::string& scan, const UserIdentity& me,
+                                                   int64_t stale_after_ms = kDefaultStaleLockMs);
 Result<std::optional<ScanLock>> scanLockHolder(const ProjectDatabase& db, const std::string& scan);
 
 }  // namespace lps

@@ -1,7 +1,8 @@
 // The counted scan locks of one process (model/workflow/HeldScanLocks): the main window and the
 // aggregated window of one studio share one lock row per scan, which goes only with the last
 // holder; another identity is refused meanwhile; a lock taken over is not counted and its old
-// holder's release leaves the new holder's row alone.
+// holder's release leaves the new holder's row alone; a read-only window asking whether a scan
+// is free now gets acquire's answer without writing.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -97,6 +98,44 @@ TEST(HeldScanLocks, ALockTakenOverIsNotCountedAndTheOldHoldersReleaseKeepsTheNew
   ASSERT_TRUE(bob.release("00/000003"));
   EXPECT_EQ(bob.holds("00/000003"), 0);
   EXPECT_EQ(holderOf(path, "00/000003")->owner.user, "rita");
+}
+
+// liveHolder says what acquire would, and writes nothing: bob alive blocks, bob released or
+// silent past the timeout does not, and neither does this process's own row.
+TEST(HeldScanLocks, TheLiveHolderIsWhoWouldRefuseTheLockNow) {
+  test::TempDir dir;
+  const std::string path = dir.file("lps-project.sqlite");
+  auto now = std::make_shared<int64_t>(1'700'000'000'000);
+  const WorkflowClock clock = [now] { return *now; };
+  HeldScanLocks bob(openShared(path, clock), bobElsewhere());
+  HeldScanLocks mine(openShared(path, clock), currentIdentity("rita"));
+  const auto live = [&mine](const std::string& scan) {
+    auto holder = mine.liveHolder(scan);
+    EXPECT_TRUE(holder.isOk()) << holder.message();
+    return holder.isOk() ? *holder : std::nullopt;
+  };
+
+  EXPECT_FALSE(live("00/000001")) << "nobody holds it";
+  ASSERT_TRUE(bob.acquire("00/000001")->acquired);
+  ASSERT_TRUE(live("00/000001"));
+  EXPECT_EQ(live("00/000001")->owner.user, "bob");
+  EXPECT_FALSE(mine.acquire("00/000001")->acquired);
+
+  // Silent exactly the timeout: still bob's; one millisecond more: free, and acquire agrees.
+  *now += kDefaultStaleLockMs;
+  EXPECT_TRUE(live("00/000001"));
+  EXPECT_FALSE(mine.acquire("00/000001")->acquired);
+  *now += 1;
+  EXPECT_FALSE(live("00/000001"));
+  EXPECT_EQ(holderOf(path, "00/000001")->owner.user, "bob") << "asking wrote nothing";
+  EXPECT_TRUE(mine.acquire("00/000001")->acquired);
+  EXPECT_FALSE(live("00/000001")) << "its own row";
+
+  // Released: free.
+  ASSERT_TRUE(bob.acquire("00/000002")->acquired);
+  EXPECT_TRUE(live("00/000002"));
+  ASSERT_TRUE(bob.release("00/000002"));
+  EXPECT_FALSE(live("00/000002"));
 }
 
 }  // namespace
