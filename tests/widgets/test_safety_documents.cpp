@@ -1,7 +1,8 @@
 // One scan's labels between the main window and the aggregation window, and label files changed
 // on disk: the exact scenario of issue 19 (edit and save in the aggregation window, close it,
 // edit the same scan in the main window, save: the aggregation's edits are kept), and a file
-// changed by someone else before a save (refused, kept as theirs, or saved as a copy).
+// changed by someone else before a save (refused, kept as theirs, or saved as a copy), in the
+// main window and in the aggregation window.
 
 #include <gtest/gtest.h>
 
@@ -299,6 +300,71 @@ TEST(StudioDocuments, OverwriteReplacesTheirFileWithTheEdits) {
   const std::vector<uint32_t> mine = data.window->editing()->document()->labels().values();
   ASSERT_TRUE(data.window->session()->saveLabels());
   EXPECT_EQ(readLabels(data.label_path).values(), mine);
+}
+
+// Keep theirs in the aggregation window (issue 20): while the window holds edits of scans 0-2,
+// another annotator saves scan 1 behind its back. Save with the answer "theirs" reloads scan 1
+// only: its labels in the window are the file's point by point (and in the main window, which
+// shares the document), scans 0 and 2 are saved with the edits, and Undo brings back the edits
+// of scan 1 that were dropped.
+TEST(StudioDocuments, AggregationKeepTheirsReloadsTheChangedScanAndSavesTheOthers) {
+  LPS_REQUIRE_DISPLAY();
+  LPS_REQUIRE_RUN_DATA();
+  test::TempDir dir;
+  test::copyRunScans(dir, 3);
+  const auto label_path = [&dir](int frame) {
+    return dir.file("sequences/00/labels/" + test::frameName(frame) + ".label");
+  };
+  std::vector<PanopticLabels> read;
+  for (int s = 0; s < 3; ++s) read.push_back(readLabels(label_path(s)));
+  auto window = test::openStudio(
+      dir.path(), StudioOptions().diskChangeAnswer("theirs").unsavedAnswer("discard"));
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(aggregate));
+  QApplication::sendPostedEvents();
+  QApplication::processEvents();
+  aggregate->view()->renderNow();
+  aggregate->setVisibleOnly(false);  // a box through all depths: points of every scan
+  aggregate->setCurrentClass(70);    // vegetation
+  test::dragAggregateBox(*aggregate, aggregate->view()->rect().adjusted(2, 2, -2, -2));
+  const AggregateAnnotation* annotation = aggregate->annotation();
+  ASSERT_EQ(annotation->dirtyScans(), (std::vector<std::size_t>{0, 1, 2}));
+  const PanopticLabels mine = annotation->document(1).labels();
+
+  // The second writer: scan 1 as read, every fifth point a pole.
+  PanopticLabels theirs = read[1];
+  for (std::size_t i = 0; i < theirs.size(); i += 5) theirs.set(i, PanopticLabels::compose(80, 0));
+  ASSERT_TRUE(writeLabelFile(label_path(1), theirs));
+  ASSERT_NE(mine.values(), theirs.values());
+  auto saved = aggregate->save();
+  ASSERT_TRUE(saved) << saved.message();
+  EXPECT_EQ(*saved, 2u);
+
+  const AnnotationDocument& reloaded = annotation->document(1);
+  ASSERT_EQ(reloaded.size(), theirs.size());
+  for (std::size_t i = 0; i < theirs.size(); ++i) {
+    ASSERT_EQ(reloaded.labels().raw(i), theirs.raw(i)) << "point " << i;
+  }
+  EXPECT_FALSE(reloaded.isDirty());
+  EXPECT_EQ(readLabels(label_path(1)).values(), theirs.values()) << "their file untouched";
+  for (int s : {0, 2}) {
+    const PanopticLabels on_disk = readLabels(label_path(s));
+    EXPECT_EQ(on_disk.values(), annotation->document(s).labels().values()) << "scan " << s;
+    EXPECT_NE(on_disk.values(), read[s].values()) << "scan " << s << " holds the edits";
+  }
+
+  // The main window shares the document: scan 1 shows their labels there, not marked edited.
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  EXPECT_EQ(window->editing()->document()->labels().values(), theirs.values());
+  EXPECT_FALSE(window->catalogue()->state(1).edited);
+
+  // Keep theirs is one undo step of the aggregation window.
+  ASSERT_TRUE(aggregate->undo());
+  EXPECT_EQ(annotation->document(1).labels().values(), mine.values());
+  EXPECT_TRUE(window->catalogue()->state(1).edited);
 }
 
 }  // namespace

@@ -85,6 +85,10 @@ AggregateWindow::AggregateWindow(LabelSchema schema, AggregateWindowOptions opti
   banner_label_ = new QLabel(banner_);
   banner_label_->setStyleSheet("QLabel { background: #f6d155; padding: 4px; }");
   banner_->addWidget(banner_label_);
+  retry_ = banner_->addAction(tr("Try again"));
+  retry_->setObjectName("aggregate-retry-locks");
+  retry_->setToolTip(tr("Ask again for the locks of the read-only scans"));
+  connect(retry_, &QAction::triggered, this, [this] { retryLocks(); });
   addToolBarBreak(Qt::TopToolBarArea);
   addToolBar(Qt::TopToolBarArea, banner_);
   banner_->hide();
@@ -552,13 +556,33 @@ QString AggregateWindow::askAboutDiskChanges(const std::vector<std::size_t>& sca
                      "or program saved them). Saving now would replace those labels.")
                       .arg(names.join(", ")),
                   QMessageBox::Cancel, this);
+  // The main window's three answers; the other edited scans are saved whichever is chosen.
+  QPushButton* theirs =
+      box.addButton(tr("Keep theirs (reload, drop these edits)"), QMessageBox::DestructiveRole);
   QPushButton* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
   QPushButton* copy = box.addButton(tr("Save copies (.mine.label)"), QMessageBox::ActionRole);
   box.setDefaultButton(copy);
   box.exec();
-  return box.clickedButton() == overwrite ? "overwrite"
-         : box.clickedButton() == copy    ? "copy"
-                                          : "cancel";
+  return box.clickedButton() == theirs      ? "theirs"
+         : box.clickedButton() == overwrite ? "overwrite"
+         : box.clickedButton() == copy      ? "copy"
+                                            : "cancel";
+}
+
+Status AggregateWindow::reloadFromDisk(const std::vector<std::size_t>& scans) {
+  const Status reloaded = annotation_->keepLabelsOnDisk(scans);
+  QStringList paths;
+  for (std::size_t s : scans) {
+    const AnnotationDocument& doc = annotation_->document(s);
+    Result<bool> changed = doc.labelFileChangedOnDisk();
+    if (!doc.isDirty() && changed && !*changed) {
+      paths << QString::fromStdString(doc.labelPath());
+    }
+  }
+  recolour();
+  updateActions();
+  if (!paths.isEmpty()) emit labelFilesReloaded(paths);
+  return reloaded;
 }
 
 Result<std::size_t> AggregateWindow::save() {
@@ -568,8 +592,14 @@ Result<std::size_t> AggregateWindow::save() {
   if (!changed) return changed.error();
   std::vector<std::size_t> overwrite;
   QStringList copies;
+  Status reloaded;
+  std::vector<std::size_t> kept;  // reloaded, not written
   if (!changed->empty()) {
     const QString answer = askAboutDiskChanges(*changed);
+    if (answer == "theirs") {
+      reloaded = reloadFromDisk(*changed);
+      kept = *changed;
+    }
     if (answer == "overwrite") overwrite = *changed;
     if (answer == "copy") {
       for (std::size_t s : *changed) {
@@ -580,6 +610,9 @@ Result<std::size_t> AggregateWindow::save() {
     }
   }
   auto saved = annotation_->save(overwrite);
+  if (!reloaded) {
+    saved = badInput(reloaded.message() + (saved ? "" : "; " + saved.message()));
+  }
   if (!copies.isEmpty() && !saved) {
     // The changed files were refused as expected; say where their edits went.
     saved = badInput(saved.message() + "; the edits of those scans were saved to " +
@@ -591,6 +624,7 @@ Result<std::size_t> AggregateWindow::save() {
   QStringList written;
   for (std::size_t scan : dirty) {
     if (std::find(still_dirty.begin(), still_dirty.end(), scan) != still_dirty.end()) continue;
+    if (std::find(kept.begin(), kept.end(), scan) != kept.end()) continue;
     written << QString::fromStdString(annotation_->document(scan).labelPath());
   }
   if (!written.isEmpty()) emit labelFilesSaved(written);
@@ -626,6 +660,7 @@ QString AggregateWindow::lockScans() {
   const std::size_t count = aggregate_->scanCount();
   scan_names_.assign(count, std::string());
   holds_lock_.assign(count, false);
+  lock_free_.assign(count, false);
   for (std::size_t s = 0; s < count; ++s) scan_names_[s] = scanName(aggregate_->entry(s));
   locks_ = options_.locks;
   const std::string db_path = ProjectDatabase::defaultPath(dataset_root_.toStdString());
@@ -643,32 +678,67 @@ QString AggregateWindow::lockScans() {
   if (!locks_) return {};
   QStringList notes;
   for (std::size_t s = 0; s < count; ++s) {
-    auto attempt = locks_->acquire(scan_names_[s]);
-    if (!attempt) {
-      // As in the main window: a database error leaves the scan editable and says so.
-      notes << QString::fromStdString(attempt.message());
-    } else if (!attempt->acquired) {
-      annotation_->setScanReadOnly(s, "held by " + describeLockOwner(attempt->holder->owner));
-    } else {
-      holds_lock_[s] = true;
-      if (attempt->taken_over) {
-        notes << tr("took over the lock of %1 from %2 (%3)")
-                     .arg(QString::fromStdString(scan_names_[s]),
-                          QString::fromStdString(describeLockOwner(attempt->taken_over->owner)),
-                          QString::fromStdString(attempt->takeover_reason));
-      }
-    }
+    const QString note = lockScan(s);
+    if (!note.isEmpty()) notes << note;
   }
-  if (std::find(holds_lock_.begin(), holds_lock_.end(), true) != holds_lock_.end()) {
-    heartbeat_->start();
-  }
+  // Beats the locks held and asks after the scans held elsewhere.
+  heartbeat_->start();
   showReadOnlyBanner();
   return notes.join("; ");
 }
 
+QString AggregateWindow::lockScan(std::size_t s) {
+  auto attempt = locks_->acquire(scan_names_[s]);
+  // As in the main window: a database error leaves the scan editable and says so.
+  if (!attempt) return QString::fromStdString(attempt.message());
+  lock_free_[s] = false;
+  if (!attempt->acquired) {
+    annotation_->setScanReadOnly(s, "held by " + describeLockOwner(attempt->holder->owner));
+    return {};
+  }
+  holds_lock_[s] = true;
+  annotation_->setScanReadOnly(s, {});
+  if (!attempt->taken_over) return {};
+  return tr("took over the lock of %1 from %2 (%3)")
+      .arg(QString::fromStdString(scan_names_[s]),
+           QString::fromStdString(describeLockOwner(attempt->taken_over->owner)),
+           QString::fromStdString(attempt->takeover_reason));
+}
+
+std::size_t AggregateWindow::retryLocks() {
+  if (!annotation_ || !locks_) return 0;
+  QStringList notes;
+  std::vector<std::size_t> taken, reload;
+  for (std::size_t s : annotation_->readOnlyScans()) {
+    if (holds_lock_[s]) continue;
+    const QString note = lockScan(s);
+    if (!note.isEmpty()) notes << note;
+    if (!holds_lock_[s]) continue;
+    taken.push_back(s);
+    // Read-only here, the scan has no edits of this window, unless a heartbeat lost its lock
+    // after edits: those stay, and their save asks about the file as usual.
+    const AnnotationDocument& doc = annotation_->document(s);
+    Result<bool> changed = doc.labelFileChangedOnDisk();
+    if (!changed) notes << QString::fromStdString(changed.message());
+    if (!doc.isDirty() && changed && *changed) reload.push_back(s);
+  }
+  if (!reload.empty()) {
+    if (Status s = reloadFromDisk(reload); !s) notes << QString::fromStdString(s.message());
+  }
+  showReadOnlyBanner();
+  recolour();
+  updateActions();
+  const QString done = taken.empty() ? tr("The read-only scans are still held")
+                                     : tr("%1 scans editable again").arg(taken.size());
+  status_->setText(notes.isEmpty() ? done : done + " - " + notes.join("; "));
+  return taken.size();
+}
+
+void AggregateWindow::setHeartbeatIntervalMs(int ms) { heartbeat_->setInterval(ms); }
+
 void AggregateWindow::heartbeatLocks() {
   if (!locks_ || !annotation_) return;
-  bool lost = false;
+  bool changed = false;
   for (std::size_t s = 0; s < holds_lock_.size(); ++s) {
     if (!holds_lock_[s]) continue;
     if (Status beat = locks_->heartbeat(scan_names_[s]); !beat) {
@@ -677,10 +747,18 @@ void AggregateWindow::heartbeatLocks() {
       (void)locks_->release(scan_names_[s]);
       holds_lock_[s] = false;
       annotation_->setScanReadOnly(s, beat.message());
-      lost = true;
+      changed = true;
     }
   }
-  if (!lost) return;
+  for (std::size_t s : annotation_->readOnlyScans()) {
+    if (holds_lock_[s]) continue;
+    auto holder = locks_->liveHolder(scan_names_[s]);
+    if (!holder) continue;  // asked again at the next beat
+    const bool free = !*holder;
+    changed = changed || free != lock_free_[s];
+    lock_free_[s] = free;
+  }
+  if (!changed) return;
   showReadOnlyBanner();
   updateActions();
   recolour();
@@ -707,18 +785,22 @@ std::vector<std::string> AggregateWindow::lockedScans() const {
 }
 
 void AggregateWindow::showReadOnlyBanner() {
-  QStringList held;
+  QStringList held, free;
   if (annotation_) {
     for (std::size_t s : annotation_->readOnlyScans()) {
-      held << tr("%1 (%2)").arg(QString::fromStdString(scanName(aggregate_->entry(s))),
-                                QString::fromStdString(annotation_->readOnlyReason(s)));
+      const QString name = QString::fromStdString(scanName(aggregate_->entry(s)));
+      held << tr("%1 (%2)").arg(name, QString::fromStdString(annotation_->readOnlyReason(s)));
+      if (s < lock_free_.size() && lock_free_[s]) free << name;
     }
   }
-  banner_label_->setText(
-      held.isEmpty() ? QString()
-                     : tr("Read-only here: %1. Strokes and tools leave their points alone and "
-                          "Save does not write them.")
-                           .arg(held.join(", ")));
+  QString text;
+  if (!held.isEmpty()) {
+    text = tr("Read-only here: %1. Strokes and tools leave their points alone and Save does not "
+              "write them.")
+               .arg(held.join(", "));
+  }
+  if (!free.isEmpty()) text += tr(" Free now: %1 (Try again to edit).").arg(free.join(", "));
+  banner_label_->setText(text);
   banner_->setVisible(!held.isEmpty());
 }
 

@@ -17,7 +17,10 @@
 // window takes the lock of every scan it loads, under the main window's identity and counts when
 // it shares them, beats their heartbeats while open and gives them back on closing. A scan
 // another process holds stays read-only here: strokes and tools skip its points, a banner names
-// it and its holder, and Save never writes it.
+// it and its holder, and Save never writes it. While the window is open each heartbeat also asks
+// whether such a scan is free now (its holder let go or went silent) and the banner says so; its
+// "Try again" takes the locks it can get, and a scan taken without edits here reloads the labels
+// its holder saved meanwhile.
 
 #include <QComboBox>
 #include <QFutureWatcher>
@@ -49,8 +52,10 @@ struct AggregateWindowOptions {
   // Answer to "save changes?" on close ("save", "discard", "cancel"; empty = ask). Discard
   // undoes this window's edits (the documents may be shared).
   QString unsaved_answer;
-  // Answer to "label files changed on disk since they were read" at a save ("overwrite",
-  // "copy": write NNNNNN.mine.label beside them, "cancel": leave them unsaved; empty = ask).
+  // Answer to "label files changed on disk since they were read" at a save ("theirs": reload
+  // those files, dropping this window's edits of them (one undo step), "overwrite", "copy":
+  // write NNNNNN.mine.label beside them, "cancel": leave them unsaved; empty = ask). The other
+  // edited scans are saved whatever the answer.
   QString disk_change_answer;
   AggregateWindowOptions& diskChangeAnswer(const QString& v) {
     disk_change_answer = v;
@@ -143,7 +148,8 @@ class AggregateWindow : public QMainWindow {
   Status undo();
   Status redo();
   // Writes every edited scan it may write. Label files changed on disk since they were read
-  // are replaced, copied beside or left as the user answers (never silently overwritten).
+  // are reloaded (keep theirs), replaced, copied beside or left as the user answers (never
+  // silently overwritten).
   Result<std::size_t> save();
   Result<std::size_t> linkInstances();
   QAction* closeAction() const { return close_; }  // Ctrl+W, Esc
@@ -152,6 +158,13 @@ class AggregateWindow : public QMainWindow {
   QString readOnlyText() const;
   // "NN/NNNNNN" of the scans whose locks this window holds.
   std::vector<std::string> lockedScans() const;
+  // "Try again" on the banner: asks again for the lock of every read-only scan; a scan taken
+  // becomes editable and, when it has no edits here, reloads its label file if that changed.
+  // Returns how many scans became editable.
+  std::size_t retryLocks();
+  QAction* retryLocksAction() const { return retry_; }
+  // How often locks are beaten and read-only scans asked after (default kDefaultHeartbeatMs).
+  void setHeartbeatIntervalMs(int ms);
 
  signals:
   void loaded(bool ok, QString message);
@@ -159,6 +172,9 @@ class AggregateWindow : public QMainWindow {
   void edited();
   // After a save: the label files written (each scan's .label path).
   void labelFilesSaved(QStringList label_paths);
+  // Scans whose labels were reloaded from their label files (keep theirs, a lock taken again):
+  // the documents hold the files' labels now.
+  void labelFilesReloaded(QStringList label_paths);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -185,10 +201,16 @@ class AggregateWindow : public QMainWindow {
   // Takes the lock of every scan of the loaded window; scans held elsewhere become read-only.
   // Returns what the user should know (takeovers, a database error), empty when nothing.
   QString lockScans();
+  // Asks for the lock of window scan `s`: held, or read-only naming the holder. Returns what the
+  // user should know (a takeover, a database error), empty when nothing.
+  QString lockScan(std::size_t s);
   void heartbeatLocks();
+  // The scans reloaded (AggregateAnnotation::keepLabelsOnDisk): recoloured, and the main window
+  // told. Returns the error of the scans that could not be.
+  Status reloadFromDisk(const std::vector<std::size_t>& scans);
   void releaseLocks();
   void showReadOnlyBanner();
-  // "overwrite", "copy" or "cancel" for these changed label files.
+  // "theirs", "overwrite", "copy" or "cancel" for these changed label files.
   QString askAboutDiskChanges(const std::vector<std::size_t>& scans);
 
   LabelSchema schema_;
@@ -223,9 +245,11 @@ class AggregateWindow : public QMainWindow {
   std::shared_ptr<HeldScanLocks> locks_;
   std::vector<std::string> scan_names_;  // per window scan, "NN/NNNNNN"
   std::vector<bool> holds_lock_;         // per window scan
+  std::vector<bool> lock_free_;          // per window scan: read-only, but nobody holds it now
   QTimer* heartbeat_ = nullptr;
   QToolBar* banner_ = nullptr;
   QLabel* banner_label_ = nullptr;
+  QAction* retry_ = nullptr;
 
   QFutureWatcher<std::shared_ptr<Loaded>> watcher_;
   std::unique_ptr<SequenceAggregate> aggregate_;

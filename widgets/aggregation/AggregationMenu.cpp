@@ -42,19 +42,21 @@ void openAggregate(MainWindow* window) {
   const ScanRange range = windowStartingAt(index, static_cast<std::size_t>(size), count);
   // The main window's documents and scan locks are shared (one lock row per scan of this
   // process, counted per window), strokes start with its palette's class, and the
-  // unsaved-changes question gets the main window's scripted answer (LPS_STUDIO_UNSAVED).
+  // unsaved-changes and changed-on-disk questions get the main window's scripted answers.
   ProjectReview* review = ProjectReview::of(window);
   const StudioOptions& studio = window->options();
-  const QString unsaved = studio.unsaved_answer.isEmpty() && !studio.error_dialogs
-                              ? QString("cancel")  // nobody to ask: keep the edits
-                              : studio.unsaved_answer;
+  // Without dialogs nobody can be asked: keep the edits, write nothing.
+  const auto scripted = [&studio](const QString& answer) {
+    return answer.isEmpty() && !studio.error_dialogs ? QString("cancel") : answer;
+  };
   auto* aggregate =
       new AggregateWindow(window->schema(),
                           AggregateWindowOptions()
                               .registryToShare(window->session()->registry())
                               .scanLocks(review ? review->scanLocks() : nullptr)
                               .startClass(window->session()->palette()->currentClass())
-                              .unsavedAnswer(unsaved),
+                              .unsavedAnswer(scripted(studio.unsaved_answer))
+                              .diskChangeAnswer(scripted(studio.disk_change_answer)),
                           window);
   aggregate->setObjectName("AggregateWindow");
   aggregate->setWindowFlag(Qt::Window);
@@ -62,6 +64,8 @@ void openAggregate(MainWindow* window) {
   // Scans saved here are edited scans of the dataset: Export includes them.
   QObject::connect(aggregate, &AggregateWindow::labelFilesSaved, window->session(),
                    &EditingSession::noteSavedLabelFiles);
+  QObject::connect(aggregate, &AggregateWindow::labelFilesReloaded, window->session(),
+                   &EditingSession::noteReloadedLabelFiles);
   aggregate->show();
   aggregate->openWindow(QString::fromStdString(catalogue->path()),
                         QString::fromStdString(current.sequence), range.first, range.last);

@@ -76,6 +76,14 @@ class EditingSession : public QObject {
   // Label files of dataset scans saved by another window (the aggregation window): they are
   // edited scans for Export. Paths that are no scan's label file are ignored.
   void noteSavedLabelFiles(const QStringList& label_paths);
+  // Label files another window reloaded into their shared documents (keep theirs there): the
+  // cache follows them, as after noteSavedLabelFiles, without counting them as saved edits.
+  void noteReloadedLabelFiles(const QStringList& label_paths);
+  // "Keep theirs" on the scan on screen: its document takes the labels in its label file
+  // (AnnotationDocument::keepLabelsOnDisk, one undo step; other windows sharing the document
+  // follow) and the cache holds them. Also after a lock taken again (ProjectReview::retryLock).
+  // False when refused (reported).
+  bool keepLabelsOnDisk();
   // Re-reads scan `index`'s label file into the cache, and into the views and a fresh document
   // when it is the scan on screen (its unsaved edits and journal are dropped).
   void reloadLabelsFromDisk(int index);
@@ -102,6 +110,12 @@ class EditingSession : public QObject {
   // Another window edited a shared document: the navigator marks its scan edited.
   void onSharedDocumentChanged(const std::string& label_path, const DocumentChange& change);
   int indexOfLabelFile(const std::string& label_path) const;
+  // Scan `index` follows its label file `label_path` after another window wrote or reloaded it:
+  // the scan on screen's cache takes its document's labels, other cached scans re-read it.
+  void followLabelFile(int index, const std::string& label_path);
+  // The cache of the scan on screen takes its document's labels (shown when the user comes
+  // back to it).
+  void cacheDocumentLabels();
 
   MainWindow* window_;
   std::shared_ptr<AnnotationRegistry> registry_ = std::make_shared<AnnotationRegistry>();

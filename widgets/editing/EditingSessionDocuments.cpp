@@ -110,8 +110,9 @@ bool EditingSession::saveLabels() {
     const QString path = QString::fromStdString(current_doc->labelPath());
     const QString answer = askAboutDiskChange(path);
     if (answer == "theirs") {
-      reloadLabelsFromDisk(window_->currentIndex());
-      status->setWarning(tr("reloaded %1 from disk; the edits were dropped").arg(path));
+      if (!keepLabelsOnDisk()) return false;
+      status->setWarning(
+          tr("reloaded %1 from disk; the edits were dropped (Undo brings them back)").arg(path));
       return true;
     }
     if (answer == "copy") {
@@ -132,11 +133,7 @@ bool EditingSession::saveLabels() {
   }
   if (!controller_->save(on_change)) return false;
   const AnnotationDocument* doc = controller_->document();
-  // The cache must show the saved labels when the user comes back to this scan.
-  auto saved = std::make_shared<ViewedScan>(*window_->currentScan());
-  saved->labels = doc->labels();
-  saved->labels_blank = false;
-  window_->replaceCurrentScan(saved);
+  cacheDocumentLabels();
   const int index = window_->currentIndex();
   if (index >= 0) {
     export_->noteSaved(index, doc->labelPath());
@@ -226,21 +223,53 @@ void EditingSession::noteSavedLabelFiles(const QStringList& label_paths) {
     const auto i = static_cast<std::size_t>(index);
     export_->noteSaved(index, catalogue->entries()[i].label_path);
     window_->changeScanState(index, [](ScanState& state) { state.noteSaved(); });
-    const AnnotationDocument* doc = controller_->document();
-    if (index == window_->currentIndex() && doc &&
-        AnnotationRegistry::keyOf(doc->labelPath()) ==
-            AnnotationRegistry::keyOf(saved.toStdString())) {
-      // The scan on screen is the document that was saved: only the cache needs its labels.
-      auto fresh = std::make_shared<ViewedScan>(*window_->currentScan());
-      fresh->labels = doc->labels();
-      fresh->labels_blank = false;
-      window_->replaceCurrentScan(fresh);
-      continue;
-    }
-    // A cached copy (or a document of another file) follows the file unless it has edits of
-    // its own: then its next save finds the file changed and asks.
-    if (index != window_->currentIndex() || !controller_->isDirty()) reloadLabelsFromDisk(index);
+    followLabelFile(index, saved.toStdString());
   }
+}
+
+void EditingSession::noteReloadedLabelFiles(const QStringList& label_paths) {
+  if (!window_->catalogue()) return;
+  for (const QString& reloaded : label_paths) {
+    const int index = indexOfLabelFile(reloaded.toStdString());
+    if (index < 0) continue;
+    window_->changeScanState(index, [](ScanState& state) { state.labelled = true; });
+    followLabelFile(index, reloaded.toStdString());
+  }
+}
+
+void EditingSession::followLabelFile(int index, const std::string& label_path) {
+  const AnnotationDocument* doc = controller_->document();
+  if (index == window_->currentIndex() && doc &&
+      AnnotationRegistry::keyOf(doc->labelPath()) == AnnotationRegistry::keyOf(label_path)) {
+    // The scan on screen is that file's (shared) document: only the cache needs its labels.
+    cacheDocumentLabels();
+    return;
+  }
+  // A cached copy (or a document of another file) follows the file unless it has edits of
+  // its own: then its next save finds the file changed and asks.
+  if (index != window_->currentIndex() || !controller_->isDirty()) reloadLabelsFromDisk(index);
+}
+
+void EditingSession::cacheDocumentLabels() {
+  const AnnotationDocument* doc = controller_->document();
+  const ViewedScanPtr& current = window_->currentScan();
+  if (!doc || !current) return;
+  auto fresh = std::make_shared<ViewedScan>(*current);
+  fresh->labels = doc->labels();
+  fresh->labels_blank = false;
+  window_->replaceCurrentScan(fresh);
+}
+
+bool EditingSession::keepLabelsOnDisk() {
+  AnnotationDocument* doc = controller_->document();
+  if (!doc || !window_->currentScan()) return false;
+  // One undo step on the shared document: every window showing the scan follows it.
+  if (!controller_->check(doc->keepLabelsOnDisk())) return false;
+  cacheDocumentLabels();
+  window_->changeScanState(window_->currentIndex(),
+                           [](ScanState& state) { state.labelled = true; });
+  refreshEditingPanels();
+  return true;
 }
 
 void EditingSession::reloadLabelsFromDisk(int index) {
