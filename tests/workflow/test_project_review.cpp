@@ -1,7 +1,8 @@
 // The project database in the studio window (widgets/workflow/ProjectReview): navigator columns,
 // progress bars and assigning, Approve, the read-only banner and every edit refused while a
 // second real process (workflow_probe) holds the scan's lock, the takeover of a killed holder's
-// lock, next scan to do, and comments that keep and restore a point selection and a camera.
+// lock, next scan to do, comments that keep and restore a point selection and a camera, and a
+// read-only scan taken with Try again once its holder let go (main and aggregation window).
 
 #include <QLabel>
 #include <QListWidget>
@@ -586,6 +587,154 @@ TEST(ProjectReview, TwoStudioProcessesShareADatasetAndAKilledOnesLockIsTakenOver
   EXPECT_EQ(window->studioStatusBar()->warningText().toStdString(),
             "took over the lock of 00/000001 from " + alice + " (its process has ended)");
   EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "rita");
+}
+
+// A scan opened read-only because a second real process (alice) holds it: while she holds it
+// Try again changes nothing; once she has saved it and let go, the heartbeat (made fast here)
+// tells this window it is free, Try again takes the lock without reopening the scan, which then
+// shows the labels she saved, and editing and saving are on.
+TEST(ProjectReview, TryAgainTakesAReadOnlyScanOnceItsHolderLetsGo) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  const std::string db_path = twoScansWithDatabase(dir);
+  const std::string label_path = dir.path() + "/sequences/00/labels/000001.label";
+  test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
+  ASSERT_EQ(alice.readLine(), "acquired");
+
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  ProjectReview* review = ProjectReview::of(window.get());
+  QSignalSpy shown(window.get(), &MainWindow::scanShown);
+  window->showScan(1);
+  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  ASSERT_TRUE(review->isReadOnly());
+  review->setHeartbeatIntervalMs(20);
+  ASSERT_NE(review->retryAction(), nullptr);
+  EXPECT_FALSE(review->retryLock()) << "alice still holds it";
+  EXPECT_TRUE(review->isReadOnly());
+  EXPECT_FALSE(review->lockIsFree());
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "alice");
+
+  // alice saves her labels (every fourth point vegetation), then lets go.
+  auto read = readLabelFile(label_path);
+  ASSERT_TRUE(read) << read.message();
+  PanopticLabels theirs = *read;
+  for (std::size_t i = 0; i < theirs.size(); i += 4) theirs.set(i, PanopticLabels::compose(70, 0));
+  ASSERT_TRUE(writeLabelFile(label_path, theirs));
+  alice.writeLine("release");
+  ASSERT_EQ(alice.readLine(), "released");
+  QTRY_VERIFY_WITH_TIMEOUT(review->lockIsFree(), 10000);
+  EXPECT_NE(review->bannerText().toStdString().find("It is free now: Try again"), std::string::npos)
+      << review->bannerText().toStdString();
+  EXPECT_TRUE(review->isReadOnly()) << "taken only when asked";
+
+  review->retryAction()->trigger();
+  EXPECT_FALSE(review->isReadOnly());
+  EXPECT_TRUE(review->bannerText().isEmpty());
+  auto holder = holderOf(db_path, "00/000001");
+  ASSERT_TRUE(holder);
+  EXPECT_EQ(holder->owner.user, "rita");
+  EXPECT_EQ(holder->owner.pid, static_cast<int64_t>(::getpid()));
+  AnnotationDocument* doc = window->editing()->document();
+  ASSERT_NE(doc, nullptr);
+  ASSERT_EQ(doc->size(), theirs.size());
+  for (std::size_t i = 0; i < theirs.size(); ++i) {
+    ASSERT_EQ(doc->labels().raw(i), theirs.raw(i)) << "point " << i;
+  }
+  EXPECT_FALSE(doc->isDirty());
+
+  window->editing()->setCurrentClass(48);  // sidewalk
+  window->editing()->applyToPoints(StrokeMode::kAssignClass, {1, 2});
+  EXPECT_TRUE(doc->isDirty());
+  ASSERT_TRUE(window->session()->saveLabels());
+  auto saved = readLabelFile(label_path);
+  ASSERT_TRUE(saved) << saved.message();
+  for (std::size_t i = 0; i < theirs.size(); ++i) {
+    ASSERT_EQ(saved->raw(i), i == 1 || i == 2 ? PanopticLabels::compose(48, 0) : theirs.raw(i))
+        << "point " << i;
+  }
+}
+
+// The aggregation window's Try again: alice (a second real process, on another host as far as
+// her lock says, so her pid is not checked) holds scan 1, which the window opens read-only; she
+// saves it and her process dies. Her lock counts as held until it goes stale (the timeout made
+// zero here instead of waiting a minute); the heartbeat then tells the window, Try again takes
+// it over, scan 1 shows the labels she saved, and a box over every drawn point edits and saves
+// all three scans.
+TEST(ProjectReview, AggregationWindowTakesAScanWhoseHolderWentSilentOnTryAgain) {
+  LPS_REQUIRE_DISPLAY();
+  ::setenv("LPS_USER", "rita", 1);
+  test::TempDir dir;
+  test::writeSequence(dir.path(), "00",
+                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
+  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
+  const auto label_path = [&](int frame) {
+    return dir.path() + "/sequences/00/labels/" + test::frameName(frame) + ".label";
+  };
+  test::ChildProcess alice({test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path,
+                            "00/000001", "alice", "host-elsewhere"});
+  ASSERT_EQ(alice.readLine(), "acquired");
+
+  auto window = test::openStudio(dir.path(), StudioOptions());
+  AggregateWindow* aggregate = test::openAggregationFromMenu(*window, 3);
+  ASSERT_NE(aggregate, nullptr);
+  ASSERT_EQ(aggregate->lockedScans(), (std::vector<std::string>{"00/000000", "00/000002"}));
+  EXPECT_NE(aggregate->readOnlyText().toStdString().find("00/000001 (held by alice on "
+                                                         "host-elsewhere"),
+            std::string::npos)
+      << aggregate->readOnlyText().toStdString();
+  aggregate->setHeartbeatIntervalMs(20);
+  EXPECT_EQ(aggregate->retryLocks(), 0u) << "alice is alive";
+
+  auto read = readLabelFile(label_path(1));
+  ASSERT_TRUE(read) << read.message();
+  PanopticLabels theirs = *read;
+  for (std::size_t i = 0; i < theirs.size(); i += 4) theirs.set(i, PanopticLabels::compose(70, 0));
+  ASSERT_TRUE(writeLabelFile(label_path(1), theirs));
+  alice.kill(SIGKILL);
+  ASSERT_EQ(alice.wait(), 128 + SIGKILL);
+  EXPECT_EQ(aggregate->retryLocks(), 0u) << "another host's lock waits for the timeout";
+  EXPECT_FALSE(aggregate->readOnlyText().contains("Free now"));
+
+  ProjectReview::of(window.get())->setStaleAfterMs(0);  // the minute has passed
+  QTRY_VERIFY_WITH_TIMEOUT(aggregate->readOnlyText().contains("Free now: 00/000001"), 10000);
+  aggregate->retryLocksAction()->trigger();
+  EXPECT_EQ(aggregate->lockedScans(),
+            (std::vector<std::string>{"00/000000", "00/000001", "00/000002"}));
+  EXPECT_TRUE(aggregate->readOnlyText().isEmpty());
+  EXPECT_NE(aggregate->statusLabel()->text().toStdString().find(
+                "took over the lock of 00/000001 from alice on host-elsewhere"),
+            std::string::npos)
+      << aggregate->statusLabel()->text().toStdString();
+  EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "rita");
+  const AnnotationDocument& held_before = aggregate->annotation()->document(1);
+  ASSERT_EQ(held_before.size(), theirs.size());
+  for (std::size_t i = 0; i < theirs.size(); ++i) {
+    ASSERT_EQ(held_before.labels().raw(i), theirs.raw(i)) << "point " << i;
+  }
+
+  QApplication::sendPostedEvents();
+  QApplication::processEvents();
+  aggregate->view()->renderNow();
+  aggregate->setVisibleOnly(false);
+  aggregate->setCurrentClass(72);  // terrain
+  const QRect box(2, 2, aggregate->view()->width() - 4, aggregate->view()->height() - 4);
+  const auto drawn = aggregate->displayPointsInBox(QRectF(box.topLeft(), box.bottomRight()));
+  const auto under = aggregate->aggregate()->splitByScan(aggregate->displaySubset().expand(drawn));
+  for (std::size_t s = 0; s < 3; ++s) ASSERT_FALSE(under[s].empty()) << "scan " << s;
+  EXPECT_EQ(aggregate->preview(drawn).scans, 3u);
+  test::dragAggregateBox(*aggregate, box);
+  auto saved = aggregate->save();
+  ASSERT_TRUE(saved) << saved.message();
+  EXPECT_EQ(*saved, 3u);
+  auto on_disk = readLabelFile(label_path(1));
+  ASSERT_TRUE(on_disk) << on_disk.message();
+  const std::set<uint32_t> covered(under[1].begin(), under[1].end());
+  for (uint32_t i = 0; i < on_disk->size(); ++i) {
+    ASSERT_EQ(on_disk->raw(i), covered.count(i) ? PanopticLabels::compose(72, 0) : theirs.raw(i))
+        << "point " << i;
+  }
 }
 
 }  // namespace

@@ -40,6 +40,10 @@ ProjectReview* ProjectReview::install(MainWindow* window, QMenu* menu) {
   review->banner_label_ = new QLabel(review->banner_);
   review->banner_label_->setStyleSheet("QLabel { background: #f6d155; padding: 4px; }");
   review->banner_->addWidget(review->banner_label_);
+  review->retry_ = review->banner_->addAction(tr("Try again"));
+  review->retry_->setObjectName("RetryLockAction");
+  review->retry_->setToolTip(tr("Ask again for the lock of this scan"));
+  connect(review->retry_, &QAction::triggered, review, &ProjectReview::retryLock);
   window->addToolBarBreak(Qt::TopToolBarArea);
   window->addToolBar(Qt::TopToolBarArea, review->banner_);
   review->banner_->hide();
@@ -205,6 +209,7 @@ void ProjectReview::leaveScan() {
 
 void ProjectReview::lockScan(int index) {
   read_only_reason_.clear();
+  lock_free_ = false;
   shown_scan_ = scanName(index);
   const std::string& scan = shown_scan_;
   auto attempt = locks_->acquire(scan);
@@ -215,6 +220,7 @@ void ProjectReview::lockScan(int index) {
                            "until the lock is released.")
                             .arg(QString::fromStdString(scan),
                                  QString::fromStdString(describeLockOwner(attempt->holder->owner)));
+    heartbeat_->start();  // asks whether the lock is free now
   } else {
     holds_lock_ = true;
     shown_since_.start();
@@ -228,26 +234,77 @@ void ProjectReview::lockScan(int index) {
     }
   }
   window_->session()->setReadOnly(read_only_reason_);
-  if (banner_) {
-    banner_label_->setText(read_only_reason_);
-    banner_->setVisible(!read_only_reason_.isEmpty());
-  }
+  showBanner();
 }
 
+void ProjectReview::showBanner() {
+  if (!banner_) return;
+  QString text = read_only_reason_;
+  if (lock_free_) {
+    text += tr(" It is free now: Try again to edit it.");
+  }
+  banner_label_->setText(text);
+  banner_->setVisible(!read_only_reason_.isEmpty());
+}
+
+void ProjectReview::setHeartbeatIntervalMs(int ms) { heartbeat_->setInterval(ms); }
+
 void ProjectReview::heartbeat() {
-  if (!db_ || shown_ < 0 || !holds_lock_) return;
+  if (!db_ || shown_ < 0) return;
   refreshColumns();  // states another process set since
+  if (!holds_lock_) {
+    checkLockFree();
+    return;
+  }
   if (auto s = locks_->heartbeat(shown_scan_); !s) {
     (void)locks_->release(shown_scan_);  // this window's hold; the row is someone else's now
     holds_lock_ = false;
-    heartbeat_->stop();
     read_only_reason_ = QString::fromStdString(s.message());
     window_->session()->setReadOnly(read_only_reason_);
-    if (banner_) {
-      banner_label_->setText(read_only_reason_);
-      banner_->show();
+    showBanner();  // the timer goes on asking whether the lock comes free
+  }
+}
+
+void ProjectReview::checkLockFree() {
+  if (read_only_reason_.isEmpty()) return;
+  auto holder = locks_->liveHolder(shown_scan_);
+  if (!holder) {
+    reportError(QString::fromStdString(holder.message()));
+    return;
+  }
+  const bool free = !*holder;
+  if (free == lock_free_) return;
+  lock_free_ = free;
+  showBanner();
+  if (free) {
+    window_->studioStatusBar()->setWarning(
+        tr("%1 is free now: Try again (on the banner) to edit it")
+            .arg(QString::fromStdString(shown_scan_)));
+  }
+}
+
+bool ProjectReview::retryLock() {
+  if (!db_ || shown_ < 0) return false;
+  if (holds_lock_) return true;
+  lockScan(shown_);
+  if (!holds_lock_) {
+    if (!read_only_reason_.isEmpty()) window_->studioStatusBar()->setWarning(read_only_reason_);
+    return false;
+  }
+  // The holder may have saved the scan meanwhile: a scan without edits here shows their labels.
+  // Edits made before a lost lock stay; their save asks about the changed file as usual.
+  const AnnotationDocument* doc = window_->editing()->document();
+  if (doc && !doc->isDirty()) {
+    Result<bool> changed = doc->labelFileChangedOnDisk();
+    if (!changed) {
+      reportError(QString::fromStdString(changed.message()));
+    } else if (*changed) {
+      window_->session()->keepLabelsOnDisk();  // false: refused and reported there
     }
   }
+  window_->studioStatusBar()->showMessage(
+      tr("%1 is yours now: editing is on").arg(QString::fromStdString(shown_scan_)), 5000);
+  return true;
 }
 
 void ProjectReview::onScanOpening(int index) {

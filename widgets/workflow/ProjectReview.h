@@ -10,6 +10,9 @@
 // a dataset uses DATASET/lps-project.sqlite only when it exists; the first review action creates
 // it. Review -> Mark scan as sets the annotator's states; Review -> Your name... the user name. A
 // database error is shown once; the labels are never touched by it.
+// While the scan on screen is read-only, each heartbeat asks whether its lock is free now (the
+// holder let go, or its lock went stale) and the banner then says so; the banner's "Try again"
+// asks for the lock again, and a scan taken without edits reloads the labels its holder saved.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -23,6 +26,7 @@
 #include "model/workflow/ReviewQueue.h"
 #include "model/workflow/ScanLocks.h"
 
+class QAction;
 class QLabel;
 class QMenu;
 class QTimer;
@@ -72,6 +76,16 @@ class ProjectReview : public QObject {
   // Shows the next scan needing `work`; false when there is none.
   bool showNext(ReviewWork work);
 
+  // "Try again" on the banner: asks for the lock of the read-only scan on screen again. Taken:
+  // the scan is editable, and when it has no edits and its label file changed meanwhile it
+  // takes the file's labels (EditingSession::keepLabelsOnDisk). True when the lock is held now.
+  bool retryLock();
+  // Whether the last heartbeat found the lock of the read-only scan on screen free.
+  bool lockIsFree() const { return lock_free_; }
+  QAction* retryAction() const { return retry_; }
+  // How often the lock is beaten or, while read-only, asked after (default kDefaultHeartbeatMs).
+  void setHeartbeatIntervalMs(int ms);
+
   bool hasDatabase() const { return db_ != nullptr; }
   bool isReadOnly() const { return !read_only_reason_.isEmpty(); }
   QString bannerText() const;
@@ -87,6 +101,9 @@ class ProjectReview : public QObject {
   void leaveScan();
   void lockScan(int index);
   void heartbeat();
+  // While read-only: whether the lock is free now; the banner says so when that changes.
+  void checkLockFree();
+  void showBanner();
   void refreshColumns();
   void showComments(int index);
   bool setVerdict(ReviewState state, const QString& comment, ProjectRole role);
@@ -110,6 +127,8 @@ class ProjectReview : public QObject {
   QTimer* heartbeat_;
   QToolBar* banner_ = nullptr;
   QLabel* banner_label_ = nullptr;
+  QAction* retry_ = nullptr;
+  bool lock_free_ = false;
   ScanCommentsDock* comments_dock_ = nullptr;
   QString read_only_reason_;
   QString last_error_;
