@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "model/aggregation/AggregateAnnotation.h"
@@ -181,14 +182,18 @@ TEST_F(AggregateEditing, InstanceFromDisplayVoxelsCoversEveryOriginalPointWithOn
 }
 
 TEST_F(AggregateEditing, PropagateClassAndMarkMovingPerScan) {
-  // The simulator's thing with the most points in the window (its id is sequence-wide).
+  // The simulator's thing with the most static points in the window (its id is sequence-wide):
+  // marking it moving in a scan where it stands is a change there (the simulated streets may
+  // hold bigger things that drive, already moving in every scan).
   std::map<uint32_t, std::size_t> sizes;
   const LabelSchema& schema = group_->schema();
+  const auto static_thing_of = [&schema](const PanopticLabels& labels, std::size_t i) {
+    return labels.instance(i) && schema.isThing(schema.toLearning(labels.semantic(i))) &&
+           !isMovingClass(labels.semantic(i));
+  };
   for (const auto& labels : original_) {
     for (std::size_t i = 0; i < labels.size(); ++i) {
-      if (labels.instance(i) && schema.isThing(schema.toLearning(labels.semantic(i)))) {
-        ++sizes[labels.instance(i)];
-      }
+      if (static_thing_of(labels, i)) ++sizes[labels.instance(i)];
     }
   }
   ASSERT_FALSE(sizes.empty());
@@ -215,8 +220,16 @@ TEST_F(AggregateEditing, PropagateClassAndMarkMovingPerScan) {
     }
   }
 
-  // Moving in the second scan of the instance only.
-  const std::size_t only = scans[1];
+  // Moving in one scan of the instance only: the last one where it stands.
+  std::optional<std::size_t> standing;
+  for (std::size_t s : scans) {
+    const PanopticLabels& labels = original_[s];
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (labels.instance(i) == id && static_thing_of(labels, i)) standing = s;
+    }
+  }
+  ASSERT_TRUE(standing.has_value());
+  const std::size_t only = *standing;
   ASSERT_TRUE(group_->markInstanceMoving(id, true, {only}));
   for (std::size_t s = 0; s < aggregate_->scanCount(); ++s) {
     const PanopticLabels& labels = group_->document(s).labels();
