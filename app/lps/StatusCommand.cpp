@@ -76,7 +76,9 @@ int64_t staleAfterMs(const StatusOptions& o) {
   return static_cast<int64_t>(o.stale_after_s * 1000.0);
 }
 
-nlohmann::json lockJson(const ScanLock& lock, int64_t now_ms, int64_t stale_after_ms) {
+// `stale`: a studio would take the lock over now (acquire's rule: silent for longer than the
+// timeout, or its process on this host has ended).
+nlohmann::json lockJson(const ScanLock& lock, int64_t now_ms, bool stale) {
   const int64_t silent_ms = now_ms - lock.heartbeat_ms;
   return {{"user", lock.owner.user},
           {"host", lock.owner.host},
@@ -84,7 +86,7 @@ nlohmann::json lockJson(const ScanLock& lock, int64_t now_ms, int64_t stale_afte
           {"acquired_ms", lock.acquired_ms},
           {"heartbeat_ms", lock.heartbeat_ms},
           {"silent_s", silent_ms / 1000.0},
-          {"stale", silent_ms > stale_after_ms}};
+          {"stale", stale}};
 }
 
 // Clears the lock of a scan whose holder went silent or whose process ended, the way a second
@@ -194,8 +196,12 @@ int runStatus(StatusOptions o) {
     }
     auto held = allScanLocks(*db);
     if (!held) return fail(held.error());
+    const UserIdentity me = currentIdentity(o.user);
     for (const ScanLock& lock : *held) {
-      if (known.count(lock.scan)) locks[lock.scan] = lockJson(lock, db->now(), staleAfterMs(o));
+      if (!known.count(lock.scan)) continue;
+      auto live = liveScanLockHolder(*db, lock.scan, me, staleAfterMs(o));
+      if (!live) return fail(live.error());
+      locks[lock.scan] = lockJson(lock, db->now(), !live->has_value());
     }
   } else {
     warn(o.db_path + ": no project database yet, every scan is to do (--set creates it)");

@@ -1,12 +1,15 @@
 // `lps status` end to end: the built binary on a hand-made dataset and its project database.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "model/workflow/ProjectDatabase.h"
 #include "model/workflow/ScanLocks.h"
+#include "model/workflow/UserIdentity.h"
 #include "tests/support/RunCommand.h"
 #include "tests/workflow/DatasetFiles.h"
 
@@ -155,6 +158,30 @@ TEST(StatusCli, LocksAreListedAndOnlyAStaleOneIsCleared) {
   r = runStatus(d + " --unlock 00/000001");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("00/000001: was not locked"), std::string::npos) << r.err;
+}
+
+// A lock whose process on this host has ended is stale at once, as the studio would see it.
+TEST(StatusCli, ALockOfAnEndedLocalProcessIsStale) {
+  test::TempDir dir;
+  writeDataset(dir.path());
+  // The pid of a child that has exited and been reaped.
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(waitpid(child, nullptr, 0), child);
+  UserIdentity gone = currentIdentity("bob");
+  gone.pid = child;
+  ASSERT_FALSE(processIsRunning(gone.pid));
+  {
+    auto db = ProjectDatabase::open(dir.file("lps-project.sqlite"));
+    ASSERT_TRUE(db.isOk()) << db.message();
+    ASSERT_TRUE(acquireScanLock(*db, "01/000000", gone)->acquired);
+  }
+  const auto r = runStatus("'" + dir.path() + "' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["scans"][3]["lock"]["user"], "bob");
+  EXPECT_EQ(j["scans"][3]["lock"]["stale"], true);
 }
 
 TEST(StatusCli, OtherDatabasePathAndBadArguments) {
