@@ -11,7 +11,6 @@
 #include "model/io/SemanticKittiDataset.h"
 #include "model/simulation/ScanPreviewRenderer.h"
 #include "model/simulation/SequenceSimulator.h"
-#include "model/simulation/StreetKindMix.h"
 
 namespace lps::cli {
 namespace {
@@ -64,23 +63,18 @@ int runSimulate(const SimulateOptions& o) {
     return fail(
         badInput("--street: '" + o.street + "' is not one of any, residential, avenue, country"));
   }
-  // Several sequences of any kind hold the kinds in KITTI's proportions (StreetKindMix).
-  const std::vector<StreetKind> street_kinds =
-      kind->second == StreetKind::kAny && sequences.size() > 1
-          ? stratifiedStreetKinds(sequences.size(), o.seed)
-          : std::vector<StreetKind>(sequences.size(), kind->second);
-  const SequenceSimulationOptions options = SequenceSimulationOptions()
-                                                .setScans(o.scans)
-                                                .setSeed(o.seed)
-                                                .egoSpeed(o.ego_speed)
-                                                .egoYawRate(o.yaw_rate)
-                                                .motionCorrection(o.motion_correction);
+  const SequenceSimulationOptions options =
+      SequenceSimulationOptions()
+          .setScene(StreetSceneOptions().streetKind(kind->second))
+          .setScans(o.scans)
+          .setSeed(o.seed)
+          .egoSpeed(o.ego_speed)
+          .egoYawRate(o.yaw_rate)
+          .motionCorrection(o.motion_correction);
   const auto start = std::chrono::steady_clock::now();
   SequenceWriteStats total;
   for (std::size_t i = 0; i < sequences.size(); ++i) {
-    SequenceSimulationOptions sequence_options = options;
-    sequence_options.scene.streetKind(street_kinds[i]);
-    const SequenceSimulator simulator(sequence_options, numbers[i]);
+    const SequenceSimulator simulator(options, numbers[i]);
     const std::string folder = o.out + "/sequences/" + sequences[i];
     auto stats = writeSimulatedSequence(simulator, folder, o.threads);
     if (!stats) return fail(stats.error());

@@ -155,6 +155,7 @@ class StreetBuilder {
   SimulatedScene scene_;
   StreetKind kind_ = StreetKind::kResidential;
   uint32_t next_instance_ = 1;
+  bool truck_placed_ = false;
   double x_min_ = 0, x_max_ = 0, y_extent_ = 0;
   int lanes_ = 1;
   double lane_w_ = 3.3, road_half_ = 3.3, park_w_ = 2.3, curb_ = 5.6;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/simulation/StreetKindMix.h"
 #include "model/simulation/street/StreetBuilder.h"
 
 namespace lps::street {
@@ -35,7 +34,11 @@ void StreetBuilder::chooseLayout() {
   y_extent_ = o_.margin;
   kind_ = o_.kind;
   if (kind_ == StreetKind::kAny) {
-    kind_ = streetKindAtQuantile(rng_.uniform());
+    // KITTI's odometry drives are mostly residential streets, then roads out of town.
+    const double pick = rng_.uniform();
+    kind_ = pick < 0.5    ? StreetKind::kResidential
+            : pick < 0.75 ? StreetKind::kAvenue
+                          : StreetKind::kCountryRoad;
   }
   chooseCrossSection();
   chooseCrossings();
@@ -132,7 +135,7 @@ void StreetBuilder::paintRoads() {
       double parking = 0.0, walk = 0.0;
       switch (kind_) {
         case StreetKind::kResidential:
-          parking = s < 0 ? 0.2 : 0.35;
+          parking = s < 0 ? 0.3 : 0.5;
           walk = 0.8;
           break;
         case StreetKind::kAvenue:

@@ -118,7 +118,7 @@ void StreetBuilder::streetTrees(const Frontage& verge, int side, double x0, doub
   const double s = side == 1 ? 1.0 : -1.0;
   const double chance = kind_ == StreetKind::kAvenue        ? 0.9
                         : kind_ == StreetKind::kCountryRoad ? 0.45
-                                                            : 0.8;
+                                                            : 0.6;
   if (verge_[side] <= 0 && !rng_.chance(chance)) return;
   // On the verge, or at the kerb side of the sidewalk.
   const double y =
@@ -205,12 +205,12 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
 void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double max_depth,
                                 bool town) {
   const double setback = town ? (rng_.chance(0.6) ? rng_.uniform(0.0, 0.8) : rng_.uniform(1.5, 4.0))
-                              : rng_.uniform(1.0, 3.5);
+                              : rng_.uniform(1.5, 4.5);
   if (setback >= 1.5) {
     paintFront(f, u0, u1, 0.0, setback,
                rng_.chance(town ? 0.3 : 0.7) ? GroundKind::kTerrain : GroundKind::kOtherGround);
     frontBoundary(f, u0, u1, 0.0);
-    for (int i = rng_.integer(town ? 0 : 2, town ? 2 : 5); i > 0; --i) {
+    for (int i = rng_.integer(town ? 0 : 1, town ? 2 : 4); i > 0; --i) {
       addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(1.0, setback - 0.3));
     }
     if (!town && rng_.chance(0.35)) {
