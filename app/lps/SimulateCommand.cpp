@@ -11,6 +11,7 @@
 #include "model/io/SemanticKittiDataset.h"
 #include "model/simulation/ScanPreviewRenderer.h"
 #include "model/simulation/SequenceSimulator.h"
+#include "model/simulation/StreetKindMix.h"
 
 namespace lps::cli {
 namespace {
@@ -63,18 +64,23 @@ int runSimulate(const SimulateOptions& o) {
     return fail(
         badInput("--street: '" + o.street + "' is not one of any, residential, avenue, country"));
   }
-  const SequenceSimulationOptions options =
-      SequenceSimulationOptions()
-          .setScene(StreetSceneOptions().streetKind(kind->second))
-          .setScans(o.scans)
-          .setSeed(o.seed)
-          .egoSpeed(o.ego_speed)
-          .egoYawRate(o.yaw_rate)
-          .motionCorrection(o.motion_correction);
+  // Several sequences of any kind hold the kinds in KITTI's proportions (StreetKindMix).
+  const std::vector<StreetKind> street_kinds =
+      kind->second == StreetKind::kAny && sequences.size() > 1
+          ? stratifiedStreetKinds(sequences.size(), o.seed)
+          : std::vector<StreetKind>(sequences.size(), kind->second);
+  const SequenceSimulationOptions options = SequenceSimulationOptions()
+                                                .setScans(o.scans)
+                                                .setSeed(o.seed)
+                                                .egoSpeed(o.ego_speed)
+                                                .egoYawRate(o.yaw_rate)
+                                                .motionCorrection(o.motion_correction);
   const auto start = std::chrono::steady_clock::now();
   SequenceWriteStats total;
   for (std::size_t i = 0; i < sequences.size(); ++i) {
-    const SequenceSimulator simulator(options, numbers[i]);
+    SequenceSimulationOptions sequence_options = options;
+    sequence_options.scene.streetKind(street_kinds[i]);
+    const SequenceSimulator simulator(sequence_options, numbers[i]);
     const std::string folder = o.out + "/sequences/" + sequences[i];
     auto stats = writeSimulatedSequence(simulator, folder, o.threads);
     if (!stats) return fail(stats.error());
@@ -126,7 +132,8 @@ void addSimulateCommand(CLI::App& app, Runner& run) {
                 "Express every point in the mid-sweep frame (default: each in the frame of its "
                 "own firing, as real KITTI files are)");
   cmd->add_option("--street", options->street,
-                  "Street kind: any (drawn per sequence), residential, avenue, country");
+                  "Street kind: any (KITTI's mix, stratified over the sequences), residential, "
+                  "avenue, country");
   addSchemaOption(cmd, options->schema_path);
   cmd->add_flag("--json", options->json, "Print one JSON object");
   cmd->add_option("--preview", options->preview_path,

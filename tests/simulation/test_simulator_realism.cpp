@@ -11,6 +11,7 @@
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
 #include "model/simulation/SequenceSimulator.h"
+#include "model/simulation/StreetKindMix.h"
 #include "tests/support/KittiSchema.h"
 
 namespace lps {
@@ -89,12 +90,17 @@ TEST(ClassShares, PooledOverSeedsAreNearSemanticKittis) {
   // SemanticKITTI's overall shares of labelled points (semantic-kitti.yaml `content:` mapped to
   // the 19 classes): road 20.5%, sidewalk 14.9%, building 13.7%, vegetation 27.6%. Eight
   // 20-scan sequences are too few for the issue's +-35% band on every seed, so the test holds
-  // them to +-50%; README's 200-scan `lps stats` tables give the exact figures.
+  // them to +-50%; README's 200-scan `lps stats` tables give the exact figures. The street
+  // kinds are stratified over the eight sequences, as `lps simulate` does for a dataset.
   const LabelSchema& sk = test::kittiSchema();
   std::map<std::string, double> count;
   double total = 0.0;
+  const std::vector<StreetKind> kinds = stratifiedStreetKinds(8, 21);
   for (int number = 0; number < 8; ++number) {
-    const SequenceSimulator simulator(SequenceSimulationOptions().setScans(10).setSeed(21), number);
+    const SequenceSimulator simulator(
+        SequenceSimulationOptions().setScans(10).setSeed(21).setScene(
+            StreetSceneOptions().streetKind(kinds[static_cast<std::size_t>(number)])),
+        number);
     for (const auto& [c, n] : classCounts(simulator, sk)) {
       count[sk.learningName(c)] += n;
       total += n;

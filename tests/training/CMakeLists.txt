@@ -3,7 +3,7 @@ if(LPS_WITH_INFERENCE)
   lps_add_gtest(test_training_losses SOURCES test_losses.cpp test_instance_targets.cpp
     LIBS lps_inference lps_torch LABELS unit)
   lps_add_gtest(test_trainer SOURCES test_trainer.cpp LIBS lps_inference LABELS unit data)
-  # Trains a tiny model to memorise one scan: about 2 minutes of CPU alone (see test_overfit.cpp);
+  # Trains a tiny model to memorise one scan: about 3 minutes of CPU alone (see test_overfit.cpp);
   # the timeout leaves room for a 2-core machine that runs other work beside it.
   lps_add_gtest(test_trainer_overfit SOURCES test_overfit.cpp LIBS lps_inference
     LABELS slow PROPERTIES TIMEOUT 900)

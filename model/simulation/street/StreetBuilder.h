@@ -43,6 +43,9 @@ enum Raw : uint16_t {
 };
 
 constexpr double kPi = 3.14159265358979323846;
+// Depth of the main street's lots next to a crossing; the crossing street's own lots start
+// behind them.
+constexpr double kCornerLotDepth = 12.0;
 
 // A street edge with lots behind it: u runs along the street, v away from it.
 struct Frontage {
@@ -61,8 +64,9 @@ struct CrossStreet {
 enum class BlockKind { kHouses, kTownCentre, kFields, kWoodland, kCarPark };
 
 // The strip between the driving lanes and the kerb, per block and side: parking bays, more
-// road, or a wider sidewalk that reaches the lanes.
-enum class StripUse { kParking, kRoad, kSidewalk };
+// road, a wider sidewalk that reaches the lanes, or a grass strip with trees (residential
+// streets of Karlsruhe, where KITTI drove, often have one).
+enum class StripUse { kParking, kRoad, kSidewalk, kGrass };
 
 struct ParkingStrip {
   double x0 = 0.0, x1 = 0.0;
@@ -104,6 +108,7 @@ class StreetBuilder {
   void fieldLot(const Frontage& f, double u0, double u1, double max_depth);
   void woodlandLot(const Frontage& f, double u0, double u1, double max_depth);
   void streetTrees(const Frontage& verge, int side, double x0, double x1);
+  void grassStripTrees(int side);
   void backdrop(const Frontage& f);
   void closeStreetEnds();
 
@@ -155,7 +160,6 @@ class StreetBuilder {
   SimulatedScene scene_;
   StreetKind kind_ = StreetKind::kResidential;
   uint32_t next_instance_ = 1;
-  bool truck_placed_ = false;
   double x_min_ = 0, x_max_ = 0, y_extent_ = 0;
   int lanes_ = 1;
   double lane_w_ = 3.3, road_half_ = 3.3, park_w_ = 2.3, curb_ = 5.6;

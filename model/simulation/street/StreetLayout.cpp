@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/simulation/StreetKindMix.h"
 #include "model/simulation/street/StreetBuilder.h"
 
 namespace lps::street {
@@ -34,11 +35,7 @@ void StreetBuilder::chooseLayout() {
   y_extent_ = o_.margin;
   kind_ = o_.kind;
   if (kind_ == StreetKind::kAny) {
-    // KITTI's odometry drives are mostly residential streets, then roads out of town.
-    const double pick = rng_.uniform();
-    kind_ = pick < 0.5    ? StreetKind::kResidential
-            : pick < 0.75 ? StreetKind::kAvenue
-                          : StreetKind::kCountryRoad;
+    kind_ = streetKindAtQuantile(rng_.uniform());
   }
   chooseCrossSection();
   chooseCrossings();
@@ -132,10 +129,12 @@ void StreetBuilder::paintRoads() {
   // (the ego then drives 2 m from the kerb, as KITTI's car often does) or the road is wider.
   for (const auto& [x0, x1] : blocks) {
     for (double s : {-1.0, 1.0}) {
-      double parking = 0.0, walk = 0.0;
+      double parking = 0.0, grass = 0.0, walk = 0.0;
       switch (kind_) {
         case StreetKind::kResidential:
-          parking = s < 0 ? 0.3 : 0.5;
+          // Fewer bays on the ego's side: KITTI's car rarely drives right beside parked ones.
+          parking = s < 0 ? 0.12 : 0.3;
+          grass = 0.6;
           walk = 0.8;
           break;
         case StreetKind::kAvenue:
@@ -148,15 +147,38 @@ void StreetBuilder::paintRoads() {
       StripUse use = StripUse::kRoad;
       if (rng_.chance(parking)) {
         use = StripUse::kParking;
+      } else if (rng_.chance(grass)) {
+        use = StripUse::kGrass;
       } else if (rng_.chance(walk)) {
         use = StripUse::kSidewalk;
       }
       parking_[sideIndex(s)].push_back({x0, x1, use});
+    }
+  }
+  // Town streets have parking somewhere along the route (country roads get a lay-by): the far
+  // side's bays of the block where the route ends.
+  const auto is_parking = [](const ParkingStrip& p) { return p.use == StripUse::kParking; };
+  if (kind_ != StreetKind::kCountryRoad && !blocks.empty() &&
+      std::none_of(parking_[1].begin(), parking_[1].end(), is_parking) &&
+      std::none_of(parking_[0].begin(), parking_[0].end(), is_parking)) {
+    const double x = o_.route_length;
+    auto nearest = std::min_element(parking_[1].begin(), parking_[1].end(),
+                                    [x](const ParkingStrip& a, const ParkingStrip& b) {
+                                      const auto gap = [x](const ParkingStrip& p) {
+                                        return x < p.x0 ? p.x0 - x : x > p.x1 ? x - p.x1 : 0.0;
+                                      };
+                                      return gap(a) < gap(b);
+                                    });
+    nearest->use = StripUse::kParking;
+  }
+  for (double s : {-1.0, 1.0}) {
+    for (const ParkingStrip& strip : parking_[sideIndex(s)]) {
       const double y0 = s > 0 ? road_half_ : -curb_, y1 = s > 0 ? curb_ : -road_half_;
-      g.paint(x0, y0, x1, y1,
-              use == StripUse::kParking    ? GroundKind::kParking
-              : use == StripUse::kSidewalk ? GroundKind::kSidewalk
-                                           : GroundKind::kRoad);
+      g.paint(strip.x0, y0, strip.x1, y1,
+              strip.use == StripUse::kParking    ? GroundKind::kParking
+              : strip.use == StripUse::kSidewalk ? GroundKind::kSidewalk
+              : strip.use == StripUse::kGrass    ? GroundKind::kTerrain
+                                                 : GroundKind::kRoad);
     }
   }
   if (median_ > 0.0) g.paint(x_min_, -median_, x_max_, median_, GroundKind::kTerrain);

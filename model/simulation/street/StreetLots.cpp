@@ -21,9 +21,10 @@ BlockKind StreetBuilder::chooseBlockKind() {
              : pick < 0.85 ? BlockKind::kWoodland
                            : BlockKind::kHouses;
     default:
-      return pick < 0.82   ? BlockKind::kHouses
-             : pick < 0.88 ? BlockKind::kCarPark
-             : pick < 0.95 ? BlockKind::kWoodland
+      // Rows of flats right behind the sidewalk, as along much of KITTI 00, between the houses.
+      return pick < 0.72   ? BlockKind::kHouses
+             : pick < 0.78 ? BlockKind::kCarPark
+             : pick < 0.85 ? BlockKind::kWoodland
                            : BlockKind::kTownCentre;
   }
 }
@@ -44,6 +45,7 @@ void StreetBuilder::buildFrontages() {
       Frontage verge{{x0, s * (curb_ + sidewalk_w_[side])}, {1, 0}, {0, s}, x1 - x0};
       streetTrees(verge, side, x0, x1);
     }
+    grassStripTrees(side);
   }
   closeStreetEnds();
   if (kind_ == StreetKind::kCountryRoad) {
@@ -63,7 +65,7 @@ void StreetBuilder::buildFrontages() {
   for (const auto& c : crosses_) {
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
-        const double start = curb_ + sidewalk + 26.0;
+        const double start = curb_ + sidewalk + kCornerLotDepth + 1.0;
         Frontage f{{c.x + sx * (c.half_width + sidewalk), sy * start},
                    {0, sy},
                    {sx, 0},
@@ -81,7 +83,7 @@ void StreetBuilder::closeStreetEnds() {
   for (double x : {o_.route_length + rng_.uniform(40.0, 75.0), -rng_.uniform(40.0, 75.0)}) {
     const double dir = x > 0 ? 1.0 : -1.0;
     const Frontage across{{x, -reach}, {0, 1}, {dir, 0}, 2.0 * reach};
-    if (kind_ == StreetKind::kCountryRoad || rng_.chance(0.7)) {
+    if (kind_ == StreetKind::kCountryRoad || rng_.chance(0.85)) {
       for (double u = rng_.uniform(0.0, 2.0); u < across.length; u += rng_.uniform(2.5, 5.0)) {
         const Eigen::Vector2d p = at(across, u, rng_.uniform(0.0, 6.0));
         addTree(p.x(), p.y(), rng_.uniform(1.0, 1.5));
@@ -118,7 +120,7 @@ void StreetBuilder::streetTrees(const Frontage& verge, int side, double x0, doub
   const double s = side == 1 ? 1.0 : -1.0;
   const double chance = kind_ == StreetKind::kAvenue        ? 0.9
                         : kind_ == StreetKind::kCountryRoad ? 0.45
-                                                            : 0.6;
+                                                            : 0.8;
   if (verge_[side] <= 0 && !rng_.chance(chance)) return;
   // On the verge, or at the kerb side of the sidewalk.
   const double y =
@@ -146,10 +148,35 @@ void StreetBuilder::streetTrees(const Frontage& verge, int side, double x0, doub
   }
 }
 
-void StreetBuilder::fillLots(const Frontage& f, double max_depth, BlockKind kind) {
+void StreetBuilder::grassStripTrees(int side) {
+  const double s = side == 1 ? 1.0 : -1.0;
+  const double y = s * (road_half_ + 0.5 * park_w_);
+  for (const ParkingStrip& strip : parking_[side]) {
+    if (strip.use != StripUse::kGrass) continue;
+    const Frontage f{{strip.x0, y}, {1, 0}, {0, s}, strip.x1 - strip.x0};
+    for (double u = rng_.uniform(2.0, 6.0); u < f.length - 2.0; u += rng_.uniform(7.0, 12.0)) {
+      if (nearCrossing(strip.x0 + u, 3.0)) continue;
+      if (rng_.chance(0.75)) {
+        addTree(strip.x0 + u, y, rng_.uniform(0.8, 1.15));
+      } else {
+        addBush(f, u, 0.0);
+      }
+    }
+  }
+}
+
+void StreetBuilder::fillLots(const Frontage& f, double block_depth, BlockKind kind) {
   double u = 0.0;
   while (u < f.length - 4.0) {
     const double len = std::min(rng_.uniform(10.0, 24.0), f.length - u);
+    // Corner lots of the main street are shallow, so that the houses along the crossing street
+    // start near the corner (looking down a side street shows houses at 15-30 m, not an empty
+    // gap of 30 m).
+    const bool main_street = std::abs(f.along.y()) < 0.5;
+    const double max_depth = main_street && (nearCrossing(at(f, u, 0).x(), kCornerLotDepth) ||
+                                             nearCrossing(at(f, u + len, 0).x(), kCornerLotDepth))
+                                 ? std::min(block_depth, kCornerLotDepth)
+                                 : block_depth;
     const double pick = rng_.uniform();
     switch (kind) {
       case BlockKind::kHouses:
@@ -192,11 +219,11 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
   for (const auto& [a, b] : {std::pair<double, double>{u0 + 0.2, gate},
                              std::pair<double, double>{gate + 1.5, u1 - 0.2}}) {
     if (b - a < 0.5) continue;
-    if (pick < 0.3) {
+    if (pick < 0.2) {
       addHedge(f, a, b, v + 0.3);
-    } else if (pick < 0.82) {
+    } else if (pick < 0.85) {
       addFence(f, a, b, v + 0.1);
-    } else if (pick < 0.95) {
+    } else if (pick < 0.97) {
       addWall(f, a, b, v + 0.15);
     }
   }
@@ -205,13 +232,13 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
 void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double max_depth,
                                 bool town) {
   const double setback = town ? (rng_.chance(0.6) ? rng_.uniform(0.0, 0.8) : rng_.uniform(1.5, 4.0))
-                              : rng_.uniform(1.5, 4.5);
-  if (setback >= 1.5) {
+                              : rng_.uniform(1.0, 3.5);
+  if (setback >= 1.0) {
     paintFront(f, u0, u1, 0.0, setback,
-               rng_.chance(town ? 0.3 : 0.7) ? GroundKind::kTerrain : GroundKind::kOtherGround);
+               rng_.chance(town ? 0.3 : 0.85) ? GroundKind::kTerrain : GroundKind::kOtherGround);
     frontBoundary(f, u0, u1, 0.0);
-    for (int i = rng_.integer(town ? 0 : 1, town ? 2 : 4); i > 0; --i) {
-      addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(1.0, setback - 0.3));
+    for (int i = rng_.integer(town ? 0 : 2, town ? 2 : 5); i > 0; --i) {
+      addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(0.6, setback - 0.3));
     }
     if (!town && rng_.chance(0.35)) {
       const Eigen::Vector2d p = at(f, rng_.uniform(u0 + 1.5, u1 - 1.5), 0.5 * setback);
@@ -228,7 +255,7 @@ void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double 
   // Gaps between houses: side gardens with a bush, and a fence between neighbours' front
   // gardens.
   if (!town && g1 > 1.5) addBush(f, u1 - 0.5 * g1, setback + rng_.uniform(1.0, 4.0));
-  if (setback >= 1.5 && rng_.chance(0.5)) {
+  if (setback >= 1.0 && rng_.chance(0.75)) {
     const Frontage side{at(f, u1, 0.3), f.away, -f.along, setback};
     addFence(side, 0.0, setback + 0.5, 0.0);
   }
@@ -246,7 +273,7 @@ void StreetBuilder::gardenLot(const Frontage& f, double u0, double u1, double ma
     addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(1.0, max_depth - 2));
   }
   if (rng_.chance(0.6)) {
-    const double v0 = rng_.uniform(7.0, 11.0);
+    const double v0 = rng_.uniform(5.0, 8.0);
     addBuilding(f, u0 + rng_.uniform(1, 3), u1 - rng_.uniform(1, 3), v0, v0 + rng_.uniform(8, 12),
                 rng_.uniform(4, 9));
   }
@@ -277,7 +304,7 @@ void StreetBuilder::plazaLot(const Frontage& f, double u0, double u1, double max
     const Eigen::Vector2d p = at(f, rng_.uniform(u0 + 2, u1 - 2), rng_.uniform(3, 8));
     addTree(p.x(), p.y(), rng_.uniform(0.8, 1.2));
   }
-  const double v0 = rng_.uniform(6.0, std::max(6.5, max_depth - 2));
+  const double v0 = rng_.uniform(4.0, std::min(10.0, max_depth - 2));
   addBuilding(f, u0 + 0.5, u1 - 0.5, v0, v0 + rng_.uniform(8, 14), rng_.uniform(6, 18));
 }
 

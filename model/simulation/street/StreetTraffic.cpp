@@ -70,7 +70,7 @@ void StreetBuilder::addPerson(const V& position, double heading, double speed) {
 }
 
 void StreetBuilder::placeParkedVehicles() {
-  truck_placed_ = false;
+  bool truck_placed = false;
   for (double s : {-1.0, 1.0}) {
     const double heading = s > 0 ? kPi : 0.0;
     // Parked close to the kerb, as people do.
@@ -81,14 +81,14 @@ void StreetBuilder::placeParkedVehicles() {
       while (x < strip.x1 - 5.5) {
         const double pick = rng_.uniform();
         // The one guaranteed truck stands ahead on the far side, not beside the ego.
-        const bool truck_spot = s > 0 && x > o_.route_length + 12.0;
+        const bool truck_spot = s > 0 && x > o_.route_length + 12.0 && x < o_.route_length + 40.0;
         double length = 4.5;
         const V at_slot(x + 3.0, y - s * std::abs(rng_.normal(0, 0.08)), 0.0);
-        if (rng_.chance(0.5)) {
-          // An empty space.
-        } else if (!truck_placed_ && truck_spot && pick < 0.5) {
+        if (!truck_placed && truck_spot) {
           length = addLarge(LargeVehicle::kTruck, at_slot + V(2.0, 0, 0), heading, 0.0) + 1.0;
-          truck_placed_ = true;
+          truck_placed = true;
+        } else if (rng_.chance(0.72)) {
+          // An empty space.
         } else if (pick < 0.8) {
           length = addCar(at_slot, heading + rng_.normal(0, 0.03), 0.0);
         } else if (pick < 0.83) {
@@ -104,6 +104,12 @@ void StreetBuilder::placeParkedVehicles() {
         x += length + rng_.uniform(0.6, 2.5);
       }
     }
+  }
+  if (!truck_placed) {
+    // No parking ahead on the far side: the truck stops at the kerb there to deliver.
+    double x = o_.route_length + rng_.uniform(15.0, 35.0);
+    if (nearCrossing(x, 6.0)) x += 20.0;
+    addLarge(LargeVehicle::kTruck, V(x, curb_ - 1.3, 0.0), kPi + rng_.normal(0, 0.02), 0.0);
   }
   if (kind_ == StreetKind::kCountryRoad) {
     // A lay-by with a car or two near the route, as on roads out of town, on a side without a
@@ -127,7 +133,7 @@ void StreetBuilder::placeParkedVehicles() {
         const double x = c.x + sx * (c.half_width - 1.1);
         for (double d = curb_ + sidewalk + rng_.uniform(8, 14); d < 60.0;
              d += rng_.uniform(5.5, 9.0)) {
-          if (rng_.chance(kind_ == StreetKind::kCountryRoad ? 0.1 : 0.35)) {
+          if (rng_.chance(kind_ == StreetKind::kCountryRoad ? 0.1 : 0.2)) {
             addCar(V(x + rng_.normal(0, 0.08), sy * d, 0),
                    sx * sy > 0 ? kPi / 2 : -kPi / 2 + rng_.normal(0, 0.03), 0.0);
           }
@@ -193,9 +199,9 @@ void StreetBuilder::placeTraffic() {
   const std::size_t large_at = std::min<std::size_t>(oncoming.size(), 2);
   oncoming.insert(oncoming.begin() + static_cast<std::ptrdiff_t>(large_at),
                   rng_.chance(0.6) ? Vehicle::kBus : Vehicle::kTrailer);
-  // Every sequence gets a truck: parked ahead, or else early in the oncoming queue, so that it
-  // passes within sight.
-  if (!truck_placed_ || rng_.chance(0.5)) {
+  // The sequence's truck stands ahead (placeParkedVehicles); one passing the ego is rarer: a
+  // truck beside the sensor fills a third of the sweep, and KITTI has 0.2% truck points.
+  if (rng_.chance(0.15)) {
     oncoming.insert(
         oncoming.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(oncoming.size(), 1)),
         Vehicle::kTruck);
