@@ -302,8 +302,13 @@ GroundSegmentation segmentGround(const Scan& scan, const GroundSegmentationOptio
   const int near_rings = std::min(o.near_rings, 4);
   std::array<float, 4> elevation_limits = o.elevation_limits;
   std::array<float, 4> revert_flatness{};
+  // A plane is the bin's surface only when it holds as many points as a bin needs for a plane
+  // at all: one that holds fewer of a well-filled bin's points is fitted to its lowest few (the
+  // bottom row of a wall whose foot something hides, reflections below the ground), and the
+  // bin's other points stand above it.
   const auto upright = [&](int b) {
-    return !ground_of_bin[b].empty() && out.bins[b].nz >= o.min_upright;
+    return static_cast<int>(ground_of_bin[b].size()) >= std::max(1, o.min_bin_points) &&
+           out.bins[b].nz >= o.min_upright;
   };
   for (int ring = 0; ring < near_rings; ++ring) {
     RunningStats elevation, flatness;

@@ -32,9 +32,11 @@ struct GroundSegmentationOptions {
   float seed_margin = 0.125f;     // seeds: at most this far above that mean
   float plane_distance = 0.125f;  // a point this close to (or below) its bin's plane is ground
   int iterations = 3;             // refits of the plane on its own ground points
-  int min_bin_points = 10;        // a sparser bin keeps its points unclassified (non-ground)
-  float min_upright = 0.707f;     // |normal.z| of a ground plane, cos 45 degrees
-  int near_rings = 4;             // the first rings over all zones get the elevation check
+  // A sparser bin keeps its points unclassified (non-ground), and a bin's plane that holds fewer
+  // of its points is not ground either (the lowest few of a wall or a tree, reflections).
+  int min_bin_points = 10;
+  float min_upright = 0.707f;  // |normal.z| of a ground plane, cos 45 degrees
+  int near_rings = 4;          // the first rings over all zones get the elevation check
   // Initial elevation limit of the near rings, metres above the sensor's ground, and flatness
   // limit (smallest eigenvalue of the plane's covariance, m^2) under which an elevated plane
   // still counts as ground (a ramp, a raised car park).

@@ -87,6 +87,52 @@ TEST(GroundSegmentation, AnElevatedUnevenPlaneNearTheSensorIsRefused) {
   EXPECT_GE(s.recall(), 0.99);
 }
 
+TEST(GroundSegmentation, APlaneOfABinsLowestFewPointsIsNotGround) {
+  // Far out (zone 3, ring 2 of 4, r 26.9 to 31.7 m, sector 0 to 6.7 degrees: no elevation
+  // check), in one bin whose floor is hidden: a building's front from 2 m up, and below it a
+  // ledge of 6 points 1.5 m over the floor. Its lowest points seed a level plane that holds the
+  // ledge alone, fewer points than a bin needs for a plane (4 of them were ground before).
+  const float kPi = 3.14159265f;
+  const auto inTheBin = [&](float x, float y) {
+    const float r = std::hypot(x, y), az = std::atan2(y, x) * 180.f / kPi;
+    return r >= 26.8f && r < 31.8f && az >= -0.2f && az < 6.9f;
+  };
+  const test::TaggedScene floor = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f, 0.f, 50.f);
+  test::TaggedScene scene;
+  for (std::size_t i = 0; i < floor.scan.size(); ++i) {
+    const LidarPoint& p = floor.scan.points[i];
+    if (!inTheBin(p.x, p.y)) test::addPoint(scene, p.x, p.y, p.z, true);
+  }
+  const std::size_t first_thing = scene.scan.size();
+  for (int k = 0; k < 6; ++k) {
+    test::addPoint(scene, 28.9f + 0.15f * (k % 3), 1.6f + 0.15f * (k / 3), -0.23f, false);
+  }
+  for (float y = 1.3f; y <= 2.3f; y += 0.05f) {
+    for (float z = 0.27f; z <= 2.3f; z += 0.05f) test::addPoint(scene, 29.4f, y, z, false);
+  }
+  for (std::size_t i = first_thing; i < scene.scan.size(); ++i) {
+    ASSERT_TRUE(inTheBin(scene.scan.points[i].x, scene.scan.points[i].y));
+  }
+  const GroundSegmentationOptions options = GroundSegmentationOptions().sensorHeight(1.73f);
+  const GroundSegmentation g = segmentGround(scene.scan, options);
+  const GroundScore s = scoreAgainst(g.is_ground, scene.is_ground);
+  EXPECT_EQ(s.false_positives, 0u);
+  EXPECT_GE(s.recall(), 0.99);
+  // The same ledge with as many points as a bin needs for a plane is a (raised) ground plane:
+  // the rule counts the plane's points, it does not refuse raised planes as such.
+  test::TaggedScene wider = scene;
+  for (int k = 6; k < options.min_bin_points; ++k) {
+    test::addPoint(wider, 28.9f + 0.15f * (k % 3), 1.6f + 0.15f * (k / 3), -0.23f, false);
+  }
+  const GroundSegmentation w = segmentGround(wider.scan, options);
+  std::size_t ledge_ground = 0;
+  for (std::size_t i = first_thing; i < wider.scan.size(); ++i) {
+    const LidarPoint& p = wider.scan.points[i];
+    ledge_ground += w.is_ground[i] && std::abs(p.z + 0.23f) < 1e-4f;
+  }
+  EXPECT_EQ(ledge_ground, static_cast<std::size_t>(options.min_bin_points));
+}
+
 TEST(GroundSegmentation, TheFootOfAWallIsNotGroundButTheFloorBesideItIs) {
   test::TaggedScene scene = test::tiltedGroundWithCurb(1.73f, 0.f, 0.f, 0.f, 30.f, 0.2f);
   // A low wall 8 m ahead standing on the floor, 21 columns of points from 3 cm above the floor
