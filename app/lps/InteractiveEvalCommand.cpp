@@ -111,6 +111,10 @@ void addInteractiveEvalCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--max-cost", options->clicks.segmentation.max_cost,
                   "Geodesic reach of a positive click, metres")
       ->check(CLI::Range(0.1, 100.0));
+  cmd->add_option("--boundary-power", options->clicks.segmentation.boundary_power,
+                  "Which click a point goes to: the cheapest by edge costs to this power "
+                  "(1 = plain geodesic; model/assist/ClickSegmentation.h)")
+      ->check(CLI::Range(1.0, 16.0));
   cmd->add_option("--normal-weight", options->graph.normal_weight,
                   "Edge cost factor 1 + w (1 - |n_a . n_b|)")
       ->check(CLI::Range(0.0, 100.0));

@@ -1,10 +1,12 @@
 // Click-to-segment: the graph against brute-force k nearest neighbours, the seeded growth
-// against Bellman-Ford distances from every click, the click robot and the measure on two
-// touching boxes, and the ground prior (ClickGroundPrior.h) on a box standing on the ground.
+// against Bellman-Ford costs from every click (plain and to the fourth power), a negative click
+// near the border of two touching boxes, the click robot and the measure on two touching boxes, and
+// the ground prior (ClickGroundPrior.h) on a box standing on the ground.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <set>
@@ -69,31 +71,49 @@ Scan touchingBoxes() {
   return s.scan;
 }
 
-// Independent: Bellman-Ford distance from every click; a point goes to the cheapest click
-// (later clicks win ties, as a later click on the same point overrides), selected when it is
-// positive and within max_cost.
-std::vector<uint8_t> bruteForceSelection(const PointGraph& g, const std::vector<Click>& clicks,
-                                         float max_cost) {
+// Bellman-Ford costs from one point over the points where `within` is set (all when empty),
+// each edge weighing its cost to `power`, up to `max_cost`.
+std::vector<float> bellmanFord(const PointGraph& g, uint32_t from, float power, float max_cost,
+                               const std::vector<uint8_t>& within) {
   const float inf = std::numeric_limits<float>::infinity();
-  std::vector<float> best(g.size(), inf);
-  std::vector<uint8_t> out(g.size(), 0);
-  for (const Click& c : clicks) {
-    std::vector<float> d(g.size(), inf);
-    d[c.point] = 0.f;
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (uint32_t i = 0; i < g.size(); ++i) {
-        if (d[i] == inf) continue;
-        for (uint32_t e = g.edgeBegin(i); e < g.edgeEnd(i); ++e) {
-          const float nd = d[i] + g.cost(e);
-          if (nd < d[g.target(e)] && nd <= max_cost) d[g.target(e)] = nd, changed = true;
-        }
+  std::vector<float> d(g.size(), inf);
+  d[from] = 0.f;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (uint32_t i = 0; i < g.size(); ++i) {
+      if (d[i] == inf) continue;
+      for (uint32_t e = g.edgeBegin(i); e < g.edgeEnd(i); ++e) {
+        const uint32_t j = g.target(e);
+        const float nd = d[i] + std::pow(g.cost(e), power);
+        if (nd < d[j] && nd <= max_cost && (within.empty() || within[j])) d[j] = nd, changed = true;
       }
     }
+  }
+  return d;
+}
+
+// Independent: a click reaches the points within max_cost of it by Bellman-Ford geodesic cost;
+// within the clicks' reach a point goes to the click with the cheapest Bellman-Ford cost by
+// edge costs to `power` (later clicks win ties, as a later click on the same point overrides),
+// and is selected when that click is positive and a positive click reaches it.
+std::vector<uint8_t> bruteForceSelection(const PointGraph& g, const std::vector<Click>& clicks,
+                                         float max_cost, float power) {
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<uint8_t> in_reach(g.size(), 0), any_reach(g.size(), 0), out(g.size(), 0);
+  for (const Click& c : clicks) {
+    const std::vector<float> d = bellmanFord(g, c.point, 1.f, max_cost, {});
+    for (uint32_t i = 0; i < g.size(); ++i) {
+      in_reach[i] |= c.positive && d[i] <= max_cost;
+      any_reach[i] |= d[i] <= max_cost;
+    }
+  }
+  std::vector<float> best(g.size(), inf);
+  for (const Click& c : clicks) {
+    const std::vector<float> d = bellmanFord(g, c.point, power, inf, any_reach);
     for (uint32_t i = 0; i < g.size(); ++i) {
       if (d[i] <= best[i] && d[i] < inf) {
         best[i] = d[i];
-        out[i] = c.positive;
+        out[i] = c.positive && in_reach[i];
       }
     }
   }
@@ -119,18 +139,66 @@ TEST(ClickSegmentation, SeededGrowthMatchesBellmanFord) {
     for (const std::vector<Click>& clicks :
          {std::vector<Click>{{a, true}}, std::vector<Click>{{a, true}, {b, false}},
           std::vector<Click>{{a, true}, {b, false}, {nearestTo(2.1f, 0.5f, 0.5f), true}}}) {
-      const auto got = segmentFromClicks(g, clicks, ClickSegmentationOptions{max_cost});
-      const auto expected = bruteForceSelection(g, clicks, max_cost);
-      // Ties between equally cheap clicks may go either way; they are rare on this lattice.
-      std::size_t differ = 0;
-      for (std::size_t i = 0; i < got.size(); ++i) differ += got[i] != expected[i];
-      EXPECT_LE(differ, got.size() / 100) << "max_cost " << max_cost;
+      for (float power : {1.f, 4.f}) {
+        const auto got = segmentFromClicks(g, clicks, ClickSegmentationOptions{max_cost, power});
+        const auto expected = bruteForceSelection(g, clicks, max_cost, power);
+        // Ties between equally cheap clicks may go either way; they are rare on this lattice.
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < got.size(); ++i) differ += got[i] != expected[i];
+        EXPECT_LE(differ, got.size() / 100) << "max_cost " << max_cost << " power " << power;
+      }
     }
   }
   // One positive click with unlimited reach takes both boxes; a negative click on B gives B
   // back; every point of A stays.
   const auto both = segmentFromClicks(g, {{a, true}}, ClickSegmentationOptions{50.f});
   EXPECT_EQ(std::count(both.begin(), both.end(), 1), static_cast<long>(scan.size()));
+}
+
+TEST(ClickSegmentation, ANegativeClickNearTheBorderLeavesTheOtherBoxSelected) {
+  // Two touching boxes that the prior tells apart only weakly (a network's classes, say, or the
+  // ground's uncertain strip): crossing costs 0.3 m, so one positive click on box A takes box B
+  // as well. The negative click on B's top just past the border (0.3 m into B, A's positive
+  // click 1 m away on A's top) must give B back and leave all of A selected.
+  const Scan scan = touchingBoxes();
+  std::vector<uint32_t> region(scan.size());
+  std::size_t in_a = 0;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    region[i] = scan.points[i].x < 2.05f ? 1 : 2;
+    in_a += region[i] == 1;
+  }
+  PointGraphOptions weak;
+  weak.region_penalty = 0.3f;
+  const PointGraph g = PointGraph::build(positionsOf(scan), region, weak);
+  const auto nearestTo = [&](float x, float y, float z) {
+    uint32_t best = 0;
+    for (uint32_t i = 1; i < scan.size(); ++i) {
+      const auto d = [&](uint32_t k) {
+        const LidarPoint& p = scan.points[k];
+        return (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) + (p.z - z) * (p.z - z);
+      };
+      if (d(i) < d(best)) best = i;
+    }
+    return best;
+  };
+  const Click a{nearestTo(1.f, 0.5f, 1.f), true}, b{nearestTo(2.4f, 0.5f, 1.f), false};
+  const auto count = [&](const std::vector<uint8_t>& selected, uint32_t r) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < selected.size(); ++i) n += selected[i] && region[i] == r;
+    return n;
+  };
+  const ClickSegmentationOptions options;
+  const auto first = segmentFromClicks(g, {a}, options);
+  EXPECT_EQ(count(first, 1), in_a);
+  ASSERT_GT(count(first, 2), 100u);
+  const auto second = segmentFromClicks(g, {a, b}, options);
+  EXPECT_EQ(count(second, 1), in_a);
+  EXPECT_EQ(count(second, 2), 0u);
+  // By plain geodesic cost (power 1) the same negative click takes back the end of A that is
+  // nearer to it than to A's click: the failure this guards against.
+  ClickSegmentationOptions plain;
+  plain.boundary_power = 1.f;
+  EXPECT_LT(count(segmentFromClicks(g, {a, b}, plain), 1), in_a - 100);
 }
 
 TEST(ClickRobot, ClicksInsideTheLargestErrorRegion) {
