@@ -2,10 +2,11 @@
 // Click-to-segment: positive and negative clicks on points compete over the PointGraph by
 // seeded geodesic growth (multi-source Dijkstra). The selection reaches `max_cost` of plain
 // geodesic cost from the positive clicks (so the first click does not take the whole connected
-// scan); within that reach every point goes to the click it is cheapest to reach from, where a
-// path costs the sum of its edges' costs to the power `boundary_power`. With the power one a
-// negative click took everything nearer to it than to the positive clicks: a click just past an
-// object's border took back the half of the object next to it. With the fourth power one dear
+// scan); there every point goes to the click it is cheapest to reach from (among the clicks that
+// reach it, each within `max_cost`), where a path costs the sum of its edges' costs to the power
+// `boundary_power`. With the power one a negative click took everything nearer to it than to the
+// positive clicks: a click just past an object's border took back the half of the object next
+// to it. With the fourth power one dear
 // edge (a gap, a bend, a change of region) outweighs hundreds of cheap ones, so the border
 // between a positive and a negative click falls at the strongest boundary between them, not
 // halfway (between the geodesic split, power 1, and the weakest-link cut of watershed methods,

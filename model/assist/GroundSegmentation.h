@@ -2,8 +2,9 @@
 // Ground points of one scan, in the spirit of Patchwork++ (Lee, Lim, Myung; IROS 2022): the
 // ground around the sensor is cut into a concentric zone model (bins that grow with range, so
 // that far bins still hold points), a plane is fitted in each bin from its lowest points, and a
-// bin's plane is refused as ground when it stands too steep, or, near the sensor, lies too high
-// above the sensor's own ground and is not flat. The elevation limits adapt to the scan: they
+// bin's plane is refused as ground when it stands too steep, holds too few of the bin's points
+// to be its surface, or, near the sensor, lies too high above the sensor's own ground and is not
+// flat. The elevation limits adapt to the scan: they
 // start from the sensor height (estimated from the scan when not given) and follow the bins that
 // were accepted with certainty. Last, the feet of walls, fences and wheels, which a plane band
 // cannot tell from the ground, are taken out: along the beams (a point with an upright surface
