@@ -2,8 +2,9 @@
 // Ground points of one scan, in the spirit of Patchwork++ (Lee, Lim, Myung; IROS 2022): the
 // ground around the sensor is cut into a concentric zone model (bins that grow with range, so
 // that far bins still hold points), a plane is fitted in each bin from its lowest points, and a
-// bin's plane is refused as ground when it stands too steep, or, near the sensor, lies too high
-// above the sensor's own ground and is not flat. The elevation limits adapt to the scan: they
+// bin's plane is refused as ground when it stands too steep, holds too few of the bin's points
+// to be its surface, or, near the sensor, lies too high above the sensor's own ground and is not
+// flat. The elevation limits adapt to the scan: they
 // start from the sensor height (estimated from the scan when not given) and follow the bins that
 // were accepted with certainty. Last, the feet of walls, fences and wheels, which a plane band
 // cannot tell from the ground, are taken out: along the beams (a point with an upright surface
@@ -32,9 +33,11 @@ struct GroundSegmentationOptions {
   float seed_margin = 0.125f;     // seeds: at most this far above that mean
   float plane_distance = 0.125f;  // a point this close to (or below) its bin's plane is ground
   int iterations = 3;             // refits of the plane on its own ground points
-  int min_bin_points = 10;        // a sparser bin keeps its points unclassified (non-ground)
-  float min_upright = 0.707f;     // |normal.z| of a ground plane, cos 45 degrees
-  int near_rings = 4;             // the first rings over all zones get the elevation check
+  // A sparser bin keeps its points unclassified (non-ground), and a bin's plane that holds fewer
+  // of its points is not ground either (the lowest few of a wall or a tree, reflections).
+  int min_bin_points = 10;
+  float min_upright = 0.707f;  // |normal.z| of a ground plane, cos 45 degrees
+  int near_rings = 4;          // the first rings over all zones get the elevation check
   // Initial elevation limit of the near rings, metres above the sensor's ground, and flatness
   // limit (smallest eigenvalue of the plane's covariance, m^2) under which an elevated plane
   // still counts as ground (a ramp, a raised car park).
