@@ -24,9 +24,14 @@ if(LPS_WITH_INFERENCE)
 endif()
 
 if(LPS_BUILD_GUI)
+  # Which features the studio's window has (the window knows none of them): lps-studio and the
+  # GUI tests make the same window.
+  add_library(lps_studio_features STATIC studio/StudioFeatures.cpp studio/StudioFeatures.h)
+  target_link_libraries(lps_studio_features PUBLIC lps_widgets)
   file(GLOB LPS_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/studio/*.h)
+  list(FILTER LPS_STUDIO_SOURCES EXCLUDE REGEX "/studio/StudioFeatures\\.(cpp|h)$")
   add_executable(lps-studio ${LPS_STUDIO_SOURCES})
   set_target_properties(lps-studio PROPERTIES AUTOMOC ON)
-  target_link_libraries(lps-studio PRIVATE lps_widgets lps_model)
+  target_link_libraries(lps-studio PRIVATE lps_studio_features lps_widgets lps_model)
 endif()

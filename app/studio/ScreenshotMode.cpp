@@ -8,7 +8,7 @@
 
 #include "model/io/AtomicFile.h"
 #include "widgets/cloudview/PointCloudView.h"
-#include "widgets/studio/ErrorReporter.h"
+#include "widgets/window/ErrorReporter.h"
 
 namespace lps {
 

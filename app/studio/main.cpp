@@ -8,11 +8,11 @@
 
 #include "ScreenshotMode.h"
 #include "StudioCommandLine.h"
+#include "app/studio/StudioFeatures.h"
 #include "model/io/PointCloudReaders.h"
 #include "model/io/ResourcePaths.h"
 #include "model/nuscenes/NuScenesSchema.h"
 #include "model/schema/LabelSchema.h"
-#include "widgets/studio/MainWindow.h"
 
 int main(int argc, char** argv) {
   QStringList arguments;
@@ -50,12 +50,12 @@ int main(int argc, char** argv) {
   // A screenshot run must not depend on (or change) the user's saved window layout.
   // Scripted sessions answer the editing prompts through the environment instead of a dialog:
   // LPS_STUDIO_UNSAVED=save|discard|cancel, LPS_STUDIO_RECOVER=recover|discard.
-  lps::MainWindow window(std::move(schema.value()),
-                         lps::StudioOptions()
-                             .useSettings(!screenshot)
-                             .errorDialogs(!screenshot)
-                             .unsavedAnswer(qEnvironmentVariable("LPS_STUDIO_UNSAVED"))
-                             .recoveryAnswer(qEnvironmentVariable("LPS_STUDIO_RECOVER")));
+  lps::LpsStudioWindow window(std::move(schema.value()),
+                              lps::StudioOptions()
+                                  .useSettings(!screenshot)
+                                  .errorDialogs(!screenshot)
+                                  .unsavedAnswer(qEnvironmentVariable("LPS_STUDIO_UNSAVED"))
+                                  .recoveryAnswer(qEnvironmentVariable("LPS_STUDIO_RECOVER")));
   if (screenshot) return lps::runScreenshot(window, *line);
 
   window.show();

@@ -13,5 +13,5 @@ if(TARGET lps_widgets)
   lps_add_gtest(test_aggregate_window
     SOURCES ${CMAKE_SOURCE_DIR}/tests/widgets/studio_test_main.cpp test_aggregate_window.cpp
       simulated_sequence_files.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui)
 endif()

@@ -505,7 +505,8 @@ TEST_F(AggregateWindowTest, ClickToSegmentSelectsACarAndEnterMakesOneInstance) {
 
 TEST(AggregateWindowMenu, MainWindowOffersAggregateScansInTheViewMenu) {
   LPS_REQUIRE_DISPLAY();
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   auto* action = window.findChild<QAction*>("AggregateScansAction");
   ASSERT_NE(action, nullptr);
   bool in_view_menu = false;

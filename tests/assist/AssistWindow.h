@@ -26,7 +26,7 @@ inline std::unique_ptr<MainWindow> openUnlabelledScan(const TempDir& dir, int sc
     fs::copy_file(sharedData("semantickitti/sequences/00/velodyne/000001.bin"),
                   dir.file("sequences/00/velodyne/000001.bin"));
   }
-  auto window = std::make_unique<MainWindow>(
+  auto window = std::make_unique<LpsStudioWindow>(
       studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
   window->resize(1200, 800);
   window->show();

@@ -15,7 +15,7 @@ if(TARGET lps_widgets)
   lps_add_gtest(test_assist_gui
     SOURCES ../widgets/studio_test_main.cpp test_ground_labelling_gui.cpp
       test_click_segmenting_gui.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui data)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_assist_gui PROPERTIES AUTOMOC ON)
 endif()
 
@@ -31,6 +31,6 @@ lps_add_gtest(test_click_segment
 if(TARGET lps_widgets)
   lps_add_gtest(test_carry_over_gui
     SOURCES ../widgets/studio_test_main.cpp test_label_carrying_gui.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui data)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_carry_over_gui PROPERTIES AUTOMOC ON)
 endif()

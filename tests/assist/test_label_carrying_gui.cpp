@@ -25,7 +25,7 @@
 #include "tests/support/TestData.h"
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/assist/LabelCarrying.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 namespace {
@@ -158,7 +158,7 @@ struct HandMadeSequence {
 };
 
 std::unique_ptr<MainWindow> openSecondScan(const std::string& root) {
-  auto window = std::make_unique<MainWindow>(
+  auto window = std::make_unique<LpsStudioWindow>(
       test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
   window->resize(1200, 800);
   window->show();
@@ -258,7 +258,7 @@ TEST(LabelCarryingWindow, WithoutPosesItRegistersByIcp) {
 TEST(LabelCarryingWindow, TheFirstScanHasNothingToCarry) {
   LPS_REQUIRE_DISPLAY();
   HandMadeSequence sequence(true);
-  auto window = std::make_unique<MainWindow>(
+  auto window = std::make_unique<LpsStudioWindow>(
       test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
   window->show();
   QSignalSpy shown(window.get(), &MainWindow::scanShown);

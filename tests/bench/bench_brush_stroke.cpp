@@ -18,12 +18,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/studio/StudioFeatures.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/support/TestData.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/MainWindow.h"
 
 namespace lps {
 namespace {
@@ -39,7 +39,7 @@ void send(QWidget* widget, QEvent::Type type, QPointF pos, Qt::MouseButton butto
 bool prepareWindow() {
   Result<LabelSchema> schema = LabelSchema::load(defaultSchemaPath());
   if (!schema) return false;
-  g_window = new MainWindow(
+  g_window = new LpsStudioWindow(
       schema.value(),
       StudioOptions().useSettings(false).errorDialogs(false).unsavedAnswer("discard"));
   g_window->resize(1600, 1000);

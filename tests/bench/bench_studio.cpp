@@ -14,13 +14,13 @@
 #include <cstdlib>
 #include <memory>
 
+#include "app/studio/StudioFeatures.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/bench/GuiBenchmarkMain.h"
 #include "tests/support/TestData.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/MainWindow.h"
 
 namespace lps {
 namespace {
@@ -47,7 +47,8 @@ bool waitUntil(Predicate done, int timeout_ms = 60000) {
 bool prepareWindow() {
   Result<LabelSchema> schema = LabelSchema::load(defaultSchemaPath());
   if (!schema) return false;
-  g_window = new MainWindow(schema.value(), StudioOptions().useSettings(false).errorDialogs(false));
+  g_window =
+      new LpsStudioWindow(schema.value(), StudioOptions().useSettings(false).errorDialogs(false));
   g_window->resize(1600, 1000);
   g_window->show();
   if (!g_window->openPath(QString::fromStdString(test::sharedData("semantickitti")))) return false;

@@ -14,6 +14,6 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_curation_dock
     SOURCES ../widgets/studio_test_main.cpp test_curation_dock.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui)
   add_dependencies(test_curation_dock lps)
 endif()

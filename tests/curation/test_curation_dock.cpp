@@ -33,7 +33,8 @@ TEST(CurationDock, SlidersPreviewButtonsDecideAndExportWritesTheCuratedSet) {
   test::TempDir dir;
   const std::string root = dir.file("pseudo");
   test::writeHandMadeSet(root);
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   window.resize(1400, 900);
   window.show();
   auto* dock = window.findChild<CurationDock*>("CurationDock");
@@ -163,7 +164,8 @@ TEST(CurationDock, ASetMadeFromSimulatedGroundTruthPreviewsItUnchangedAtZeroThre
   table.close();
   std::ofstream(dir.file("pseudo") + "/manifest.json") << R"({"p_limit": 50})";
 
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   window.resize(1600, 1000);
   window.show();
   auto* dock = window.findChild<CurationDock*>("CurationDock");
@@ -186,7 +188,8 @@ TEST(CurationDock, ASetMadeFromSimulatedGroundTruthPreviewsItUnchangedAtZeroThre
 TEST(CurationDock, ReportsASetThatCannotOpen) {
   LPS_REQUIRE_DISPLAY();
   test::TempDir dir;
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   auto* dock = window.findChild<CurationDock*>("CurationDock");
   ASSERT_NE(dock, nullptr);
   EXPECT_FALSE(dock->openSet(QString::fromStdString(dir.file("none"))));

@@ -6,5 +6,5 @@ if(TARGET lps_widgets AND LPS_WITH_INFERENCE)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_prelabel_window
     SOURCES ../widgets/studio_test_main.cpp test_prelabel_window.cpp
-    LIBS lps_widgets lps_inference Qt5::Test LABELS gui)
+    LIBS lps_studio_features lps_widgets lps_inference Qt5::Test LABELS gui)
 endif()

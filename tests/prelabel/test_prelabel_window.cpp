@@ -31,8 +31,8 @@
 #include "widgets/prelabel/PredictionRun.h"
 #include "widgets/prelabel/Prelabelling.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/ErrorReporter.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/ErrorReporter.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 namespace {
@@ -57,7 +57,7 @@ class PrelabelWindow : public ::testing::Test {
 
   void SetUp() override {
     LPS_REQUIRE_DISPLAY();
-    window_ = std::make_unique<MainWindow>(
+    window_ = std::make_unique<LpsStudioWindow>(
         test::studioSchema(),
         StudioOptions().useSettings(false).errorDialogs(false).unsavedAnswer("discard"));
     window_->resize(1400, 900);

@@ -9,6 +9,6 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_review_dock
     SOURCES ../widgets/studio_test_main.cpp test_review_dock.cpp test_review_window.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui)
   add_dependencies(test_review_dock lps)
 endif()

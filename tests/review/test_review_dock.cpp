@@ -21,7 +21,8 @@ TEST(ReviewDock, OpensAReviewAndShowsTheErrorMapOfAClickedScan) {
   LPS_REQUIRE_DISPLAY();
   test::TempDir dir;
   const test::ReviewData data = test::makeReviewData(dir, 2);
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   window.resize(1400, 900);
   window.show();
   auto* dock = window.findChild<ReviewDock*>("ReviewDock");
@@ -121,7 +122,8 @@ TEST(ReviewDock, OpensAReviewAndShowsTheErrorMapOfAClickedScan) {
 TEST(ReviewDock, ReportsAReviewThatCannotOpen) {
   LPS_REQUIRE_DISPLAY();
   test::TempDir dir;
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   auto* dock = window.findChild<ReviewDock*>("ReviewDock");
   ASSERT_NE(dock, nullptr);
   QSignalSpy failed(dock, &ReviewDock::reviewFailed);

@@ -106,8 +106,8 @@ class ReviewWindow : public ::testing::Test {
   void SetUp() override {
     LPS_REQUIRE_DISPLAY();
     data_ = makeData(dir_);
-    window_ = std::make_unique<MainWindow>(test::studioSchema(),
-                                           StudioOptions().useSettings(false).errorDialogs(false));
+    window_ = std::make_unique<LpsStudioWindow>(
+        test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
     window_->resize(1600, 1000);
     window_->show();
     dock_ = window_->findChild<ReviewDock*>("ReviewDock");

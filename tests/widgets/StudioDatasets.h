@@ -17,10 +17,10 @@
 #include <memory>
 #include <string>
 
+#include "app/studio/StudioFeatures.h"
 #include "tests/support/TestData.h"
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/aggregation/AggregateWindow.h"
-#include "widgets/studio/MainWindow.h"
 
 namespace lps::test {
 
@@ -75,8 +75,8 @@ inline void copyLabelledScans(const TempDir& dir, int count) {
 }
 
 inline std::unique_ptr<MainWindow> openStudio(const std::string& dataset, StudioOptions options) {
-  auto window =
-      std::make_unique<MainWindow>(studioSchema(), options.useSettings(false).errorDialogs(false));
+  auto window = std::make_unique<LpsStudioWindow>(studioSchema(),
+                                                  options.useSettings(false).errorDialogs(false));
   window->resize(1400, 900);
   window->show();
   EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));

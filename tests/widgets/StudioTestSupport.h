@@ -8,10 +8,10 @@
 #include <QString>
 #include <QTest>
 
+#include "app/studio/StudioFeatures.h"
 #include "model/io/ResourcePaths.h"
 #include "model/schema/LabelSchema.h"
 #include "widgets/editing/EditingSession.h"
-#include "widgets/studio/MainWindow.h"
 
 namespace lps::test {
 

@@ -12,7 +12,7 @@
 #include "tests/widgets/AnnotatorTestSupport.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/InstancePanelDock.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 namespace {

@@ -19,7 +19,7 @@
 #include "tests/widgets/AnnotatorTestSupport.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/editing/ClassPaletteDock.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 namespace {
@@ -38,7 +38,7 @@ class StudioStartup : public ::testing::Test {
     test::copyLabelledScans(data_, 3);
   }
   std::unique_ptr<MainWindow> makeWindow(StudioOptions options) {
-    auto window = std::make_unique<MainWindow>(test::studioSchema(), options);
+    auto window = std::make_unique<LpsStudioWindow>(test::studioSchema(), options);
     window->resize(1400, 900);
     window->show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));

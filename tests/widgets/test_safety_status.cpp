@@ -20,7 +20,7 @@
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditFilterDock.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 namespace {

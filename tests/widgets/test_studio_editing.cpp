@@ -32,7 +32,7 @@
 #include "widgets/editing/EditFilterDock.h"
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/ErrorReporter.h"
+#include "widgets/window/ErrorReporter.h"
 
 namespace lps {
 namespace {
@@ -57,8 +57,8 @@ void copyRealScan(const test::TempDir& dir) {
 }
 
 std::unique_ptr<MainWindow> openWindow(const std::string& dataset, StudioOptions options) {
-  auto window = std::make_unique<MainWindow>(test::studioSchema(),
-                                             options.useSettings(false).errorDialogs(false));
+  auto window = std::make_unique<LpsStudioWindow>(test::studioSchema(),
+                                                  options.useSettings(false).errorDialogs(false));
   window->resize(1400, 900);
   window->show();
   EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "app/studio/StudioFeatures.h"
 #include "tests/support/TestData.h"
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/actions/ActionTable.h"
-#include "widgets/studio/MainWindow.h"
 
 namespace lps {
 namespace {
@@ -77,7 +77,8 @@ QStringList expandKeys(const QString& cell) {
 
 TEST(StudioKeyMap, ReadmeKeyTablesMatchTheActionTable) {
   LPS_REQUIRE_DISPLAY();
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   std::map<QString, QString> words_of_key;  // the table's documented keys
   for (const ActionSpec& row : window.actionTable().rows()) {
     for (const QKeySequence& key : row.keys) {

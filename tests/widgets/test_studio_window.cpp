@@ -31,8 +31,8 @@
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/ErrorReporter.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/ErrorReporter.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 namespace {
@@ -78,8 +78,8 @@ class StudioWindowTest : public ::testing::Test {
   void SetUp() override {
     LPS_REQUIRE_DISPLAY();
     LPS_REQUIRE_SHARED_DATA();
-    window_ = std::make_unique<MainWindow>(test::studioSchema(),
-                                           StudioOptions().useSettings(false).errorDialogs(false));
+    window_ = std::make_unique<LpsStudioWindow>(
+        test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
     window_->resize(1400, 900);
     window_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
@@ -358,7 +358,8 @@ TEST(StudioWindowErrors, TruncatedScanIsReportedAndTheWindowStaysUsable) {
   test::writeRawFile(dir.file("sequences/00/labels/000000.label"), labels.data(),
                      labels.size() - 4);
 
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   window.show();
   QSignalSpy shown(&window, &MainWindow::scanShown);
   QSignalSpy errors(window.errors(), &ErrorReporter::errorOccurred);
@@ -395,7 +396,8 @@ TEST(StudioWindowErrors, TruncatedScanIsReportedAndTheWindowStaysUsable) {
 
 TEST(StudioWindowErrors, ErrorDialogNamesTheFileAndDoesNotBlock) {
   LPS_REQUIRE_DISPLAY();
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(true));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(true));
   window.show();
   test::TempDir dir;
   const QString missing = QString::fromStdString(dir.file("no-such-scan.bin"));
@@ -420,7 +422,7 @@ TEST(StudioWindowSettings, RecentDatasetsAndViewSettingsComeBack) {
                      QString::fromStdString(dir.path()));
   const QString dataset = QString::fromStdString(test::sharedData("semantickitti"));
   {
-    MainWindow window(test::studioSchema(), StudioOptions().errorDialogs(false));
+    LpsStudioWindow window(test::studioSchema(), StudioOptions().errorDialogs(false));
     window.show();
     QSignalSpy shown(&window, &MainWindow::scanShown);
     ASSERT_TRUE(window.openPath(dataset));
@@ -429,7 +431,7 @@ TEST(StudioWindowSettings, RecentDatasetsAndViewSettingsComeBack) {
     window.cloudView()->setPointSize(4.0);
     window.close();
   }
-  MainWindow again(test::studioSchema(), StudioOptions().errorDialogs(false));
+  LpsStudioWindow again(test::studioSchema(), StudioOptions().errorDialogs(false));
   EXPECT_EQ(again.rangeView()->rowStretch(), 7);
   EXPECT_EQ(again.cloudView()->pointSize(), 4.0);
   QMenu* recent = again.findChild<QMenu*>("RecentMenu");
@@ -441,7 +443,8 @@ TEST(StudioWindowSettings, RecentDatasetsAndViewSettingsComeBack) {
 TEST(StudioWindowSingleScan, OpensOneScanFileWithItsSiblingLabels) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   window.show();
   QSignalSpy shown(&window, &MainWindow::scanShown);
   ASSERT_TRUE(window.openPath(QString::fromStdString(test::sharedData(kScan0))));
@@ -455,7 +458,8 @@ TEST(StudioWindowSingleScan, OpensOneScanFileWithItsSiblingLabels) {
 TEST(StudioWindowSingleScan, OpensANuScenesKeyframeWithThirtyTwoRows) {
   LPS_REQUIRE_DISPLAY();
   LPS_REQUIRE_SHARED_DATA();
-  MainWindow window(test::studioSchema(), StudioOptions().useSettings(false).errorDialogs(false));
+  LpsStudioWindow window(test::studioSchema(),
+                         StudioOptions().useSettings(false).errorDialogs(false));
   window.show();
   QSignalSpy shown(&window, &MainWindow::scanShown);
   ASSERT_TRUE(window.openPath(QString::fromStdString(

@@ -18,7 +18,7 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_problems_dock
     SOURCES ../widgets/studio_test_main.cpp test_problems_dock.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui data)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui data)
   set_target_properties(test_problems_dock PROPERTIES AUTOMOC ON)
 endif()
 
@@ -39,7 +39,7 @@ add_dependencies(test_status_cli lps)
 if(TARGET lps_widgets)
   lps_add_gtest(test_project_review
     SOURCES ../widgets/studio_test_main.cpp test_project_review.cpp
-    LIBS lps_widgets Qt5::Test LABELS gui)
+    LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui)
   set_target_properties(test_project_review PROPERTIES AUTOMOC ON)
   add_dependencies(test_project_review workflow_probe)
   if(TARGET lps-studio)

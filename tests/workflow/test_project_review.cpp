@@ -23,7 +23,7 @@
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioStatusBar.h"
 #include "widgets/workflow/ProjectReview.h"
 #include "widgets/workflow/ScanCommentsDock.h"
 

@@ -5,10 +5,11 @@
 #include <QMenu>
 #include <QMessageBox>
 
+#include "model/schema/LabelSchema.h"
 #include "widgets/aggregation/AggregateWindow.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditingSession.h"
-#include "widgets/studio/MainWindow.h"
+#include "widgets/window/StudioHost.h"
 #include "widgets/workflow/ProjectReview.h"
 
 namespace lps {
@@ -16,7 +17,7 @@ namespace {
 
 constexpr int kDefaultWindowSize = 20;
 
-void openAggregate(MainWindow* window) {
+void openAggregate(StudioHost* window) {
   const ScanCatalogue* catalogue = window->catalogue();
   if (!catalogue || !catalogue->isDataset() || window->currentIndex() < 0) {
     QMessageBox::information(window, QObject::tr("Aggregate scans"),
@@ -73,7 +74,7 @@ void openAggregate(MainWindow* window) {
 
 }  // namespace
 
-QAction* installAggregationAction(MainWindow* window, QMenu* view_menu) {
+QAction* installAggregationAction(StudioHost* window, QMenu* view_menu) {
   auto* action = new QAction(QObject::tr("&Aggregate scans..."), window);
   action->setObjectName("AggregateScansAction");
   action->setShortcut(QKeySequence(QObject::tr("Ctrl+Shift+A")));

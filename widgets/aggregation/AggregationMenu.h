@@ -8,9 +8,9 @@ class QMenu;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 // Adds the action to `view_menu` (called once by the window); returns it for tests.
-QAction* installAggregationAction(MainWindow* window, QMenu* view_menu);
+QAction* installAggregationAction(StudioHost* window, QMenu* view_menu);
 
 }  // namespace lps

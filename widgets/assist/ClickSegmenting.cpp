@@ -6,27 +6,29 @@
 #include <algorithm>
 
 #include "model/assist/ScanPointGraph.h"
+#include "model/schema/LabelSchema.h"
 #include "widgets/assist/ClusterPicking.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/EditTool.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
-ClickSegmenting* ClickSegmenting::install(MainWindow* window, QMenu* menu) {
+ClickSegmenting* ClickSegmenting::install(StudioHost* window, QMenu* menu) {
   if (ClickSegmenting* existing = of(window)) return existing;
   return new ClickSegmenting(window, menu);
 }
 
-ClickSegmenting* ClickSegmenting::of(MainWindow* window) {
+ClickSegmenting* ClickSegmenting::of(StudioHost* window) {
   return window->findChild<ClickSegmenting*>("ClickSegmenting", Qt::FindDirectChildrenOnly);
 }
 
-ClickSegmenting::ClickSegmenting(MainWindow* window, QMenu* menu)
+ClickSegmenting::ClickSegmenting(StudioHost* window, QMenu* menu)
     : QObject(window), window_(window), session_(new ClickSelection(this)) {
   setObjectName("ClickSegmenting");
   tool_ = new QAction(tr("Clic&k-to-segment: click adds, Ctrl+click removes"), window);
@@ -52,12 +54,12 @@ ClickSegmenting::ClickSegmenting(MainWindow* window, QMenu* menu)
   connect(window->clearSelectionAction(), &QAction::triggered, this, [this] {
     if (active_) discard();
   });
-  connect(window, &MainWindow::scanShown, this, [this] {
+  connect(window, &StudioHost::scanShown, this, [this] {
     discard();
     if (active_) prepare();
   });
   connect(window->session(), &EditingSession::editToolChanged, this, [this](EditTool tool) {
-    if (tool != MainWindow::EditTool::kNavigate) setActive(false);
+    if (tool != EditTool::kNavigate) setActive(false);
   });
   if (ClusterPicking* clusters = ClusterPicking::of(window)) {
     connect(clusters->toolAction(), &QAction::toggled, this, [this](bool on) {
@@ -89,10 +91,10 @@ void ClickSegmenting::setActive(bool on) {
     ClusterPicking* clusters = ClusterPicking::of(window_);
     if (clusters && clusters->isActive()) clusters->setActive(false);
     // Clicks must reach the tool, not a brush or lasso.
-    window_->session()->setEditTool(MainWindow::EditTool::kNavigate);
+    window_->session()->setEditTool(EditTool::kNavigate);
     prepare();
-  } else if (window_->session()->editTool() == MainWindow::EditTool::kNavigate) {
-    window_->session()->setEditTool(MainWindow::EditTool::kNavigate);  // the status bar's tool text
+  } else if (window_->session()->editTool() == EditTool::kNavigate) {
+    window_->session()->setEditTool(EditTool::kNavigate);  // the status bar's tool text
   }
   showStatus();
 }

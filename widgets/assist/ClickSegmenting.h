@@ -23,13 +23,13 @@ class QMenu;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 class ClickSegmenting : public QObject {
   Q_OBJECT
  public:
-  static ClickSegmenting* install(MainWindow* window, QMenu* menu);
-  static ClickSegmenting* of(MainWindow* window);
+  static ClickSegmenting* install(StudioHost* window, QMenu* menu);
+  static ClickSegmenting* of(StudioHost* window);
 
   void setActive(bool on);
   bool isActive() const { return active_; }
@@ -47,13 +47,13 @@ class ClickSegmenting : public QObject {
   QAction* toolAction() const { return tool_; }
 
  private:
-  ClickSegmenting(MainWindow* window, QMenu* menu);
+  ClickSegmenting(StudioHost* window, QMenu* menu);
   void prepare();  // the graph of the scan on screen
   void onViewClick(int32_t point);
   void showSelection();
   void showStatus();
 
-  MainWindow* window_;
+  StudioHost* window_;
   ClickSelection* session_;
   bool active_ = false;
   QAction* tool_ = nullptr;

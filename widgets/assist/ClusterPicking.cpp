@@ -6,24 +6,26 @@
 
 #include "widgets/assist/GroundLabelling.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/EditTool.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
-ClusterPicking* ClusterPicking::install(MainWindow* window, QMenu* menu) {
+ClusterPicking* ClusterPicking::install(StudioHost* window, QMenu* menu) {
   if (ClusterPicking* existing = of(window)) return existing;
   return new ClusterPicking(window, menu);
 }
 
-ClusterPicking* ClusterPicking::of(MainWindow* window) {
+ClusterPicking* ClusterPicking::of(StudioHost* window) {
   return window->findChild<ClusterPicking*>("ClusterPicking", Qt::FindDirectChildrenOnly);
 }
 
-ClusterPicking::ClusterPicking(MainWindow* window, QMenu* menu) : QObject(window), window_(window) {
+ClusterPicking::ClusterPicking(StudioHost* window, QMenu* menu) : QObject(window), window_(window) {
   setObjectName("ClusterPicking");
   tool_ = new QAction(tr("&Cluster tool: click an object to make it an instance"), window);
   tool_->setShortcut(QKeySequence(tr("C")));
@@ -46,7 +48,7 @@ void ClusterPicking::setActive(bool on) {
   active_ = on;
   if (tool_->isChecked() != on) tool_->setChecked(on);
   // Clicks must reach the tool, not a brush or lasso.
-  if (on) window_->session()->setEditTool(MainWindow::EditTool::kNavigate);
+  if (on) window_->session()->setEditTool(EditTool::kNavigate);
   if (!on) preview_.clear();
   onHover();
 }

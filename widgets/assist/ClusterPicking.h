@@ -16,13 +16,13 @@ class QMenu;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 class ClusterPicking : public QObject {
   Q_OBJECT
  public:
-  static ClusterPicking* install(MainWindow* window, QMenu* menu);
-  static ClusterPicking* of(MainWindow* window);
+  static ClusterPicking* install(StudioHost* window, QMenu* menu);
+  static ClusterPicking* of(StudioHost* window);
 
   void setActive(bool on);
   bool isActive() const { return active_; }
@@ -35,12 +35,12 @@ class ClusterPicking : public QObject {
   QAction* toolAction() const { return tool_; }
 
  private:
-  ClusterPicking(MainWindow* window, QMenu* menu);
+  ClusterPicking(StudioHost* window, QMenu* menu);
   const ObjectClusters* currentClusters();
   void onHover();
   void onPixelClicked(int pixel);
 
-  MainWindow* window_;
+  StudioHost* window_;
   bool active_ = false;
   ViewedScanPtr clusters_of_;
   ObjectClusters clusters_;

@@ -4,21 +4,23 @@
 #include <QMenu>
 
 #include "model/assist/GroundLabelPlan.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "model/schema/LabelSchema.h"
+#include "widgets/editing/AnnotationController.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
-GroundLabelling* GroundLabelling::install(MainWindow* window, QMenu* menu) {
+GroundLabelling* GroundLabelling::install(StudioHost* window, QMenu* menu) {
   if (GroundLabelling* existing = of(window)) return existing;
   return new GroundLabelling(window, menu);
 }
 
-GroundLabelling* GroundLabelling::of(MainWindow* window) {
+GroundLabelling* GroundLabelling::of(StudioHost* window) {
   return window->findChild<GroundLabelling*>("GroundLabelling", Qt::FindDirectChildrenOnly);
 }
 
-GroundLabelling::GroundLabelling(MainWindow* window, QMenu* menu)
+GroundLabelling::GroundLabelling(StudioHost* window, QMenu* menu)
     : QObject(window), window_(window) {
   setObjectName("GroundLabelling");
   label_ = new QAction(tr("Label &ground with the palette class"), window);

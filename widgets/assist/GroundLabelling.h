@@ -16,14 +16,14 @@ class QMenu;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 class GroundLabelling : public QObject {
   Q_OBJECT
  public:
   // Adds the actions to `menu` (once per window).
-  static GroundLabelling* install(MainWindow* window, QMenu* menu);
-  static GroundLabelling* of(MainWindow* window);  // the installed one, or null
+  static GroundLabelling* install(StudioHost* window, QMenu* menu);
+  static GroundLabelling* of(StudioHost* window);  // the installed one, or null
 
   // One undo step on the current scan's document; false (and the reason in the status bar)
   // without a document, with a thing class in the palette, or when nothing would change.
@@ -36,10 +36,10 @@ class GroundLabelling : public QObject {
   QAction* splitAction() const { return split_; }
 
  private:
-  GroundLabelling(MainWindow* window, QMenu* menu);
+  GroundLabelling(StudioHost* window, QMenu* menu);
   bool apply(bool by_prediction);
 
-  MainWindow* window_;
+  StudioHost* window_;
   ViewedScanPtr ground_of_;  // the scan `ground_` belongs to
   GroundSegmentation ground_;
   QAction* label_ = nullptr;

@@ -12,9 +12,10 @@
 #include "model/assist/LabelCarryOver.h"
 #include "model/assist/ScanIcp.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "widgets/editing/AnnotationController.h"
 #include "widgets/editing/EditingSession.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
@@ -92,16 +93,16 @@ std::shared_ptr<LabelCarrying::Outcome> carryOnto(const std::string& root,
 
 }  // namespace
 
-LabelCarrying* LabelCarrying::install(MainWindow* window, QMenu* menu) {
+LabelCarrying* LabelCarrying::install(StudioHost* window, QMenu* menu) {
   if (LabelCarrying* existing = of(window)) return existing;
   return new LabelCarrying(window, menu);
 }
 
-LabelCarrying* LabelCarrying::of(MainWindow* window) {
+LabelCarrying* LabelCarrying::of(StudioHost* window) {
   return window->findChild<LabelCarrying*>("LabelCarrying", Qt::FindDirectChildrenOnly);
 }
 
-LabelCarrying::LabelCarrying(MainWindow* window, QMenu* menu) : QObject(window), window_(window) {
+LabelCarrying::LabelCarrying(StudioHost* window, QMenu* menu) : QObject(window), window_(window) {
   setObjectName("LabelCarrying");
   carry_ = new QAction(tr("&Carry labels from the previous scan"), window);
   carry_->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));

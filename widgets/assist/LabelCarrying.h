@@ -18,14 +18,14 @@ class QFutureWatcher;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 class LabelCarrying : public QObject {
   Q_OBJECT
  public:
   // Adds the actions to `menu` (once per window).
-  static LabelCarrying* install(MainWindow* window, QMenu* menu);
-  static LabelCarrying* of(MainWindow* window);  // the installed one, or null
+  static LabelCarrying* install(StudioHost* window, QMenu* menu);
+  static LabelCarrying* of(StudioHost* window);  // the installed one, or null
 
   // Starts the carry onto the scan on screen; false (and the reason in the status bar) when it
   // cannot start: no dataset scan, no previous scan in the sequence, or one already running.
@@ -44,11 +44,11 @@ class LabelCarrying : public QObject {
   struct Outcome;  // what the worker hands back
 
  private:
-  LabelCarrying(MainWindow* window, QMenu* menu);
+  LabelCarrying(StudioHost* window, QMenu* menu);
   void onCarried();
   void finish(bool applied, const QString& message);
 
-  MainWindow* window_;
+  StudioHost* window_;
   QFutureWatcher<std::shared_ptr<Outcome>>* watcher_ = nullptr;
   QAction* carry_ = nullptr;
   QAction* replace_ = nullptr;

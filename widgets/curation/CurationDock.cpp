@@ -16,10 +16,12 @@
 #include <cmath>
 
 #include "model/colouring/PointColouring.h"
+#include "model/schema/LabelSchema.h"
 #include "model/viewing/ColourMode.h"
 #include "widgets/cloudview/PointCloudView.h"
+#include "widgets/editing/AnnotationController.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/MainWindow.h"
+#include "widgets/window/StudioHost.h"
 
 namespace lps {
 namespace {
@@ -56,7 +58,7 @@ QSlider* makeSlider(QWidget* parent, const QString& name, int max) {
 
 }  // namespace
 
-CurationDock::CurationDock(MainWindow* window)
+CurationDock::CurationDock(StudioHost* window)
     : QDockWidget(tr("Pseudo-label curation"), window), window_(window) {
   setObjectName("CurationDock");
   auto* body = new QWidget(this);
@@ -146,12 +148,12 @@ CurationDock::CurationDock(MainWindow* window)
   connect(scans_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row >= 0 && row != current_) selectScan(row);
   });
-  connect(window_, &MainWindow::scanShown, this, &CurationDock::onScanShown);
+  connect(window_, &StudioHost::scanShown, this, &CurationDock::onScanShown);
 }
 
 CurationDock::~CurationDock() { watcher_->waitForFinished(); }
 
-CurationDock* CurationDock::install(MainWindow* window, QMenu* menu) {
+CurationDock* CurationDock::install(StudioHost* window, QMenu* menu) {
   auto* dock = new CurationDock(window);
   window->addDockWidget(Qt::RightDockWidgetArea, dock);
   dock->hide();

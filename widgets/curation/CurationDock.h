@@ -22,16 +22,16 @@ class QListWidget;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 class CurationDock : public QDockWidget {
   Q_OBJECT
  public:
-  explicit CurationDock(MainWindow* window);
+  explicit CurationDock(StudioHost* window);
   ~CurationDock() override;
 
   // Adds the dock to the window and its entries to `review_menu` (the window's Review menu).
-  static CurationDock* install(MainWindow* window, QMenu* review_menu);
+  static CurationDock* install(StudioHost* window, QMenu* review_menu);
 
   // Reads the set and opens its scans in the main window; false (reported) when it cannot.
   bool openSet(const QString& root);
@@ -76,7 +76,7 @@ class CurationDock : public QDockWidget {
   void colourViews();
   void onScanShown(int catalogue_index);
 
-  MainWindow* window_;
+  StudioHost* window_;
   std::unique_ptr<CurationSession> session_;
   int current_ = -1;
   std::optional<PseudoScanInputs> inputs_;  // of the current scan, kept while sliders move

@@ -19,6 +19,7 @@
 #include "model/annotation/AnnotationDocument.h"
 #include "model/annotation/AnnotationRegistry.h"
 #include "model/viewing/ViewedScan.h"
+#include "widgets/window/StudioOptions.h"
 
 namespace lps {
 
@@ -26,19 +27,6 @@ namespace lps {
 // none = assign the palette class, Shift = a new instance of it, Ctrl = extend the active one.
 enum class StrokeMode { kAssignClass, kNewInstance, kExtendInstance };
 StrokeMode strokeModeFor(Qt::KeyboardModifiers modifiers);
-
-struct EditingOptions {
-  double autosave_sync_seconds = 2.0;  // the journal is fsynced at most this often
-  int autosave_timer_ms = 500;
-  EditingOptions& autosaveSyncSeconds(double v) {
-    autosave_sync_seconds = v;
-    return *this;
-  }
-  EditingOptions& autosaveTimerMs(int v) {
-    autosave_timer_ms = v;
-    return *this;
-  }
-};
 
 class AnnotationController : public QObject {
   Q_OBJECT

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "model/annotation/SplitPlane.h"
+#include "model/schema/LabelSchema.h"
 #include "model/viewing/ClassVisibility.h"
 #include "model/viewing/InstanceBoxes.h"
 #include "widgets/actions/ActionTable.h"
@@ -15,13 +16,14 @@
 #include "widgets/editing/AnnotationController.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/editing/EditFilterDock.h"
+#include "widgets/editing/EditTool.h"
 #include "widgets/editing/EditedScansExport.h"
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/editing/ToolStrokes.h"
 #include "widgets/rangeview/RangeImageView.h"
-#include "widgets/studio/ErrorReporter.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/ErrorReporter.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
@@ -29,7 +31,7 @@ namespace {
 constexpr int kPanelRefreshMs = 150;  // instance list and counts follow a stroke, not a sample
 }  // namespace
 
-EditingSession* EditingSession::install(MainWindow* window) {
+EditingSession* EditingSession::install(StudioHost* window) {
   if (auto* existing =
           window->findChild<EditingSession*>("EditingSession", Qt::FindDirectChildrenOnly)) {
     return existing;
@@ -37,7 +39,7 @@ EditingSession* EditingSession::install(MainWindow* window) {
   return new EditingSession(window);
 }
 
-EditingSession::EditingSession(MainWindow* window) : QObject(window), window_(window) {
+EditingSession::EditingSession(StudioHost* window) : QObject(window), window_(window) {
   setObjectName("EditingSession");
   createEditing();
   connectInstancePanel();

@@ -27,14 +27,14 @@ class ClassPaletteDock;
 class EditedScansExport;
 class EditFilterDock;
 class InstancePanelDock;
-class MainWindow;
+class StudioHost;
 class ToolStrokes;
 
 class EditingSession : public QObject {
   Q_OBJECT
  public:
   // Adds the docks and wires the tools of `window` (once per window).
-  static EditingSession* install(MainWindow* window);
+  static EditingSession* install(StudioHost* window);
 
   AnnotationController* controller() const { return controller_; }
   ClassPaletteDock* palette() const { return palette_; }
@@ -98,7 +98,7 @@ class EditingSession : public QObject {
   void exportFinished(bool ok, QString message);
 
  private:
-  explicit EditingSession(MainWindow* window);
+  explicit EditingSession(StudioHost* window);
   void createEditing();
   void connectInstancePanel();
   void updateToolInfo();  // the status bar's active tool and brush radius
@@ -117,7 +117,7 @@ class EditingSession : public QObject {
   // back to it).
   void cacheDocumentLabels();
 
-  MainWindow* window_;
+  StudioHost* window_;
   std::shared_ptr<AnnotationRegistry> registry_ = std::make_shared<AnnotationRegistry>();
   AnnotationController* controller_ = nullptr;
   ClassPaletteDock* palette_ = nullptr;

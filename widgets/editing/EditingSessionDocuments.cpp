@@ -12,9 +12,9 @@
 #include "widgets/editing/EditedScansExport.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/loading/ScanLoader.h"
-#include "widgets/studio/ErrorReporter.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/ErrorReporter.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 

@@ -9,15 +9,17 @@
 
 #include "model/io/ResourcePaths.h"
 #include "model/prelabel/PredictionAcceptance.h"
+#include "model/schema/LabelSchema.h"
+#include "widgets/editing/AnnotationController.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/prelabel/PredictionProgress.h"
 #include "widgets/prelabel/PredictionRun.h"
 #include "widgets/prelabel/PrelabelDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/ErrorReporter.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/ErrorReporter.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
@@ -25,16 +27,16 @@ QString bundledModelPath() {
   return QString::fromStdString(resourcePath("models/efficientlps-lite.h5"));
 }
 
-Prelabelling* Prelabelling::install(MainWindow* window, QMenu* model_menu) {
+Prelabelling* Prelabelling::install(StudioHost* window, QMenu* model_menu) {
   if (Prelabelling* existing = of(window)) return existing;
   return new Prelabelling(window, model_menu);
 }
 
-Prelabelling* Prelabelling::of(MainWindow* window) {
+Prelabelling* Prelabelling::of(StudioHost* window) {
   return window->findChild<Prelabelling*>("Prelabelling", Qt::FindDirectChildrenOnly);
 }
 
-Prelabelling::Prelabelling(MainWindow* window, QMenu* model_menu)
+Prelabelling::Prelabelling(StudioHost* window, QMenu* model_menu)
     : QObject(window), window_(window) {
   setObjectName("Prelabelling");
   run_ = new PredictionRun(window->schema(), this);
@@ -103,7 +105,7 @@ Prelabelling::Prelabelling(MainWindow* window, QMenu* model_menu)
   connect(run_, &PredictionRun::progress, progress_, &PredictionProgress::setProgress);
   connect(run_, &PredictionRun::scanPredicted, this, &Prelabelling::onScanPredicted);
   connect(run_, &PredictionRun::finished, this, &Prelabelling::onRunFinished);
-  connect(window_, &MainWindow::scanShown, this, &Prelabelling::onScanShown);
+  connect(window_, &StudioHost::scanShown, this, &Prelabelling::onScanShown);
 
   dock_->setThreshold(threshold_);
   updateModelText();

@@ -18,7 +18,7 @@ class QMenu;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 class PredictionProgress;
 class PredictionRun;
 class PrelabelDock;
@@ -30,8 +30,8 @@ class Prelabelling : public QObject {
   Q_OBJECT
  public:
   // Adds the actions to `model_menu`, the dock and the status-bar progress (once per window).
-  static Prelabelling* install(MainWindow* window, QMenu* model_menu);
-  static Prelabelling* of(MainWindow* window);  // the installed one, or null
+  static Prelabelling* install(StudioHost* window, QMenu* model_menu);
+  static Prelabelling* of(StudioHost* window);  // the installed one, or null
 
   // The model that predicts: the chosen file, else the bundled one; empty when neither exists.
   void setModelPath(const QString& path);
@@ -71,7 +71,7 @@ class Prelabelling : public QObject {
   void predictionFinished(bool cancelled, QString error);
 
  private:
-  Prelabelling(MainWindow* window, QMenu* model_menu);
+  Prelabelling(StudioHost* window, QMenu* model_menu);
   bool startRun(std::vector<int> indices, const QString& what);
   void onScanPredicted(int index, ScanPredictionPtr prediction);
   void onRunFinished(bool cancelled, const QString& error);
@@ -83,7 +83,7 @@ class Prelabelling : public QObject {
   void updateModelText();
   ScanPredictionPtr currentPrediction() const;
 
-  MainWindow* window_;
+  StudioHost* window_;
   PredictionLayer layer_;
   PredictionRun* run_ = nullptr;
   PrelabelDock* dock_ = nullptr;

@@ -21,13 +21,14 @@
 #include <filesystem>
 
 #include "model/review/ReviewCsv.h"
+#include "model/schema/LabelSchema.h"
 #include "model/viewing/ColourMode.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/rangeview/RangeImageView.h"
 #include "widgets/review/BorderIoUChart.h"
 #include "widgets/review/ConfusionHeatMap.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/MainWindow.h"
+#include "widgets/window/StudioHost.h"
 
 namespace lps {
 namespace {
@@ -62,7 +63,7 @@ bool samePath(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-ReviewDock::ReviewDock(MainWindow* window) : QDockWidget(tr("Review"), window), window_(window) {
+ReviewDock::ReviewDock(StudioHost* window) : QDockWidget(tr("Review"), window), window_(window) {
   setObjectName("ReviewDock");
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -92,8 +93,8 @@ ReviewDock::ReviewDock(MainWindow* window) : QDockWidget(tr("Review"), window), 
       openScan(item->data(Qt::UserRole).toInt());
   });
   connect(error_map_, &QCheckBox::toggled, this, &ReviewDock::onErrorMapToggled);
-  connect(window_, &MainWindow::scanShown, this, &ReviewDock::onScanShown);
-  connect(window_, &MainWindow::colourModeChosen, this, &ReviewDock::onColourModeChosen);
+  connect(window_, &StudioHost::scanShown, this, &ReviewDock::onScanShown);
+  connect(window_, &StudioHost::colourModeChosen, this, &ReviewDock::onColourModeChosen);
 }
 
 QWidget* ReviewDock::makeConfusionTab() {
@@ -176,7 +177,7 @@ ReviewDock::~ReviewDock() {
   watcher_->waitForFinished();
 }
 
-ReviewDock* ReviewDock::install(MainWindow* window, QMenu* menu) {
+ReviewDock* ReviewDock::install(StudioHost* window, QMenu* menu) {
   auto* dock = new ReviewDock(window);
   window->addDockWidget(Qt::RightDockWidgetArea, dock);
   dock->hide();

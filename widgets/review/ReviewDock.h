@@ -4,7 +4,7 @@
 // click opens the scan in the main window), the per-class table, the confusion heat map (a click
 // on a cell selects its points) and the border IoU bars. While "Error map" is on, the scans of
 // the review are shown in the window's Review colour mode (the improvement/error map: wrong red,
-// fixed by the prediction over the baseline blue), set through MainWindow::setColourMode like
+// fixed by the prediction over the baseline blue), set through StudioHost::setColourMode like
 // any other mode, so the views, legend and Colour-by actions agree. Exports CSV and a PNG.
 
 #include <QDockWidget>
@@ -30,16 +30,16 @@ namespace lps {
 
 class BorderIoUChart;
 class ConfusionHeatMap;
-class MainWindow;
+class StudioHost;
 
 class ReviewDock : public QDockWidget {
   Q_OBJECT
  public:
-  explicit ReviewDock(MainWindow* window);
+  explicit ReviewDock(StudioHost* window);
   ~ReviewDock() override;
 
   // Adds the dock to the window and its entries to `review_menu` (the window's Review menu).
-  static ReviewDock* install(MainWindow* window, QMenu* review_menu);
+  static ReviewDock* install(StudioHost* window, QMenu* review_menu);
 
   // Scores the review in a worker thread; reviewReady or reviewFailed follow.
   void openReview(const ReviewOptions& options);
@@ -100,7 +100,7 @@ class ReviewDock : public QDockWidget {
   int reviewScanOnScreen() const;
   bool selectCellOnScreen(int review_index, int row, int column);
 
-  MainWindow* window_;
+  StudioHost* window_;
   std::unique_ptr<ReviewSession> session_;
   std::shared_ptr<std::atomic<bool>> cancel_;
   QFutureWatcher<Outcome>* watcher_ = nullptr;

@@ -23,15 +23,16 @@
 #include "widgets/loading/ScanLoader.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/ErrorReporter.h"
 #include "widgets/studio/LegendContent.h"
 #include "widgets/studio/RangeImagePanel.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/ErrorReporter.h"
+#include "widgets/window/StudioStatusBar.h"
 
 namespace lps {
 
-MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* parent)
-    : QMainWindow(parent), schema_(std::move(schema)), options_(options) {
+MainWindow::MainWindow(LabelSchema schema, StudioOptions options,
+                       const FeatureInstaller& install_features, QWidget* parent)
+    : StudioHost(parent), schema_(std::move(schema)), options_(options) {
   setWindowTitle(tr("LPS Studio[*]"));
   setObjectName("LpsStudioMainWindow");
   errors_ = new ErrorReporter(this);
@@ -61,7 +62,7 @@ MainWindow::MainWindow(LabelSchema schema, StudioOptions options, QWidget* paren
   connect(session_->controller(), &AnnotationController::labelsChanged, this,
           &MainWindow::onLabelsChanged);
   connect(session_->editFilters(), &EditFilterDock::filtersChanged, this, &MainWindow::recolour);
-  createActions();
+  createActions(install_features);
   session_->updateHistoryActions();
 
   connect(loader_, &ScanLoader::scanReady, this, &MainWindow::onScanReady);

@@ -11,11 +11,6 @@
 
 #include "widgets/actions/ActionTable.h"
 #include "widgets/actions/KeyMap.h"
-#include "widgets/aggregation/AggregationMenu.h"
-#include "widgets/assist/ClickSegmenting.h"
-#include "widgets/assist/ClusterPicking.h"
-#include "widgets/assist/GroundLabelling.h"
-#include "widgets/assist/LabelCarrying.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
@@ -24,17 +19,10 @@
 #include "widgets/editing/InstancePanelDock.h"
 #include "widgets/editing/PaletteKeyActions.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
-#ifdef LPS_WITH_INFERENCE
-#include "widgets/prelabel/Prelabelling.h"
-#endif
-#include "widgets/curation/CurationDock.h"
-#include "widgets/review/ReviewDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/ErrorReporter.h"
 #include "widgets/studio/MainWindow.h"
 #include "widgets/studio/RangeImagePanel.h"
-#include "widgets/workflow/ProblemsDock.h"
-#include "widgets/workflow/ProjectReview.h"
+#include "widgets/window/ErrorReporter.h"
 
 namespace lps {
 
@@ -373,7 +361,7 @@ ActionTableRows MainWindow::actionRows() {
   return rows;
 }
 
-void MainWindow::createActions() {
+void MainWindow::createActions(const FeatureInstaller& install_features) {
   QToolBar* bar = addToolBar(tr("Main"));
   bar->setObjectName("MainToolBar");
   actions_ = std::make_unique<ActionTable>(actionRows(), this, bar);
@@ -391,42 +379,30 @@ void MainWindow::createActions() {
   recent_menu_->setObjectName("RecentMenu");
   file->insertMenu(actions_->action("SaveLabelsAction"), recent_menu_);
 
-  QMenu* edit = actions_->menu(tr("&Edit"));
-  QMenu* panels = edit->addMenu(tr("&Panels"));
+  QMenu* panels = editMenu()->addMenu(tr("&Panels"));
   panels->addActions({session_->palette()->toggleViewAction(),
                       session_->instancePanel()->toggleViewAction(),
                       session_->editFilters()->toggleViewAction()});
-  ProblemsDock::install(this, edit);  // consistency checks of the open scan, with quick fixes
 
-  QMenu* view = actions_->menu(tr("&View"));
+  QMenu* view = viewMenu();
   view->addSeparator();
   view->addAction(navigator_->toggleViewAction());
   view->addAction(class_panel_->toggleViewAction());
-  installAggregationAction(this, view);  // the aggregated view of a window of scans
 
-  QMenu* model = actions_->menu(tr("&Model"));
-  QMenu* review = menuBar()->addMenu(tr("Re&view"));
-  review->setObjectName("ReviewMenu");
-  ReviewDock::install(this, review);     // failure review of a model's predictions
-  CurationDock::install(this, review);   // pseudo-label curation
-  ProjectReview::install(this, review);  // review state, scan locks: the project database
-#ifdef LPS_WITH_INFERENCE
-  Prelabelling::install(this, model);  // predict, show, filter and accept a model's labels
-#else
-  (void)model;
-#endif
-
-  QMenu* assist = menuBar()->addMenu(tr("A&ssist"));
-  GroundLabelling::install(this, assist);  // label the scan's ground in one step
-  ClusterPicking::install(this, assist);   // one click: an object cluster becomes an instance
-  ClickSegmenting::install(this, assist);  // positive / negative clicks select an object
-  LabelCarrying::install(this, assist);    // the previous scan's labels onto this one
-
-  // Help stays last: the features above added their menus after it.
-  QAction* help = actions_->menu(tr("&Help"))->menuAction();
-  menuBar()->removeAction(help);
-  menuBar()->addAction(help);
+  if (install_features) install_features(*this);
   rebuildRecentMenu();
+}
+
+QMenu* MainWindow::editMenu() const { return actions_->menu(tr("&Edit")); }
+QMenu* MainWindow::viewMenu() const { return actions_->menu(tr("&View")); }
+QMenu* MainWindow::modelMenu() const { return actions_->menu(tr("&Model")); }
+
+QMenu* MainWindow::addFeatureMenu(const QString& title, const QString& object_name) {
+  // Help stays last: a feature's menu goes before it.
+  auto* menu = new QMenu(title, menuBar());
+  if (!object_name.isEmpty()) menu->setObjectName(object_name);
+  menuBar()->insertMenu(actions_->menu(tr("&Help"))->menuAction(), menu);
+  return menu;
 }
 
 QString MainWindow::keyMapText() const {

@@ -11,12 +11,14 @@
 #include <QtConcurrent/QtConcurrent>
 
 #include "model/io/SemanticKittiDataset.h"
+#include "model/schema/LabelSchema.h"
 #include "model/workflow/DatasetConsistency.h"
 #include "model/workflow/QuickFix.h"
 #include "model/workflow/ScanConsistency.h"
 #include "widgets/cloudview/CameraFraming.h"
+#include "widgets/editing/AnnotationController.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/MainWindow.h"
+#include "widgets/window/StudioHost.h"
 
 namespace lps {
 
@@ -37,7 +39,7 @@ constexpr int kRecheckDelayMs = 300;
 
 }  // namespace
 
-ProblemsDock::ProblemsDock(MainWindow* window)
+ProblemsDock::ProblemsDock(StudioHost* window)
     : QDockWidget(tr("Problems"), window), window_(window) {
   setObjectName("ProblemsDock");
   auto* body = new QWidget(this);
@@ -96,7 +98,7 @@ ProblemsDock::ProblemsDock(MainWindow* window)
 
 ProblemsDock::~ProblemsDock() { watcher_->waitForFinished(); }
 
-ProblemsDock* ProblemsDock::install(MainWindow* window, QMenu* menu) {
+ProblemsDock* ProblemsDock::install(StudioHost* window, QMenu* menu) {
   auto* dock = new ProblemsDock(window);
   window->addDockWidget(Qt::BottomDockWidgetArea, dock);
   dock->hide();
@@ -107,7 +109,7 @@ ProblemsDock* ProblemsDock::install(MainWindow* window, QMenu* menu) {
   return dock;
 }
 
-ProblemsDock* ProblemsDock::of(MainWindow* window) {
+ProblemsDock* ProblemsDock::of(StudioHost* window) {
   return window->findChild<ProblemsDock*>("ProblemsDock");
 }
 

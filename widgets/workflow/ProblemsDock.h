@@ -20,17 +20,17 @@ class QTimer;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 
 class ProblemsDock : public QDockWidget {
   Q_OBJECT
  public:
-  explicit ProblemsDock(MainWindow* window);
+  explicit ProblemsDock(StudioHost* window);
   ~ProblemsDock() override;
 
   // Adds the dock (hidden) and its toggle to `menu` (F9 shows it).
-  static ProblemsDock* install(MainWindow* window, QMenu* menu);
-  static ProblemsDock* of(MainWindow* window);  // the installed one, or null
+  static ProblemsDock* install(StudioHost* window, QMenu* menu);
+  static ProblemsDock* of(StudioHost* window);  // the installed one, or null
 
   void setOptions(const ConsistencyOptions& options);
   const ConsistencyOptions& options() const { return options_; }
@@ -57,7 +57,7 @@ class ProblemsDock : public QDockWidget {
   void fillTable();
   void updateFixButton();
 
-  MainWindow* window_;
+  StudioHost* window_;
   ConsistencyOptions options_;
   std::vector<ConsistencyProblem> problems_;
   uint64_t checked_revision_ = 0;

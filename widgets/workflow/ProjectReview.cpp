@@ -15,24 +15,24 @@
 #include "widgets/editing/EditingSession.h"
 #include "widgets/navigator/ScanNavigatorDock.h"
 #include "widgets/selection/ViewSelectionModel.h"
-#include "widgets/studio/MainWindow.h"
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioHost.h"
+#include "widgets/window/StudioStatusBar.h"
 #include "widgets/workflow/ScanCommentsDock.h"
 
 namespace lps {
 
-ProjectReview::ProjectReview(MainWindow* window)
+ProjectReview::ProjectReview(StudioHost* window)
     : QObject(window), window_(window), me_(currentIdentity()), heartbeat_(new QTimer(this)) {
   setObjectName("ProjectReview");
   heartbeat_->setInterval(static_cast<int>(kDefaultHeartbeatMs));
   connect(heartbeat_, &QTimer::timeout, this, &ProjectReview::heartbeat);
-  connect(window_, &MainWindow::scanOpening, this, &ProjectReview::onScanOpening);
-  connect(window_, &MainWindow::scanShown, this, &ProjectReview::onScanShown);
+  connect(window_, &StudioHost::scanOpening, this, &ProjectReview::onScanOpening);
+  connect(window_, &StudioHost::scanShown, this, &ProjectReview::onScanShown);
 }
 
 ProjectReview::~ProjectReview() { leaveScan(); }
 
-ProjectReview* ProjectReview::install(MainWindow* window, QMenu* menu) {
+ProjectReview* ProjectReview::install(StudioHost* window, QMenu* menu) {
   auto* review = new ProjectReview(window);
   review->banner_ = new QToolBar(tr("Read-only"), window);
   review->banner_->setObjectName("ReadOnlyBanner");
@@ -128,7 +128,7 @@ ProjectReview* ProjectReview::install(MainWindow* window, QMenu* menu) {
   return review;
 }
 
-ProjectReview* ProjectReview::of(MainWindow* window) {
+ProjectReview* ProjectReview::of(StudioHost* window) {
   return window->findChild<ProjectReview*>("ProjectReview");
 }
 

@@ -34,18 +34,18 @@ class QToolBar;
 
 namespace lps {
 
-class MainWindow;
+class StudioHost;
 class ScanCommentsDock;
 
 class ProjectReview : public QObject {
   Q_OBJECT
  public:
-  explicit ProjectReview(MainWindow* window);
+  explicit ProjectReview(StudioHost* window);
   ~ProjectReview() override;
 
   // Adds the controller and its banner to the window and its entries to `review_menu`.
-  static ProjectReview* install(MainWindow* window, QMenu* review_menu);
-  static ProjectReview* of(MainWindow* window);  // the installed one, or null
+  static ProjectReview* install(StudioHost* window, QMenu* review_menu);
+  static ProjectReview* of(StudioHost* window);  // the installed one, or null
 
   // Who acts (default: $LPS_USER or the login name) and when a silent lock counts as stale.
   void setUser(const std::string& user);
@@ -113,7 +113,7 @@ class ProjectReview : public QObject {
   std::string scanName(int index) const;
   void reportError(const QString& message);
 
-  MainWindow* window_;
+  StudioHost* window_;
   std::shared_ptr<ProjectDatabase> db_;
   std::shared_ptr<HeldScanLocks> locks_;  // on db_
   std::string db_for_;                    // the catalogue path db_ (or the last failure) belongs to

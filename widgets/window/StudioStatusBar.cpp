@@ -1,4 +1,4 @@
-#include "widgets/studio/StudioStatusBar.h"
+#include "widgets/window/StudioStatusBar.h"
 
 #include <QLabel>
 #include <QProgressBar>

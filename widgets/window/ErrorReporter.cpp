@@ -1,4 +1,4 @@
-#include "widgets/studio/ErrorReporter.h"
+#include "widgets/window/ErrorReporter.h"
 
 #include <QMessageBox>
 
