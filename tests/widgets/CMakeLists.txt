@@ -17,11 +17,13 @@ if(TARGET lps_widgets)
     LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui data)
   # Annotator safety (issue 19): export from PCD, the instance panel on a scan switch, brush
   # strokes along the mouse path, label files shared with the aggregation window or changed on
-  # disk, the status bar and the navigator's marks, accepting a prediction (ids, minimum size).
+  # disk (and the question both windows ask then), the status bar and the navigator's marks,
+  # accepting a prediction (ids, minimum size).
   lps_add_gtest(test_studio_safety
     SOURCES studio_test_main.cpp test_safety_export.cpp test_safety_instances.cpp
       test_safety_strokes.cpp test_safety_documents.cpp test_safety_hover.cpp
       test_safety_status.cpp test_safety_navigator.cpp test_safety_accept.cpp
+      test_disk_change_question.cpp
     LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui data)
   # Annotator work of issue 19 (items 6, 7, 12, 14): all raw classes in the palette, whole-pixel
   # range image with scrolling, provenance words and the minimum instance size, start-up.

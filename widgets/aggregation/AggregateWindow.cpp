@@ -6,7 +6,6 @@
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QMessageBox>
-#include <QPushButton>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QtConcurrent>
@@ -21,6 +20,7 @@
 #include "widgets/aggregation/AggregateClickSegmenting.h"
 #include "widgets/cloudview/PointCloudView.h"
 #include "widgets/editing/ClassPaletteDock.h"
+#include "widgets/editing/DiskChangeQuestion.h"
 #include "widgets/editing/PaletteKeys.h"
 
 namespace lps {
@@ -551,22 +551,13 @@ QString AggregateWindow::askAboutDiskChanges(const std::vector<std::size_t>& sca
   for (std::size_t s : scans) {
     names << QString::fromStdString(annotation_->document(s).labelPath());
   }
-  QMessageBox box(QMessageBox::Warning, tr("Label files changed on disk"),
-                  tr("%1 changed on disk since this window read them (another annotator, window "
-                     "or program saved them). Saving now would replace those labels.")
-                      .arg(names.join(", ")),
-                  QMessageBox::Cancel, this);
   // The main window's three answers; the other edited scans are saved whichever is chosen.
-  QPushButton* theirs =
-      box.addButton(tr("Keep theirs (reload, drop these edits)"), QMessageBox::DestructiveRole);
-  QPushButton* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
-  QPushButton* copy = box.addButton(tr("Save copies (.mine.label)"), QMessageBox::ActionRole);
-  box.setDefaultButton(copy);
-  box.exec();
-  return box.clickedButton() == theirs      ? "theirs"
-         : box.clickedButton() == overwrite ? "overwrite"
-         : box.clickedButton() == copy      ? "copy"
-                                            : "cancel";
+  return askAboutDiskChange(
+      this, {tr("Label files changed on disk"),
+             tr("%1 changed on disk since this window read them (another annotator, window "
+                "or program saved them). Saving now would replace those labels.")
+                 .arg(names.join(", ")),
+             tr("Keep theirs (reload, drop these edits)"), tr("Save copies (.mine.label)")});
 }
 
 Status AggregateWindow::reloadFromDisk(const std::vector<std::size_t>& scans) {

@@ -4,11 +4,11 @@
 
 #include <QDir>
 #include <QMessageBox>
-#include <QPushButton>
 
 #include "model/annotation/LabelFileStamp.h"
 #include "model/io/LabelFile.h"
 #include "widgets/editing/AnnotationController.h"
+#include "widgets/editing/DiskChangeQuestion.h"
 #include "widgets/editing/EditedScansExport.h"
 #include "widgets/editing/EditingSession.h"
 #include "widgets/loading/ScanLoader.h"
@@ -74,20 +74,12 @@ QString EditingSession::askAboutDiskChange(const QString& label_path) {
   QString answer = options.disk_change_answer;
   if (answer.isEmpty() && !options.error_dialogs) return "cancel";  // nobody to ask: keep all
   if (!answer.isEmpty()) return answer;
-  QMessageBox box(QMessageBox::Warning, tr("Label file changed on disk"),
-                  tr("%1 was changed on disk since it was read (by another window or program). "
-                     "Saving now would replace those labels.")
-                      .arg(label_path),
-                  QMessageBox::Cancel, window_);
-  QPushButton* theirs = box.addButton(tr("Keep theirs"), QMessageBox::DestructiveRole);
-  QPushButton* overwrite = box.addButton(tr("Overwrite"), QMessageBox::AcceptRole);
-  QPushButton* copy = box.addButton(tr("Save a copy"), QMessageBox::ActionRole);
-  box.setDefaultButton(copy);
-  box.exec();
-  return box.clickedButton() == theirs      ? "theirs"
-         : box.clickedButton() == overwrite ? "overwrite"
-         : box.clickedButton() == copy      ? "copy"
-                                            : "cancel";
+  return lps::askAboutDiskChange(
+      window_, {tr("Label file changed on disk"),
+                tr("%1 was changed on disk since it was read (by another window or program). "
+                   "Saving now would replace those labels.")
+                    .arg(label_path),
+                tr("Keep theirs"), tr("Save a copy")});
 }
 
 void EditingSession::setReadOnly(const QString& reason) {
