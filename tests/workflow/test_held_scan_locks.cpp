@@ -33,12 +33,19 @@ std::optional<ScanLock> holderOf(const std::string& path, const std::string& sca
 // Another annotator on another host: its pid is never checked, only its heartbeat.
 UserIdentity bobElsewhere() { return {"bob", "host-b", 4242}; }
 
-TEST(HeldScanLocks, TwoHoldersOfOneProcessShareOneRowReleasedWithTheLast) {
+// One project database, this process's locks (rita) and bob's from another host, on a clock the
+// test moves.
+class HeldScanLocksTest : public ::testing::Test {
+ protected:
   test::TempDir dir;
   const std::string path = dir.file("lps-project.sqlite");
-  HeldScanLocks mine(openShared(path), currentIdentity("rita"));
-  HeldScanLocks bob(openShared(path), bobElsewhere());
+  std::shared_ptr<int64_t> now = std::make_shared<int64_t>(1'700'000'000'000);
+  const WorkflowClock clock = [now = now] { return *now; };
+  HeldScanLocks bob{openShared(path, clock), bobElsewhere()};
+  HeldScanLocks mine{openShared(path, clock), currentIdentity("rita")};
+};
 
+TEST_F(HeldScanLocksTest, TwoHoldersOfOneProcessShareOneRowReleasedWithTheLast) {
   auto main_window = mine.acquire("00/000001");
   ASSERT_TRUE(main_window.isOk()) << main_window.message();
   EXPECT_TRUE(main_window->acquired);
@@ -73,14 +80,7 @@ TEST(HeldScanLocks, TwoHoldersOfOneProcessShareOneRowReleasedWithTheLast) {
   EXPECT_EQ(holderOf(path, "00/000001")->owner.user, "bob");
 }
 
-TEST(HeldScanLocks, ALockTakenOverIsNotCountedAndTheOldHoldersReleaseKeepsTheNewRow) {
-  test::TempDir dir;
-  const std::string path = dir.file("lps-project.sqlite");
-  auto now = std::make_shared<int64_t>(1'700'000'000'000);
-  const WorkflowClock clock = [now] { return *now; };
-  HeldScanLocks bob(openShared(path, clock), bobElsewhere());
-  HeldScanLocks mine(openShared(path, clock), currentIdentity("rita"));
-
+TEST_F(HeldScanLocksTest, ALockTakenOverIsNotCountedAndTheOldHoldersReleaseKeepsTheNewRow) {
   ASSERT_TRUE(bob.acquire("00/000003")->acquired);
   *now += kDefaultStaleLockMs + 1000;  // bob's drive went away: silent past the timeout
   auto taken = mine.acquire("00/000003");
@@ -102,14 +102,8 @@ TEST(HeldScanLocks, ALockTakenOverIsNotCountedAndTheOldHoldersReleaseKeepsTheNew
 
 // liveHolder says what acquire would, and writes nothing: bob alive blocks, bob released or
 // silent past the timeout does not, and neither does this process's own row.
-TEST(HeldScanLocks, TheLiveHolderIsWhoWouldRefuseTheLockNow) {
-  test::TempDir dir;
-  const std::string path = dir.file("lps-project.sqlite");
-  auto now = std::make_shared<int64_t>(1'700'000'000'000);
-  const WorkflowClock clock = [now] { return *now; };
-  HeldScanLocks bob(openShared(path, clock), bobElsewhere());
-  HeldScanLocks mine(openShared(path, clock), currentIdentity("rita"));
-  const auto live = [&mine](const std::string& scan) {
+TEST_F(HeldScanLocksTest, TheLiveHolderIsWhoWouldRefuseTheLockNow) {
+  const auto live = [this](const std::string& scan) {
     auto holder = mine.liveHolder(scan);
     EXPECT_TRUE(holder.isOk()) << holder.message();
     return holder.isOk() ? *holder : std::nullopt;

@@ -46,14 +46,22 @@ void triggerAnsweringTextDialog(QAction* action, const QString& text) {
   action->trigger();
 }
 
-// Two clean scans of sequence 00 in `dir` and an empty project database beside them; returns
-// the database's path.
-std::string twoScansWithDatabase(const test::TempDir& dir) {
-  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
+// `scans` clean scans of sequence 00 in a temporary folder, the studio's user (LPS_USER) set to
+// `user`, and an empty project database beside them unless `with_database` is false.
+struct ProjectOnDisk {
+  explicit ProjectOnDisk(int scans, const char* user = "rita", bool with_database = true) {
+    ::setenv("LPS_USER", user, 1);
+    test::writeSequence(dir.path(), "00",
+                        std::vector<test::SequenceFrame>(scans, {test::cleanScene()}));
+    if (with_database) EXPECT_TRUE(ProjectDatabase::open(db_path).isOk());
+  }
+  std::string labelPath(int frame) const {
+    return dir.path() + "/sequences/00/labels/" + test::frameName(frame) + ".label";
+  }
+
+  test::TempDir dir;
   const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  EXPECT_TRUE(ProjectDatabase::open(db_path).isOk());
-  return db_path;
-}
+};
 
 // A workflow_probe process that takes `scan`'s lock as `user` and holds it until killed (it
 // prints "acquired" once it has it).
@@ -72,11 +80,9 @@ std::optional<ScanLock> holderOf(const std::string& db_path, const std::string& 
 
 TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  test::writeSequence(dir.path(), "00",
-                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  const ProjectOnDisk project(3);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   {
     auto db = ProjectDatabase::open(db_path);
     ASSERT_TRUE(db.isOk()) << db.message();
@@ -146,10 +152,9 @@ TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
 
 TEST(ProjectReview, ViewingWritesNothingAndTheFirstVerdictCreatesTheDatabase) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  test::writeSequence(dir.path(), "00", {{test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  const ProjectOnDisk project(2, "rita", /*with_database=*/false);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   auto window = test::openStudio(dir.path(), StudioOptions());
   ProjectReview* review = ProjectReview::of(window.get());
   ASSERT_NE(review, nullptr);
@@ -193,9 +198,9 @@ bool sameCamera(const CameraPose& a, const CameraPose& b) {
 
 TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  const std::string db_path = twoScansWithDatabase(dir);
+  const ProjectOnDisk project(2);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
   // An autosave journal of scan 1 from an earlier session: not replayed while alice holds it.
@@ -276,9 +281,9 @@ TEST(ProjectReview, ReadOnlyScanRefusesEveryEditUntilTheLockIsOurs) {
 
 TEST(ProjectReview, LockOfAKilledProcessOnThisHostIsTakenOverAtOnce) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  const std::string db_path = twoScansWithDatabase(dir);
+  const ProjectOnDisk project(2);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
   const pid_t alice_pid = alice.pid();
@@ -301,9 +306,9 @@ TEST(ProjectReview, LockOfAKilledProcessOnThisHostIsTakenOverAtOnce) {
 
 TEST(ProjectReview, CommentsKeepAndRestoreTheSelectionAndTheCamera) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  const std::string db_path = twoScansWithDatabase(dir);
+  const ProjectOnDisk project(2);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   auto window = test::openStudio(dir.path(), StudioOptions());
   ProjectReview* review = ProjectReview::of(window.get());
   PointCloudView* view = window->cloudView();
@@ -376,11 +381,9 @@ TEST(ProjectReview, CommentsKeepAndRestoreTheSelectionAndTheCamera) {
 
 TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "lead", 1);
-  test::TempDir dir;
-  test::writeSequence(dir.path(), "00",
-                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
+  const ProjectOnDisk project(3, "lead", /*with_database=*/false);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   auto window = test::openStudio(dir.path(), StudioOptions());
   ProjectReview* review = ProjectReview::of(window.get());
   ScanNavigatorDock* navigator = window->navigator();
@@ -426,9 +429,9 @@ TEST(ProjectReview, NavigatorAssignsSelectedScansAndShowsProgressBars) {
 // and signs what follows.
 TEST(ProjectReview, AnnotatorMarksTheScanAndSetsTheirName) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  const std::string db_path = twoScansWithDatabase(dir);
+  const ProjectOnDisk project(2);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   auto window = test::openStudio(dir.path(), StudioOptions());
   ProjectReview* review = ProjectReview::of(window.get());
   ASSERT_TRUE(review->markCurrent(ReviewState::kInProgress)) << review->lastError().toStdString();
@@ -472,15 +475,10 @@ TEST(ProjectReview, AnnotatorMarksTheScanAndSetsTheirName) {
 // keeps its bytes), and closing it gives back its locks but not the main window's.
 TEST(ProjectReview, AggregationWindowLeavesAScanAnotherProcessHoldsAlone) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  test::writeSequence(dir.path(), "00",
-                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
-  const auto label_path = [&](int frame) {
-    return dir.path() + "/sequences/00/labels/" + test::frameName(frame) + ".label";
-  };
+  const ProjectOnDisk project(3);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
+  const auto label_path = [&project](int frame) { return project.labelPath(frame); };
   const std::string held_bytes = test::readWholeFileForTest(label_path(1));
   test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
@@ -550,8 +548,9 @@ TEST(ProjectReview, AggregationWindowLeavesAScanAnotherProcessHoldsAlone) {
 // application the lock is taken over at once.
 TEST(ProjectReview, TwoStudioProcessesShareADatasetAndAKilledOnesLockIsTakenOver) {
   LPS_REQUIRE_DISPLAY();
-  test::TempDir dir;
-  const std::string db_path = twoScansWithDatabase(dir);
+  const ProjectOnDisk project(2);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   // The application keeps its settings in the temporary folder, not the user's.
   ::setenv("XDG_CONFIG_HOME", dir.file("config").c_str(), 1);
   ::setenv("LPS_USER", "alice", 1);
@@ -595,9 +594,9 @@ TEST(ProjectReview, TwoStudioProcessesShareADatasetAndAKilledOnesLockIsTakenOver
 // shows the labels she saved, and editing and saving are on.
 TEST(ProjectReview, TryAgainTakesAReadOnlyScanOnceItsHolderLetsGo) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  const std::string db_path = twoScansWithDatabase(dir);
+  const ProjectOnDisk project(2);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
   const std::string label_path = dir.path() + "/sequences/00/labels/000001.label";
   test::ChildProcess alice(holdLockCommand(db_path, "00/000001", "alice"));
   ASSERT_EQ(alice.readLine(), "acquired");
@@ -663,15 +662,10 @@ TEST(ProjectReview, TryAgainTakesAReadOnlyScanOnceItsHolderLetsGo) {
 // all three scans.
 TEST(ProjectReview, AggregationWindowTakesAScanWhoseHolderWentSilentOnTryAgain) {
   LPS_REQUIRE_DISPLAY();
-  ::setenv("LPS_USER", "rita", 1);
-  test::TempDir dir;
-  test::writeSequence(dir.path(), "00",
-                      {{test::cleanScene()}, {test::cleanScene()}, {test::cleanScene()}});
-  const std::string db_path = ProjectDatabase::defaultPath(dir.path());
-  ASSERT_TRUE(ProjectDatabase::open(db_path).isOk());
-  const auto label_path = [&](int frame) {
-    return dir.path() + "/sequences/00/labels/" + test::frameName(frame) + ".label";
-  };
+  const ProjectOnDisk project(3);
+  const test::TempDir& dir = project.dir;
+  const std::string& db_path = project.db_path;
+  const auto label_path = [&project](int frame) { return project.labelPath(frame); };
   test::ChildProcess alice({test::binaryPath("tests/workflow/workflow_probe"), "hold", db_path,
                             "00/000001", "alice", "host-elsewhere"});
   ASSERT_EQ(alice.readLine(), "acquired");
