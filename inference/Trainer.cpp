@@ -8,6 +8,7 @@
 
 #include "inference/EfficientLps.h"
 #include "inference/Predictor.h"
+#include "inference/TorchThreads.h"
 #include "inference/losses/FusedGroundTruthProbabilities.h"
 #include "inference/losses/InstanceLosses.h"
 #include "inference/losses/PeripheryLoss.h"
@@ -178,7 +179,7 @@ Result<TrainingReport> train(const TrainingOptions& o, const LabelSchema& schema
       o.remission_dropout > 1) {
     return badInput("train: --mix-probability and --remission-dropout must be in [0, 1]");
   }
-  torch::set_num_threads(std::max(1, o.threads));
+  useIntraOpThreads(o.threads);  // one setting for the process, changed only when it differs
   auto preset = o.architecture_json.empty() ? EfficientLpsConfig::fromPreset(o.preset)
                                             : EfficientLpsConfig::fromJson(o.architecture_json);
   if (!preset) return preset.error();

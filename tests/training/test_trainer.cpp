@@ -8,6 +8,7 @@
 #include <set>
 
 #include "inference/EfficientLpsConfig.h"
+#include "inference/TorchThreads.h"
 #include "inference/Trainer.h"
 #include "model/io/ResourcePaths.h"
 #include "tests/support/RunCommand.h"
@@ -122,6 +123,21 @@ TEST(Trainer, BadInputIsReported) {
   o.dataset = dir.path();
   o.resume = dir.file("missing.ckpt.h5");
   EXPECT_FALSE(train(o, schema()));
+}
+
+// The trainer asks for its threads through the process-wide setting (inference/TorchThreads.h)
+// that prediction uses too, so both see the same count afterwards.
+TEST(Trainer, RunsWithTheIntraOpThreadsItWasGiven) {
+  LPS_REQUIRE_SHARED_DATA();
+  test::TempDir dir;
+  linkRealScan(dir.file("data"));
+  useIntraOpThreads(1);
+  TrainingOptions o = tinyRun(dir.file("data"), dir.file("m.h5"), 1);
+  o.threads = 2;
+  auto report = train(o, schema());
+  ASSERT_TRUE(report) << report.message();
+  EXPECT_EQ(intraOpThreads(), 2);
+  useIntraOpThreads(1);
 }
 
 }  // namespace
