@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
+#include "model/prelabel/PredictionConfidenceFile.h"
 
 namespace lps {
 
@@ -28,15 +28,8 @@ Status writePredictionFiles(const ScanEntry& entry, const ScanPrediction& predic
     fs::create_directories(fs::path(file).parent_path(), ec);
     if (ec) return badInput("cannot create the folder of " + file + ": " + ec.message());
   }
-  const bool have_votes = prediction.vote_share.size() == prediction.size();
-  std::vector<float> values;
-  values.reserve(2 * prediction.size());
-  for (std::size_t i = 0; i < prediction.size(); ++i) {
-    values.push_back(prediction.confidence[i]);
-    values.push_back(have_votes ? prediction.vote_share[i] : 1.f);
-  }
-  if (Status s =
-          writeFileAtomically(paths.confidence, values.data(), values.size() * sizeof(float));
+  if (Status s = writePredictionConfidenceFile(paths.confidence, prediction.confidence,
+                                               prediction.vote_share);
       !s) {
     return s;
   }

@@ -1,8 +1,8 @@
 #pragma once
 // Writes a scan's prediction where `lps predict` puts it, beside the scan in its sequence
-// folder: SEQ/predictions/FRAME.label (raw uint32 labels) and SEQ/confidence/FRAME.bin (float32
-// softmax max, then float32 vote share, per point), so that `lps eval` and the review dock read
-// what the GUI predicted.
+// folder: SEQ/predictions/FRAME.label (raw uint32 labels) and SEQ/confidence/FRAME.bin
+// (model/prelabel/PredictionConfidenceFile.h), so that `lps eval` and the review dock read what
+// the GUI predicted.
 
 #include <string>
 

@@ -11,6 +11,7 @@
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
 #include "model/prelabel/PredictionAcceptance.h"
+#include "model/prelabel/PredictionConfidenceFile.h"
 #include "model/prelabel/PredictionFiles.h"
 #include "model/prelabel/PredictionLayer.h"
 #include "tests/annotation/AnnotationFixtures.h"
@@ -205,6 +206,20 @@ TEST(PrelabelFiles, WritesTheLpsPredictLayoutBesideTheScan) {
 
   p.confidence.pop_back();
   EXPECT_FALSE(writePredictionFiles(entry, p));
+}
+
+// Without the vote shares (a prediction that has none) every point's second float is 1.
+TEST(PrelabelFiles, ConfidenceWithoutVoteSharesWritesOnes) {
+  test::TempDir dir;
+  const std::string path = dir.file("000000.bin");
+  ASSERT_TRUE(writePredictionConfidenceFile(path, {0.75f, 0.125f}, {}));
+  Result<std::string> bytes = readWholeFile(path);
+  ASSERT_TRUE(bytes) << bytes.message();
+  ASSERT_EQ(bytes->size(), 2 * kPredictionConfidenceBytesPerPoint);
+  float values[4];
+  std::memcpy(values, bytes->data(), sizeof(values));
+  const float expected[4] = {0.75f, 1.f, 0.125f, 1.f};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(values[i], expected[i]) << i;
 }
 
 }  // namespace

@@ -22,9 +22,9 @@
 #include "model/batch/OrderedPipeline.h"
 #include "model/batch/OutputCompleteness.h"
 #include "model/batch/ScanTimings.h"
-#include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "model/prelabel/PredictionConfidenceFile.h"
 
 namespace lps::cli {
 namespace {
@@ -42,19 +42,6 @@ struct PredictOptions {
   bool json = false;
   BatchShardOptions batch;
 };
-
-// Per point: float32 semantic softmax max, then float32 kNN vote share (8 bytes per point).
-constexpr std::size_t kConfidenceBytesPerPoint = 8;
-
-Status writeConfidenceFile(const std::string& path, const inference::Prediction& p) {
-  std::vector<float> values;
-  values.reserve(2 * p.confidence.size());
-  for (std::size_t i = 0; i < p.confidence.size(); ++i) {
-    values.push_back(p.confidence[i]);
-    values.push_back(p.vote_share[i]);
-  }
-  return writeFileAtomically(path, values.data(), values.size() * sizeof(float));
-}
 
 Status ensureFolder(const std::string& folder) {
   std::error_code ec;
@@ -85,7 +72,7 @@ bool outputsComplete(const PredictOptions& o, const ScanEntry& entry) {
   }
   const ScanOutputs files = outputsOf(o, entry);
   return labelFileComplete(files.labels, *points) &&
-         fileHasSize(files.confidence, kConfidenceBytesPerPoint * *points);
+         fileHasSize(files.confidence, kPredictionConfidenceBytesPerPoint * *points);
 }
 
 // What one rank did; rank 0 gathers these.
@@ -107,7 +94,10 @@ Status writePrediction(const PredictOptions& o, const ScanEntry& entry,
     if (Status s = ensureFolder(sequence_dir + sub); !s) return s;
   }
   const ScanOutputs files = outputsOf(o, entry);
-  if (Status s = writeConfidenceFile(files.confidence, prediction); !s) return s;
+  if (Status s = writePredictionConfidenceFile(files.confidence, prediction.confidence,
+                                               prediction.vote_share);
+      !s)
+    return s;
   return writeLabelFile(files.labels, prediction.labels);
 }
 
