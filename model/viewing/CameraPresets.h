@@ -3,6 +3,8 @@
 
 #include <array>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps {
 
 enum class CameraPreset {
@@ -24,14 +26,8 @@ struct CameraPresetOptions {
   double driver_look_ahead_m = 20.0;
   double orbit_radius_m = 45.0;
   double orbit_height_m = 30.0;
-  CameraPresetOptions& birdsEyeHeight(double v) {
-    birds_eye_height_m = v;
-    return *this;
-  }
-  CameraPresetOptions& orbitRadius(double v) {
-    orbit_radius_m = v;
-    return *this;
-  }
+  LPS_SETTER(birdsEyeHeight, birds_eye_height_m)
+  LPS_SETTER(orbitRadius, orbit_radius_m)
 };
 
 // `orbit_degrees` is the azimuth of the orbit camera (0 = behind the sensor, counter-clockwise).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/schema/LabelSchema.h"
 #include "model/viewing/ViewedScan.h"
 
@@ -27,10 +28,7 @@ struct ColouringOptions {
   Rgb correct_colour{90, 200, 90};
   Rgb wrong_colour{230, 40, 40};
   Rgb unavailable_colour{110, 110, 110};
-  ColouringOptions& maxRange(float v) {
-    max_range_m = v;
-    return *this;
-  }
+  LPS_SETTER(maxRange, max_range_m)
 };
 
 // One colour per point. An unavailable mode gives every point `unavailable_colour`.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Scan.h"
 #include "model/viewing/ClassVisibility.h"
@@ -18,22 +19,10 @@ struct EditFilters {
   float ground_height_m = -1.4f;
   float max_range_m = 0.f;  // 0 = no range limit
   bool only_unlabelled = false;
-  EditFilters& hideBelowHeight(bool v) {
-    hide_below_height = v;
-    return *this;
-  }
-  EditFilters& groundHeightM(float v) {
-    ground_height_m = v;
-    return *this;
-  }
-  EditFilters& maxRangeM(float v) {
-    max_range_m = v;
-    return *this;
-  }
-  EditFilters& onlyUnlabelled(bool v) {
-    only_unlabelled = v;
-    return *this;
-  }
+  LPS_SETTER(hideBelowHeight, hide_below_height)
+  LPS_SETTER(groundHeightM, ground_height_m)
+  LPS_SETTER(maxRangeM, max_range_m)
+  LPS_SETTER(onlyUnlabelled, only_unlabelled)
   bool hidesNothing() const { return !hide_below_height && max_range_m <= 0.f && !only_unlabelled; }
 };
 

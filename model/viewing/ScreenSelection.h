@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Scan.h"
 
 namespace lps {
@@ -45,14 +46,8 @@ struct DepthTestOptions {
   // nearer; points are drawn as squares of a few pixels, so neighbours overlap a little.
   float tolerance_m = 0.3f;
   float relative_tolerance = 0.02f;  // of the point's depth, for far points
-  DepthTestOptions& toleranceM(float v) {
-    tolerance_m = v;
-    return *this;
-  }
-  DepthTestOptions& relativeTolerance(float v) {
-    relative_tolerance = v;
-    return *this;
-  }
+  LPS_SETTER(toleranceM, tolerance_m)
+  LPS_SETTER(relativeTolerance, relative_tolerance)
 };
 
 // One flag per point: on screen and not occluded according to `buffer` (same size as the

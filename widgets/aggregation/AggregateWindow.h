@@ -36,6 +36,7 @@
 #include "model/aggregation/AggregateDisplay.h"
 #include "model/aggregation/SequenceAggregate.h"
 #include "model/aggregation/VoxelDisplaySubset.h"
+#include "model/core/ChainedSetter.h"
 #include "model/schema/LabelSchema.h"
 #include "model/viewing/ScreenSelection.h"
 #include "model/workflow/HeldScanLocks.h"
@@ -57,10 +58,7 @@ struct AggregateWindowOptions {
   // write NNNNNN.mine.label beside them, "cancel": leave them unsaved; empty = ask). The other
   // edited scans are saved whatever the answer.
   QString disk_change_answer;
-  AggregateWindowOptions& diskChangeAnswer(const QString& v) {
-    disk_change_answer = v;
-    return *this;
-  }
+  LPS_SETTER(diskChangeAnswer, disk_change_answer)
   // Documents shared with other windows; null: this window's own.
   std::shared_ptr<AnnotationRegistry> registry;
   // The class strokes start with (the main palette's); 0 = the first class of the palette.
@@ -76,18 +74,9 @@ struct AggregateWindowOptions {
     registry = std::move(v);
     return *this;
   }
-  AggregateWindowOptions& startClass(uint32_t v) {
-    start_class = v;
-    return *this;
-  }
-  AggregateWindowOptions& displayOptions(const VoxelDisplayOptions& v) {
-    display = v;
-    return *this;
-  }
-  AggregateWindowOptions& unsavedAnswer(const QString& v) {
-    unsaved_answer = v;
-    return *this;
-  }
+  LPS_SETTER(startClass, start_class)
+  LPS_SETTER(displayOptions, display)
+  LPS_SETTER(unsavedAnswer, unsaved_answer)
 };
 
 // The scans [first, last] of a sequence, `size` scans starting at `index` where the sequence

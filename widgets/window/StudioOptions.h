@@ -7,20 +7,16 @@
 #include <QString>
 #include <cstddef>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps {
 
 // The autosave journal of the document being edited (AnnotationController).
 struct EditingOptions {
   double autosave_sync_seconds = 2.0;  // the journal is fsynced at most this often
   int autosave_timer_ms = 500;
-  EditingOptions& autosaveSyncSeconds(double v) {
-    autosave_sync_seconds = v;
-    return *this;
-  }
-  EditingOptions& autosaveTimerMs(int v) {
-    autosave_timer_ms = v;
-    return *this;
-  }
+  LPS_SETTER(autosaveSyncSeconds, autosave_sync_seconds)
+  LPS_SETTER(autosaveTimerMs, autosave_timer_ms)
 };
 
 struct StudioOptions {
@@ -37,35 +33,14 @@ struct StudioOptions {
   // wrote it): "theirs" (reload it, dropping the edits), "overwrite", "copy" (save the edits
   // beside it as NNNNNN.mine.label), "cancel"; empty = ask (without dialogs: cancel).
   QString disk_change_answer;
-  StudioOptions& diskChangeAnswer(const QString& v) {
-    disk_change_answer = v;
-    return *this;
-  }
+  LPS_SETTER(diskChangeAnswer, disk_change_answer)
   EditingOptions editing;
-  StudioOptions& unsavedAnswer(const QString& v) {
-    unsaved_answer = v;
-    return *this;
-  }
-  StudioOptions& recoveryAnswer(const QString& v) {
-    recovery_answer = v;
-    return *this;
-  }
-  StudioOptions& editingOptions(const EditingOptions& v) {
-    editing = v;
-    return *this;
-  }
-  StudioOptions& useSettings(bool v) {
-    use_settings = v;
-    return *this;
-  }
-  StudioOptions& errorDialogs(bool v) {
-    error_dialogs = v;
-    return *this;
-  }
-  StudioOptions& cacheCapacity(std::size_t v) {
-    cache_capacity = v;
-    return *this;
-  }
+  LPS_SETTER(unsavedAnswer, unsaved_answer)
+  LPS_SETTER(recoveryAnswer, recovery_answer)
+  LPS_SETTER(editingOptions, editing)
+  LPS_SETTER(useSettings, use_settings)
+  LPS_SETTER(errorDialogs, error_dialogs)
+  LPS_SETTER(cacheCapacity, cache_capacity)
 };
 
 }  // namespace lps
