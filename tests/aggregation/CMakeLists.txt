@@ -12,6 +12,6 @@ if(TARGET lps_widgets)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
   lps_add_gtest(test_aggregate_window
     SOURCES ${CMAKE_SOURCE_DIR}/tests/widgets/studio_test_main.cpp test_aggregate_window.cpp
-      simulated_sequence_files.cpp
+      SimulatedSequenceFiles.cpp
     LIBS lps_studio_features lps_widgets Qt5::Test LABELS gui)
 endif()

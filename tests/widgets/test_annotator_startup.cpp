@@ -12,11 +12,11 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
-#include <QTimer>
 #include <filesystem>
 
 #include "model/annotation/EditJournal.h"
 #include "tests/widgets/AnnotatorTestSupport.h"
+#include "tests/widgets/ModalDialogs.h"
 #include "widgets/classes/ClassPanelDock.h"
 #include "widgets/editing/ClassPaletteDock.h"
 #include "widgets/window/StudioStatusBar.h"
@@ -85,20 +85,21 @@ TEST_F(StudioStartup, OtherScansJournalsAreNamedAndTheClassPanelWaitsForTheAnswe
   // (before: the new scan's counts from the file, without the edits about to be recovered).
   QString road_count_during = "not asked";
   bool asked = false;
-  QTimer answer;
-  answer.setInterval(10);
-  QObject::connect(&answer, &QTimer::timeout, [&] {
-    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-    if (!box || !box->text().contains("autosave journal")) return;
-    asked = true;
-    road_count_during = window->classPanel()->countText(40);
-    answer.stop();
-    box->button(QMessageBox::Yes)->click();
-  });
-  answer.start();
-  window->activateWindow();
-  QTest::keyClick(window.get(), Qt::Key_Right);
-  ASSERT_TRUE(test::waitForScan(*window, shown, 1));
+  bool scan_shown = false;
+  test::answerModalDialog<QMessageBox>(
+      [&] {
+        window->activateWindow();
+        QTest::keyClick(window.get(), Qt::Key_Right);
+        scan_shown = test::waitForScan(*window, shown, 1);
+      },
+      [&](QMessageBox* box) {
+        if (!box->text().contains("autosave journal")) return false;
+        asked = true;
+        road_count_during = window->classPanel()->countText(40);
+        box->button(QMessageBox::Yes)->click();
+        return true;
+      });
+  ASSERT_TRUE(scan_shown);
   ASSERT_TRUE(asked);
   EXPECT_EQ(road_count_during, QString());
   // Recovered: no road left on scan 1, and the panel now counts the recovered labels.
@@ -154,17 +155,12 @@ QString dialogFolderOf(MainWindow& window, const QString& text) {
   }
   if (!action) return QString();
   QString started_in;
-  QTimer answer;
-  answer.setInterval(10);
-  QObject::connect(&answer, &QTimer::timeout, [&] {
-    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
-    if (!dialog) return;
-    started_in = dialog->directory().absolutePath();
-    answer.stop();
-    dialog->reject();
-  });
-  answer.start();
-  action->trigger();
+  test::answerModalDialog<QFileDialog>([action] { action->trigger(); },
+                                       [&started_in](QFileDialog* dialog) {
+                                         started_in = dialog->directory().absolutePath();
+                                         dialog->reject();
+                                         return true;
+                                       });
   return started_in;
 }
 

@@ -5,12 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
-#include <QApplication>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QTimer>
 #include <functional>
 
+#include "tests/widgets/ModalDialogs.h"
 #include "tests/widgets/StudioTestSupport.h"
 #include "widgets/editing/DiskChangeQuestion.h"
 
@@ -29,20 +28,16 @@ struct Asked {
 };
 Asked askAndAnswer(const std::function<void(QMessageBox*)>& answer) {
   Asked asked;
-  QTimer poll;
-  poll.setInterval(10);
-  QObject::connect(&poll, &QTimer::timeout, [&] {
-    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-    if (!box) return;
-    poll.stop();
-    asked.title = box->windowTitle();
-    asked.text = box->text();
-    for (QAbstractButton* button : box->buttons()) asked.buttons << button->text();
-    if (box->defaultButton()) asked.default_button = box->defaultButton()->text();
-    answer(box);
-  });
-  poll.start();
-  asked.answer = askAboutDiskChange(nullptr, kQuestion);
+  test::answerModalDialog<QMessageBox>(
+      [&asked] { asked.answer = askAboutDiskChange(nullptr, kQuestion); },
+      [&](QMessageBox* box) {
+        asked.title = box->windowTitle();
+        asked.text = box->text();
+        for (QAbstractButton* button : box->buttons()) asked.buttons << button->text();
+        if (box->defaultButton()) asked.default_button = box->defaultButton()->text();
+        answer(box);
+        return true;
+      });
   return asked;
 }
 

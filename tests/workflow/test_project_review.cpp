@@ -13,6 +13,7 @@
 #include "model/workflow/ProjectDatabase.h"
 #include "model/workflow/ScanLocks.h"
 #include "tests/support/ScanFiles.h"
+#include "tests/widgets/ModalDialogs.h"
 #include "tests/widgets/StudioDatasets.h"
 #include "tests/workflow/ChildProcess.h"
 #include "tests/workflow/DatasetFiles.h"
@@ -33,17 +34,12 @@ namespace {
 // Triggers `action`, whose handler opens a modal text dialog, and answers it with `text` once it
 // shows.
 void triggerAnsweringTextDialog(QAction* action, const QString& text) {
-  QTimer answer;
-  answer.setInterval(10);
-  QObject::connect(&answer, &QTimer::timeout, [&answer, text] {
-    auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
-    if (!dialog) return;
-    dialog->setTextValue(text);
-    dialog->accept();
-    answer.stop();
-  });
-  answer.start();
-  action->trigger();
+  test::answerModalDialog<QInputDialog>([action] { action->trigger(); },
+                                        [text](QInputDialog* dialog) {
+                                          dialog->setTextValue(text);
+                                          dialog->accept();
+                                          return true;
+                                        });
 }
 
 // `scans` clean scans of sequence 00 in a temporary folder, the studio's user (LPS_USER) set to

@@ -1,5 +1,6 @@
-#include "tests/aggregation/SimulatedSequence.h"
 #include "tests/aggregation/SimulatedSequenceFiles.h"
+
+#include "tests/aggregation/SimulatedSequence.h"
 
 namespace lps::test {
 
