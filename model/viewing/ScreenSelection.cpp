@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "model/viewing/StrokeSegment.h"
+#include "model/annotation/StrokeSegment.h"
 
 namespace lps {
 

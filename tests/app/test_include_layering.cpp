@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <regex>
 #include <set>
 #include <string>
@@ -168,6 +171,73 @@ TEST(IncludeLayering, WidgetsSeeOnlyThePredictorOfInference) {
                 include.target == "inference/TorchThreads.h")
         << describe(include);
   }
+}
+
+// "model/annotation" for "model/annotation/AnnotationDocument.h": the concept folder below a
+// top-level folder; empty for a file at the top or outside the tree.
+std::string conceptFolderOf(const std::string& path) {
+  const std::size_t first = path.find('/');
+  if (first == std::string::npos) return std::string();
+  const std::size_t second = path.find('/', first + 1);
+  return second == std::string::npos ? std::string() : path.substr(0, second);
+}
+
+// A cycle of folders in `edges` (each folder -> the folders its files include), as "a -> b ->
+// a"; empty when there is none.
+std::string findCycle(const std::map<std::string, std::map<std::string, std::string>>& edges) {
+  std::map<std::string, int> state;  // 1: on the current path, 2: done
+  std::vector<std::string> path;
+  std::function<std::string(const std::string&)> visit = [&](const std::string& folder) {
+    state[folder] = 1;
+    path.push_back(folder);
+    const auto out = edges.find(folder);
+    if (out != edges.end()) {
+      for (const auto& [target, example] : out->second) {
+        if (state[target] == 1) {
+          std::string cycle;
+          for (auto it = std::find(path.begin(), path.end(), target); it != path.end(); ++it) {
+            cycle += *it + " -> ";
+          }
+          return cycle + target + " (e.g. " + example + ")";
+        }
+        if (state[target] == 0) {
+          const std::string found = visit(target);
+          if (!found.empty()) return found;
+        }
+      }
+    }
+    path.pop_back();
+    state[folder] = 2;
+    return std::string();
+  };
+  for (const auto& entry : edges) {
+    if (state[entry.first] == 0) {
+      const std::string found = visit(entry.first);
+      if (!found.empty()) return found;
+    }
+  }
+  return std::string();
+}
+
+// The concept folders of model/ and of widgets/ form layers: no two of them include each other,
+// directly or through others.
+TEST(IncludeLayering, ConceptFoldersIncludeEachOtherWithoutACycle) {
+  for (const char* top : {"model", "widgets"}) {
+    std::map<std::string, std::map<std::string, std::string>> edges;
+    for (const Include& include : includesUnder(top)) {
+      const std::string from = conceptFolderOf(include.file);
+      const std::string to = conceptFolderOf(include.target);
+      if (from.empty() || to.empty() || from == to || !startsWith(to, std::string(top) + "/")) {
+        continue;
+      }
+      edges[from].emplace(to, describe(include));
+    }
+    EXPECT_EQ(findCycle(edges), "") << top;
+  }
+  // The search itself, on a hand-made graph with one cycle and one without.
+  EXPECT_EQ(findCycle({{"a", {{"b", "x"}}}, {"b", {{"c", "y"}}}, {"c", {{"a", "z"}}}}),
+            "a -> b -> c -> a (e.g. z)");
+  EXPECT_EQ(findCycle({{"a", {{"b", "x"}, {"c", "x"}}}, {"b", {{"c", "y"}}}}), "");
 }
 
 // One file's includes, known by hand, so that the rules above cannot pass because nothing was
