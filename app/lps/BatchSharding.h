@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "app/lps/ProcessGroup.h"
-#include "model/batch/ShardSpec.h"
 #include "model/core/Result.h"
+#include "model/jobs/ShardSpec.h"
 
 namespace lps::cli {
 

@@ -14,11 +14,11 @@
 #include "inference/pseudo/Sha256.h"
 #include "model/assist/GroundConsistency.h"
 #include "model/assist/GroundSegmentation.h"
-#include "model/batch/OutputCompleteness.h"
 #include "model/curation/PointConfidenceFile.h"
 #include "model/io/AtomicFile.h"
 #include "model/io/LabelFile.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "model/jobs/OutputCompleteness.h"
 
 namespace lps::inference {
 namespace {

@@ -22,8 +22,8 @@
 #include "inference/fusion/ControlParameters.h"
 #include "inference/pseudo/PseudoLabelRegularisation.h"
 #include "model/backprojection/KnnBackProjector.h"
-#include "model/batch/ShardSpec.h"
 #include "model/core/Result.h"
+#include "model/jobs/ShardSpec.h"
 #include "model/schema/LabelSchema.h"
 
 namespace lps::inference {

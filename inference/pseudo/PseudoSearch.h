@@ -14,8 +14,8 @@
 #include "inference/pseudo/ControlGrid.h"
 #include "inference/pseudo/GridSearch.h"
 #include "model/backprojection/KnnBackProjector.h"
-#include "model/batch/ShardSpec.h"
 #include "model/core/Result.h"
+#include "model/jobs/ShardSpec.h"
 #include "model/metrics/PanopticCounts.h"
 #include "model/schema/LabelSchema.h"
 

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "inference/pseudo/PseudoSearch.h"
-#include "model/batch/PanopticTallyFile.h"
 #include "model/core/Result.h"
+#include "model/jobs/PanopticTallyFile.h"
 
 namespace lps::inference {
 

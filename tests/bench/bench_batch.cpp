@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <vector>
 
-#include "model/batch/OutputCompleteness.h"
-#include "model/batch/PanopticTallyFile.h"
-#include "model/batch/ShardSpec.h"
 #include "model/io/LabelFile.h"
 #include "model/io/ResourcePaths.h"
+#include "model/jobs/OutputCompleteness.h"
+#include "model/jobs/PanopticTallyFile.h"
+#include "model/jobs/ShardSpec.h"
 #include "model/metrics/PanopticEvaluator.h"
 #include "tests/support/RequireOk.h"
 #include "tests/support/TestData.h"

@@ -13,7 +13,7 @@
 #include "model/io/PointCloudReaders.h"
 #include "model/metrics/DatasetEvaluation.h"
 #include "model/projection/ScanProjector.h"
-#include "tests/batch/RandomTallies.h"
+#include "tests/jobs/RandomTallies.h"
 #include "tests/support/KittiSchema.h"
 #include "tests/support/TestData.h"
 

@@ -7,7 +7,7 @@
 #include <chrono>
 
 #include "inference/TorchThreads.h"
-#include "model/batch/OrderedPipeline.h"
+#include "model/jobs/OrderedPipeline.h"
 #include "model/prelabel/PredictionFiles.h"
 
 namespace lps {

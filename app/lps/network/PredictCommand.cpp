@@ -19,11 +19,11 @@
 #include "app/lps/Subcommands.h"
 #include "inference/Predictor.h"
 #include "inference/TorchThreads.h"
-#include "model/batch/OrderedPipeline.h"
-#include "model/batch/OutputCompleteness.h"
-#include "model/batch/ScanTimings.h"
 #include "model/io/LabelFile.h"
 #include "model/io/SemanticKittiDataset.h"
+#include "model/jobs/OrderedPipeline.h"
+#include "model/jobs/OutputCompleteness.h"
+#include "model/jobs/ScanTimings.h"
 #include "model/prelabel/PredictionConfidenceFile.h"
 
 namespace lps::cli {

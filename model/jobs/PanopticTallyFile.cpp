@@ -1,4 +1,4 @@
-#include "model/batch/PanopticTallyFile.h"
+#include "model/jobs/PanopticTallyFile.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "model/batch/ShardSpec.h"
+#include "model/jobs/ShardSpec.h"
 
 #include <cctype>
 

@@ -3,11 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include "model/batch/PanopticTallyFile.h"
-#include "model/batch/ShardSpec.h"
 #include "model/io/ResourcePaths.h"
+#include "model/jobs/PanopticTallyFile.h"
+#include "model/jobs/ShardSpec.h"
 #include "model/metrics/PanopticEvaluator.h"
-#include "tests/batch/RandomTallies.h"
+#include "tests/jobs/RandomTallies.h"
 
 namespace lps {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "model/batch/OrderedPipeline.h"
+#include "model/jobs/OrderedPipeline.h"
 
 namespace lps {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "model/batch/OutputCompleteness.h"
+#include "model/jobs/OutputCompleteness.h"
 #include "tests/support/ScanFiles.h"
 #include "tests/support/TestData.h"
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "model/batch/ShardSpec.h"
+#include "model/jobs/ShardSpec.h"
 
 namespace lps {
 namespace {

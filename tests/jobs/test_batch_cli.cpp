@@ -13,7 +13,7 @@
 #include "model/io/LabelFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
-#include "tests/batch/BatchCliSupport.h"
+#include "tests/jobs/BatchCliSupport.h"
 #include "tests/support/TestData.h"
 #include "tests/support/TinyArchitecture.h"
 

@@ -16,7 +16,7 @@
 #include "inference/WeightsFile.h"
 #include "model/io/ResourcePaths.h"
 #include "model/io/SemanticKittiDataset.h"
-#include "tests/batch/BatchCliSupport.h"
+#include "tests/jobs/BatchCliSupport.h"
 #include "tests/support/TestData.h"
 #include "tests/support/TinyArchitecture.h"
 

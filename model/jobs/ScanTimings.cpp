@@ -1,4 +1,4 @@
-#include "model/batch/ScanTimings.h"
+#include "model/jobs/ScanTimings.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -7,7 +7,7 @@
 #include "inference/pseudo/PseudoSearchTallies.h"
 #include "model/io/ResourcePaths.h"
 #include "model/metrics/PanopticEvaluator.h"
-#include "tests/batch/RandomTallies.h"
+#include "tests/jobs/RandomTallies.h"
 
 namespace lps::inference {
 namespace {

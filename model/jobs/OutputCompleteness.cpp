@@ -1,4 +1,4 @@
-#include "model/batch/OutputCompleteness.h"
+#include "model/jobs/OutputCompleteness.h"
 
 #include <filesystem>
 

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "model/batch/ScanTimings.h"
+#include "model/jobs/ScanTimings.h"
 
 namespace lps {
 namespace {
