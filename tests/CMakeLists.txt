@@ -9,6 +9,10 @@ target_compile_definitions(lps_test_support INTERFACE
   LPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   LPS_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
+# Every executable of the unit tier: `cmake --build B --target lps_unit_tests` builds just what
+# `ctest -L unit` runs (app/scripts/sanitize.sh builds only this).
+add_custom_target(lps_unit_tests)
+
 # lps_add_gtest(NAME SOURCES... LIBS... LABELS tier [data] [PROPERTIES...]): one test executable,
 # its tests registered with CTest under its labels. The tier is one of
 #   unit  no display, no data outside the repo needed to pass, seconds each;
@@ -25,6 +29,9 @@ function(lps_add_gtest name)
     message(FATAL_ERROR "${name}: LABELS needs exactly one of unit, gui, slow (got '${ARG_LABELS}')")
   endif()
   add_executable(${name} ${ARG_SOURCES})
+  if(tiers STREQUAL "unit")
+    add_dependencies(lps_unit_tests ${name})
+  endif()
   target_link_libraries(${name} PRIVATE lps_test_support GTest::gtest GTest::gtest_main ${ARG_LIBS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARG_PROPERTIES})
   # gtest_discover_tests flattens list-valued PROPERTIES, so the labels (a list) are set by a

@@ -11,7 +11,8 @@ app/scripts/install-deps.sh
 export CCACHE_BASEDIR="$PWD"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLPS_BUILD_GUI=OFF -DLPS_WITH_INFERENCE=OFF \
   -DLPS_SANITIZE=address,undefined,float-cast-overflow >/dev/null
-cmake --build build-asan -j "${LPS_JOBS:-2}"
+# Only the unit tier's executables (and what they run: lps, workflow_probe), not the benchmarks.
+cmake --build build-asan -j "${LPS_JOBS:-2}" --target lps_unit_tests
 cd build-asan
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
