@@ -175,7 +175,8 @@ TEST(PanopticEvaluator, MinPointsAppliesToStuffAndIouOfExactlyHalfIsNoMatch) {
 
   LabelPair half;
   half.add(100, kSky, 0, kSky, 0).add(100, kGrass, 0, kSky, 0);
-  const ClassScores* half_sky = evaluate(half, 50).find("sky");
+  const PanopticScores half_scores = evaluate(half, 50);
+  const ClassScores* half_sky = half_scores.find("sky");
   EXPECT_EQ(half_sky->tp, 0);  // 100 / 200 = 0.5 is not > 0.5
   EXPECT_EQ(half_sky->fn, 1);
   LabelPair above;
@@ -202,7 +203,8 @@ TEST(PanopticEvaluator, GtIgnoredPointsAreRemovedBeforeSegmentsAreCounted) {
 TEST(PanopticEvaluator, TwoInstancesMergedIntoOne) {
   LabelPair s;
   s.add(100, kPerson, 5, kPerson, 1).add(60, kPerson, 5, kPerson, 2);
-  const ClassScores* person = evaluate(s, 50).find("person");
+  const PanopticScores r = evaluate(s, 50);
+  const ClassScores* person = r.find("person");
   // IoU(1) = 100/160 matches; GT 2 (60 points) is left unmatched.
   EXPECT_EQ(person->tp, 1);
   EXPECT_EQ(person->fn, 1);
@@ -216,7 +218,8 @@ TEST(PanopticEvaluator, TwoInstancesMergedIntoOne) {
 TEST(PanopticEvaluator, OneInstanceSplitInTwo) {
   LabelPair s;
   s.add(70, kPerson, 1, kPerson, 4).add(50, kPerson, 2, kPerson, 4);
-  const ClassScores* person = evaluate(s, 50).find("person");
+  const PanopticScores r = evaluate(s, 50);
+  const ClassScores* person = r.find("person");
   EXPECT_EQ(person->tp, 1);  // 70/120
   EXPECT_EQ(person->fp, 1);  // the 50-point part
   EXPECT_EQ(person->fn, 0);
@@ -225,7 +228,8 @@ TEST(PanopticEvaluator, OneInstanceSplitInTwo) {
 
   LabelPair small_part;
   small_part.add(70, kPerson, 1, kPerson, 4).add(30, kPerson, 2, kPerson, 4);
-  const ClassScores* p2 = evaluate(small_part, 50).find("person");
+  const PanopticScores small_scores = evaluate(small_part, 50);
+  const ClassScores* p2 = small_scores.find("person");
   EXPECT_EQ(p2->fp, 0);  // 30 points < 50
   EXPECT_EQ(p2->rq, 1.0);
 }
@@ -235,7 +239,8 @@ TEST(PanopticEvaluator, StuffSegmentsAreKeyedByInstanceIdToo) {
   // instance ids is two segments.
   LabelPair s;
   s.add(60, kGrass, 3, kGrass, 0).add(60, kGrass, 4, kGrass, 0);
-  const ClassScores* grass = evaluate(s, 50).find("grass");
+  const PanopticScores r = evaluate(s, 50);
+  const ClassScores* grass = r.find("grass");
   EXPECT_EQ(grass->tp, 0);
   EXPECT_EQ(grass->fp, 2);
   EXPECT_EQ(grass->fn, 1);
@@ -252,7 +257,8 @@ TEST(PanopticEvaluator, UnknownRawIdsAreCountedAndEvaluatedAsClassZero) {
   EXPECT_EQ(e.counts().unknown_pred_ids.at(999), 80);
   EXPECT_EQ(e.counts().unknown_gt_ids.at(777), 30);
   EXPECT_EQ(e.counts().evaluated_points, 100);
-  const ClassScores* person = e.results().find("person");
+  const PanopticScores r = e.results();
+  const ClassScores* person = r.find("person");
   EXPECT_DOUBLE_EQ(person->iou, 20.0 / 100.0);
   EXPECT_EQ(person->fn, 1);
 }
@@ -274,7 +280,8 @@ TEST(PanopticEvaluator, AccumulatesOverScansBeforeComputingRatios) {
   PanopticEvaluator e(selfTestSchema());
   ASSERT_TRUE(e.addScan(a.gtLabels(), a.predLabels()).isOk());
   ASSERT_TRUE(e.addScan(b.gtLabels(), b.predLabels()).isOk());
-  const ClassScores* person = e.results().find("person");
+  const PanopticScores r = e.results();
+  const ClassScores* person = r.find("person");
   EXPECT_DOUBLE_EQ(person->rq, 1.0 / 1.5);
   EXPECT_EQ(person->sq, 1.0);
   EXPECT_EQ(e.results().scans, 2);

@@ -91,7 +91,8 @@ TEST(PanopticRawClasses, APredictionSplitIntoStaticAndMovingIdsIsTwoSegments) {
   s.add(300, kCar, 7, kCar, 7).add(100, kMovingCar, 7, kCar, 7);
   PanopticEvaluator e(kittiSchema());
   ASSERT_TRUE(e.addScan(s.gtLabels(), s.predLabels()).isOk());
-  const ClassScores* car = e.results().find("car");
+  const PanopticScores r = e.results();  // find() points into it: keep it alive
+  const ClassScores* car = r.find("car");
   ASSERT_NE(car, nullptr);
   EXPECT_EQ(car->tp, 1);
   EXPECT_EQ(car->fp, 1);
