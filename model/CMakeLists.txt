@@ -11,6 +11,9 @@ target_link_libraries(lps_model
   PRIVATE lps_opencv ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY} SQLite::SQLite3)
 target_include_directories(lps_model SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# A local that hides a member or an outer variable is a warning here (third-party headers are
+# SYSTEM includes, so their shadowing stays silent); model/ has none.
+target_compile_options(lps_model PRIVATE -Wshadow)
 target_compile_definitions(lps_model PRIVATE
   LPS_SOURCE_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
   LPS_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/lps-studio")
