@@ -19,9 +19,9 @@
 // Kept to a few minutes of CPU (issue 21): 480 steps at lr 0.15, one validation at the end, so
 // the model tested is the last one. Since the street calibration of issue 18 (stop 31) the first
 // scan of seed 3 holds more small things (4 persons, 2 bicycles): 320 steps gave 0.867 there,
-// 480 steps pass in 203 s wall at load 3. Before, with 320 steps: Measured on the 2-core machine
-// (user + sys of /usr/bin/time -v): 106 s at load average 5-7 (2 min 43 s wall), 133 s at load 13
-// (18 min wall); PQ over the 12 counted classes 0.905 both times (things 0.64-0.78, stuff
+// 480 steps give 0.933 (203 s wall at load 3). Before, with 320 steps: Measured on the 2-core
+// machine (user + sys of /usr/bin/time -v): 106 s at load average 5-7 (2 min 43 s wall), 133 s at
+// load 13 (18 min wall); PQ over the 12 counted classes 0.905 both times (things 0.64-0.78, stuff
 // 0.89-1.0). The margin is thin; nearby runs on the same machine: lr 0.1 x 320 steps 0.883, lr 0.1
 // x 280 steps 0.890, lr 0.05 x 280 steps 0.871; the former 800 steps at lr 0.05 gave 0.924 in 294
 // s. With lr 0 it fails (PQ 0, loss stays at 10.9).
