@@ -14,7 +14,10 @@ set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # A local that hides a member or an outer variable is a warning here (third-party headers are
 # SYSTEM includes, so their shadowing stays silent); model/ has none.
 target_compile_options(lps_model PRIVATE -Wshadow)
-target_compile_definitions(lps_model PRIVATE
+# The checkout's absolute paths go to the one file that uses them: in every other object they
+# would make each clone's compile unique and miss ccache (CCACHE_BASEDIR only rewrites paths in
+# include and source arguments, not in macro values).
+set_property(SOURCE io/ResourcePaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   LPS_SOURCE_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
   LPS_INSTALL_RESOURCE_DIR="${CMAKE_INSTALL_PREFIX}/share/lps-studio")
 # Lets the compiler turn the branch-free float selects and square roots of these loops into

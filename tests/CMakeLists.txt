@@ -1,10 +1,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Shared helpers for every suite (test data location, temporary folders).
-add_library(lps_test_support INTERFACE)
-target_include_directories(lps_test_support INTERFACE ${CMAKE_SOURCE_DIR})
-target_compile_definitions(lps_test_support INTERFACE
+# Shared helpers for every suite (test data location, temporary folders). The checkout's
+# absolute paths are compiled into TestPaths.cpp alone, so that every other test object is the
+# same in any clone and a fresh checkout finds it in ccache.
+add_library(lps_test_support STATIC support/TestPaths.cpp)
+target_include_directories(lps_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(lps_test_support PUBLIC GTest::gtest)
+set_property(SOURCE support/TestPaths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   LPS_SHARED_DATA_DIR="${LPS_SHARED_DATA_DIR}"
   LPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   LPS_BINARY_DIR="${CMAKE_BINARY_DIR}")

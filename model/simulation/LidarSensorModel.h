@@ -8,6 +8,8 @@
 
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps {
 
 struct LidarSensorModel {
@@ -46,74 +48,23 @@ struct LidarSensorModel {
   double hood_widening = 3.5;
   double hood_max_half_width_degrees = 21.0;
 
-  LidarSensorModel& setBeams(int v) {
-    beams = v;
-    return *this;
-  }
-  LidarSensorModel& topElevationDegrees(double v) {
-    top_elevation_degrees = v;
-    return *this;
-  }
-  LidarSensorModel& upperStepDegrees(double v) {
-    upper_step_degrees = v;
-    return *this;
-  }
-  LidarSensorModel& blockGapDegrees(double v) {
-    block_gap_degrees = v;
-    return *this;
-  }
-  LidarSensorModel& lowerStepDegrees(double v) {
-    lower_step_degrees = v;
-    return *this;
-  }
-  LidarSensorModel& beamElevationJitterDegrees(double v) {
-    beam_elevation_jitter_degrees = v;
-    return *this;
-  }
-  LidarSensorModel& azimuthStepDegrees(double v) {
-    azimuth_step_degrees = v;
-    return *this;
-  }
-  LidarSensorModel& keptHalfStepShare(double v) {
-    kept_half_step_share = v;
-    return *this;
-  }
-  LidarSensorModel& keptHalfStepAfterMissShare(double v) {
-    kept_half_step_after_miss_share = v;
-    return *this;
-  }
-  LidarSensorModel& mountHeight(double v) {
-    mount_height = v;
-    return *this;
-  }
-  LidarSensorModel& minRange(double v) {
-    min_range = v;
-    return *this;
-  }
-  LidarSensorModel& maxRange(double v) {
-    max_range = v;
-    return *this;
-  }
-  LidarSensorModel& rangeNoiseSigma(double v) {
-    range_noise_sigma = v;
-    return *this;
-  }
-  LidarSensorModel& dropoutProbability(double v) {
-    dropout_probability = v;
-    return *this;
-  }
-  LidarSensorModel& rotationHz(double v) {
-    rotation_hz = v;
-    return *this;
-  }
-  LidarSensorModel& kittiBodyMask(bool v) {
-    kitti_body_mask = v;
-    return *this;
-  }
-  LidarSensorModel& hoodTopElevationDegrees(double v) {
-    hood_top_elevation_degrees = v;
-    return *this;
-  }
+  LPS_SETTER(setBeams, beams)
+  LPS_SETTER(topElevationDegrees, top_elevation_degrees)
+  LPS_SETTER(upperStepDegrees, upper_step_degrees)
+  LPS_SETTER(blockGapDegrees, block_gap_degrees)
+  LPS_SETTER(lowerStepDegrees, lower_step_degrees)
+  LPS_SETTER(beamElevationJitterDegrees, beam_elevation_jitter_degrees)
+  LPS_SETTER(azimuthStepDegrees, azimuth_step_degrees)
+  LPS_SETTER(keptHalfStepShare, kept_half_step_share)
+  LPS_SETTER(keptHalfStepAfterMissShare, kept_half_step_after_miss_share)
+  LPS_SETTER(mountHeight, mount_height)
+  LPS_SETTER(minRange, min_range)
+  LPS_SETTER(maxRange, max_range)
+  LPS_SETTER(rangeNoiseSigma, range_noise_sigma)
+  LPS_SETTER(dropoutProbability, dropout_probability)
+  LPS_SETTER(rotationHz, rotation_hz)
+  LPS_SETTER(kittiBodyMask, kitti_body_mask)
+  LPS_SETTER(hoodTopElevationDegrees, hood_top_elevation_degrees)
 
   // Elevation of each beam in degrees, beam 0 (the top one, row 0 of the file) first.
   std::vector<double> beamElevationsDegrees() const;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Scan.h"
 #include "model/simulation/LidarSensorModel.h"
@@ -31,18 +32,9 @@ struct SweepOptions {
   // point in the frame of its own firing, which is what real KITTI files look like (see
   // SequenceSimulationOptions::motion_correction).
   bool motion_correction = true;
-  SweepOptions& setSpeed(double v) {
-    speed = v;
-    return *this;
-  }
-  SweepOptions& yawRate(double v) {
-    yaw_rate = v;
-    return *this;
-  }
-  SweepOptions& motionCorrection(bool v) {
-    motion_correction = v;
-    return *this;
-  }
+  LPS_SETTER(setSpeed, speed)
+  LPS_SETTER(yawRate, yaw_rate)
+  LPS_SETTER(motionCorrection, motion_correction)
 };
 
 struct SimulatedScan {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/simulation/GroundMap.h"
 #include "model/simulation/GroundRelief.h"
 #include "model/simulation/ScenePrimitive.h"
@@ -16,10 +17,7 @@ namespace lps {
 
 struct RayCasterOptions {
   double cell_size = 2.0;  // metres; 1-4 m all work, 2 m is fastest on street scenes
-  RayCasterOptions& cellSize(double v) {
-    cell_size = v;
-    return *this;
-  }
+  LPS_SETTER(cellSize, cell_size)
 };
 
 class RayCaster {

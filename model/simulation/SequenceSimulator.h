@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 #include "model/simulation/LidarSensorModel.h"
 #include "model/simulation/LidarSweepSimulator.h"
@@ -31,34 +32,13 @@ struct SequenceSimulationOptions {
   LidarSensorModel sensor;
   StreetSceneOptions scene;  // route length and ego speed are filled in from the above
 
-  SequenceSimulationOptions& setScans(int v) {
-    scans = v;
-    return *this;
-  }
-  SequenceSimulationOptions& setSeed(uint64_t v) {
-    seed = v;
-    return *this;
-  }
-  SequenceSimulationOptions& egoSpeed(double v) {
-    ego_speed = v;
-    return *this;
-  }
-  SequenceSimulationOptions& egoYawRate(double v) {
-    ego_yaw_rate = v;
-    return *this;
-  }
-  SequenceSimulationOptions& motionCorrection(bool v) {
-    motion_correction = v;
-    return *this;
-  }
-  SequenceSimulationOptions& setSensor(const LidarSensorModel& v) {
-    sensor = v;
-    return *this;
-  }
-  SequenceSimulationOptions& setScene(const StreetSceneOptions& v) {
-    scene = v;
-    return *this;
-  }
+  LPS_SETTER(setScans, scans)
+  LPS_SETTER(setSeed, seed)
+  LPS_SETTER(egoSpeed, ego_speed)
+  LPS_SETTER(egoYawRate, ego_yaw_rate)
+  LPS_SETTER(motionCorrection, motion_correction)
+  LPS_SETTER(setSensor, sensor)
+  LPS_SETTER(setScene, scene)
 };
 
 class SequenceSimulator {

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "model/core/ChainedSetter.h"
 #include "model/simulation/SimulatedScene.h"
 
 namespace lps {
@@ -25,38 +26,14 @@ struct StreetSceneOptions {
   int bicyclists = 2;
   int motorcyclists = 1;
 
-  StreetSceneOptions& streetKind(StreetKind v) {
-    kind = v;
-    return *this;
-  }
-  StreetSceneOptions& routeLength(double v) {
-    route_length = v;
-    return *this;
-  }
-  StreetSceneOptions& setMargin(double v) {
-    margin = v;
-    return *this;
-  }
-  StreetSceneOptions& egoSpeed(double v) {
-    ego_speed = v;
-    return *this;
-  }
-  StreetSceneOptions& movingCars(int v) {
-    moving_cars = v;
-    return *this;
-  }
-  StreetSceneOptions& setPedestrians(int v) {
-    pedestrians = v;
-    return *this;
-  }
-  StreetSceneOptions& setBicyclists(int v) {
-    bicyclists = v;
-    return *this;
-  }
-  StreetSceneOptions& setMotorcyclists(int v) {
-    motorcyclists = v;
-    return *this;
-  }
+  LPS_SETTER(streetKind, kind)
+  LPS_SETTER(routeLength, route_length)
+  LPS_SETTER(setMargin, margin)
+  LPS_SETTER(egoSpeed, ego_speed)
+  LPS_SETTER(movingCars, moving_cars)
+  LPS_SETTER(setPedestrians, pedestrians)
+  LPS_SETTER(setBicyclists, bicyclists)
+  LPS_SETTER(setMotorcyclists, motorcyclists)
 };
 
 // Same seed and options, same scene. The ego starts at x = 0 in the right-hand lane, heading +x.

@@ -9,6 +9,7 @@
 
 #include "tests/fuzz/AllocationGuard.h"
 #include "tests/fuzz/FuzzTarget.h"
+#include "tests/support/TestData.h"
 
 namespace lps::fuzz {
 namespace {
@@ -64,7 +65,7 @@ void runFuzzCorpus(const std::string& target, const std::vector<Seed>& seeds,
           parsed_count += outcome.parsed;
           if (problem.empty()) return;
           if (++failures > kReported) return;
-          const fs::path saved = fs::path(LPS_BINARY_DIR) / "fuzz-failures" /
+          const fs::path saved = fs::path(test::binaryDir()) / "fuzz-failures" /
                                  (target + "-" + seed.name + "-" + std::to_string(inputs) + ".bin");
           writeFile(saved, variant);
           ADD_FAILURE() << target << " on seed '" << seed.name << "' " << what << ": " << problem

@@ -9,9 +9,14 @@
 
 namespace lps::test {
 
+// The checkout's folders, as configured (tests/support/TestPaths.cpp).
+std::string configuredSharedDataDir();
+std::string sourceDir();
+std::string binaryDir();
+
 inline std::string sharedData(const std::string& relative = "") {
   const char* env = std::getenv("LPS_SHARED_DATA");
-  const std::string base = env && *env ? env : LPS_SHARED_DATA_DIR;
+  const std::string base = env && *env ? env : configuredSharedDataDir();
   return relative.empty() ? base : base + "/" + relative;
 }
 
@@ -19,13 +24,9 @@ inline bool haveSharedData() {
   return std::filesystem::is_directory(sharedData("semantickitti/sequences/00"));
 }
 
-inline std::string sourcePath(const std::string& relative) {
-  return std::string(LPS_SOURCE_DIR) + "/" + relative;
-}
+inline std::string sourcePath(const std::string& relative) { return sourceDir() + "/" + relative; }
 
-inline std::string binaryPath(const std::string& relative) {
-  return std::string(LPS_BINARY_DIR) + "/" + relative;
-}
+inline std::string binaryPath(const std::string& relative) { return binaryDir() + "/" + relative; }
 
 // A fresh folder under the system temp dir, removed with everything in it.
 class TempDir {
