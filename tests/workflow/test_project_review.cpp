@@ -74,6 +74,17 @@ std::optional<ScanLock> holderOf(const std::string& db_path, const std::string& 
   return holder.isOk() ? *holder : std::nullopt;
 }
 
+// Readies a box stroke of terrain over the whole aggregation view, through all depths: it
+// covers every drawn point of the window's scans.
+QRect terrainBoxOverTheWholeView(AggregateWindow& aggregate) {
+  QApplication::sendPostedEvents();
+  QApplication::processEvents();
+  aggregate.view()->renderNow();
+  aggregate.setVisibleOnly(false);
+  aggregate.setCurrentClass(72);  // terrain
+  return QRect(2, 2, aggregate.view()->width() - 4, aggregate.view()->height() - 4);
+}
+
 TEST(ProjectReview, ColumnsApproveReadOnlyBannerAndNextScan) {
   LPS_REQUIRE_DISPLAY();
   const ProjectOnDisk project(3);
@@ -499,12 +510,7 @@ TEST(ProjectReview, AggregationWindowLeavesAScanAnotherProcessHoldsAlone) {
   EXPECT_EQ(holderOf(db_path, "00/000001")->owner.user, "alice");
 
   // A box over the whole view, through all depths: every drawn point of the three scans.
-  QApplication::sendPostedEvents();
-  QApplication::processEvents();
-  aggregate->view()->renderNow();
-  aggregate->setVisibleOnly(false);
-  aggregate->setCurrentClass(72);  // terrain
-  const QRect box(2, 2, aggregate->view()->width() - 4, aggregate->view()->height() - 4);
+  const QRect box = terrainBoxOverTheWholeView(*aggregate);
   const auto drawn = aggregate->displayPointsInBox(QRectF(box.topLeft(), box.bottomRight()));
   const auto under = aggregate->aggregate()->splitByScan(aggregate->displaySubset().expand(drawn));
   for (std::size_t s = 0; s < 3; ++s) ASSERT_FALSE(under[s].empty()) << "scan " << s;
@@ -704,12 +710,7 @@ TEST(ProjectReview, AggregationWindowTakesAScanWhoseHolderWentSilentOnTryAgain) 
     ASSERT_EQ(held_before.labels().raw(i), theirs.raw(i)) << "point " << i;
   }
 
-  QApplication::sendPostedEvents();
-  QApplication::processEvents();
-  aggregate->view()->renderNow();
-  aggregate->setVisibleOnly(false);
-  aggregate->setCurrentClass(72);  // terrain
-  const QRect box(2, 2, aggregate->view()->width() - 4, aggregate->view()->height() - 4);
+  const QRect box = terrainBoxOverTheWholeView(*aggregate);
   const auto drawn = aggregate->displayPointsInBox(QRectF(box.topLeft(), box.bottomRight()));
   const auto under = aggregate->aggregate()->splitByScan(aggregate->displaySubset().expand(drawn));
   for (std::size_t s = 0; s < 3; ++s) ASSERT_FALSE(under[s].empty()) << "scan " << s;
