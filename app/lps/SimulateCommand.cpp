@@ -77,6 +77,13 @@ int runSimulate(const SimulateOptions& o) {
                                                 .motionCorrection(o.motion_correction);
   const auto start = std::chrono::steady_clock::now();
   SequenceWriteStats total;
+  const auto kind_name = [&kinds](StreetKind k) {
+    for (const auto& [name, value] : kinds) {
+      if (value == k) return name;
+    }
+    return std::string("any");
+  };
+  nlohmann::json street_of_sequence = nlohmann::json::object();
   for (std::size_t i = 0; i < sequences.size(); ++i) {
     SequenceSimulationOptions sequence_options = options;
     sequence_options.scene.streetKind(street_kinds[i]);
@@ -88,11 +95,13 @@ int runSimulate(const SimulateOptions& o) {
       const Status written = writePreview(simulator, *schema, o.preview_path);
       if (!written) return fail(written.error());
     }
+    street_of_sequence[sequences[i]] = kind_name(street_kinds[i]);
     total.scans += stats->scans;
     total.points += stats->points;
     for (const auto& [id, count] : stats->semantic_counts) total.semantic_counts[id] += count;
     if (!o.json) {
-      std::cout << folder << ": " << stats->scans << " scans, " << stats->points << " points\n";
+      std::cout << folder << ": " << stats->scans << " scans, " << stats->points << " points ("
+                << kind_name(street_kinds[i]) << ")\n";
     }
   }
   const double seconds =
@@ -103,6 +112,7 @@ int runSimulate(const SimulateOptions& o) {
     j["points"] = total.points;
     j["seconds"] = seconds;
     j["sequences"] = sequences;
+    j["streets"] = street_of_sequence;  // "any": drawn by the sequence's own seed
     j["classes"] = nlohmann::json::object();
     for (const auto& [id, count] : total.semantic_counts) j["classes"][schema->rawName(id)] = count;
     std::cout << j.dump(2) << "\n";

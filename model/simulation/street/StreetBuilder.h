@@ -45,7 +45,7 @@ enum Raw : uint16_t {
 constexpr double kPi = 3.14159265358979323846;
 // Depth of the main street's lots next to a crossing; the crossing street's own lots start
 // behind them.
-constexpr double kCornerLotDepth = 12.0;
+constexpr double kCornerLotDepth = 10.0;
 
 // A street edge with lots behind it: u runs along the street, v away from it.
 struct Frontage {

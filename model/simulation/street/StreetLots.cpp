@@ -22,9 +22,9 @@ BlockKind StreetBuilder::chooseBlockKind() {
                            : BlockKind::kHouses;
     default:
       // Rows of flats right behind the sidewalk, as along much of KITTI 00, between the houses.
-      return pick < 0.72   ? BlockKind::kHouses
-             : pick < 0.78 ? BlockKind::kCarPark
-             : pick < 0.85 ? BlockKind::kWoodland
+      return pick < 0.65   ? BlockKind::kHouses
+             : pick < 0.71 ? BlockKind::kCarPark
+             : pick < 0.78 ? BlockKind::kWoodland
                            : BlockKind::kTownCentre;
   }
 }
@@ -70,7 +70,11 @@ void StreetBuilder::buildFrontages() {
                    {0, sy},
                    {sx, 0},
                    y_extent_ - start};
-        fillLots(f, 14.0, chooseBlockKind());
+        // Side streets bend or vanish behind their trees within a few houses: KITTI rarely sees
+        // facades 40 m down a crossing street, and they would carry the buildings' mean range.
+        const double built = std::min(f.length, rng_.uniform(18.0, 35.0));
+        fillLots(Frontage{f.origin, f.along, f.away, built}, 14.0, chooseBlockKind());
+        backdrop(Frontage{at(f, built, 0.0), f.along, f.away, f.length - built});
       }
     }
   }
@@ -232,7 +236,7 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
 void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double max_depth,
                                 bool town) {
   const double setback = town ? (rng_.chance(0.6) ? rng_.uniform(0.0, 0.8) : rng_.uniform(1.5, 4.0))
-                              : rng_.uniform(1.0, 3.5);
+                              : rng_.uniform(1.0, 2.8);
   if (setback >= 1.0) {
     paintFront(f, u0, u1, 0.0, setback,
                rng_.chance(town ? 0.3 : 0.85) ? GroundKind::kTerrain : GroundKind::kOtherGround);
@@ -273,7 +277,7 @@ void StreetBuilder::gardenLot(const Frontage& f, double u0, double u1, double ma
     addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(1.0, max_depth - 2));
   }
   if (rng_.chance(0.6)) {
-    const double v0 = rng_.uniform(5.0, 8.0);
+    const double v0 = rng_.uniform(3.5, 6.5);
     addBuilding(f, u0 + rng_.uniform(1, 3), u1 - rng_.uniform(1, 3), v0, v0 + rng_.uniform(8, 12),
                 rng_.uniform(4, 9));
   }
