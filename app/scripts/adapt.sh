@@ -30,6 +30,7 @@
 #   --remission-dropout P  (default 0.3)
 #   --params YAML          control parameters for `lps pseudo generate` (default: its defaults)
 #   --p-limit N            drop pseudo instances under N points (default 50)
+#   --ground-consistent    drop pseudo labels the scan's ground segmentation contradicts
 #   --student-from-scratch students start from Xavier weights, not from their teacher
 #   --threads N, --seed S, --batch B, --lr LR, --warmup N, --checkpoint-every N
 #   --                     everything after goes to every `lps train` as is
@@ -47,7 +48,7 @@ run_frames="$repo/../shared/data/semantickitti_seq00_run/sequences/00"
 sim="" work="" teacher="" net=(--preset lite) rounds=2
 teacher_iterations=2000 student_iterations=2000 pseudo_ratio=0.5
 mix=lasermix mix_bands=4 mix_probability=0.5 remission_dropout=0.3
-params="" p_limit=50 from_scratch=0 threads=1 seed=1 batch=2 lr=0.02 warmup=150
+params="" p_limit=50 ground_consistent=0 from_scratch=0 threads=1 seed=1 batch=2 lr=0.02 warmup=150
 checkpoint_every=50 train_sequences="" val_sequences=""
 real=() extra=()
 
@@ -75,6 +76,7 @@ while [ $# -gt 0 ]; do
     --remission-dropout) remission_dropout="$2"; shift 2 ;;
     --params) params="$2"; shift 2 ;;
     --p-limit) p_limit="$2"; shift 2 ;;
+    --ground-consistent) ground_consistent=1; shift ;;
     --student-from-scratch) from_scratch=1; shift ;;
     --threads) threads="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
@@ -198,6 +200,7 @@ for round in $(seq 1 "$rounds"); do
   generate=(--model "$previous" --dataset "$real_set" --out "$dir/pseudo" --p-limit "$p_limit"
             --threads "$threads")
   [ -n "$params" ] && generate+=(--params "$params")
+  [ "$ground_consistent" = 1 ] && generate+=(--ground-consistent)
   [ -f "$dir/pseudo/manifest.json" ] || "$lps" pseudo generate "${generate[@]}" > "$dir/pseudo.txt"
   init=()
   [ "$from_scratch" = 1 ] || init=(--init "$previous")

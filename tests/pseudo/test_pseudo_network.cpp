@@ -423,6 +423,10 @@ TEST(PseudoGenerateCli, GroundConsistentDropsExactlyTheLabelsTheGroundContradict
   const auto manifest =
       nlohmann::json::parse(*readWholeFile(dir.file("checked") + "/manifest.json"));
   EXPECT_EQ(manifest["counts"]["points_dropped_off_their_ground"], contradicted);
+  EXPECT_EQ(manifest["ground_consistent"], true);
+  EXPECT_EQ(nlohmann::json::parse(
+                *readWholeFile(dir.file("plain") + "/manifest.json"))["ground_consistent"],
+            false);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ class AdaptScript : public ::testing::Test {
         sharedData("semantickitti") + " --architecture " + dir_.file("tiny.json") +
         " --train-sequences 00 --rounds 2 --teacher-iterations 3 --student-iterations 3"
         " --batch 2"
-        " --warmup 0 --lr 0.01 --mix-probability 1 --remission-dropout 0.5"
+        " --warmup 0 --lr 0.01 --mix-probability 1 --remission-dropout 0.5 --ground-consistent"
         " -- --log-every 1 --no-augment");
   }
 
@@ -70,6 +70,7 @@ TEST_F(AdaptScript, RunsEveryRoundThenKeepsFinishedStagesAndResumesTraining) {
     ASSERT_TRUE(manifest) << r;
     const auto m = nlohmann::json::parse(manifest);
     EXPECT_EQ(m["counts"]["scans"], 2) << m.dump();
+    EXPECT_EQ(m["ground_consistent"], true) << m.dump();  // --ground-consistent passed on
     EXPECT_EQ(logRows(work(r + "/student.h5.log.csv")), 3) << r;
     EXPECT_TRUE(fs::exists(work(r + "/heldout-eval.txt"))) << r;
     EXPECT_TRUE(fs::exists(work(r + "/heldout-xyz-eval.txt"))) << r;

@@ -100,7 +100,8 @@ class StreetBuilder {
   void buildFrontages();
   BlockKind chooseBlockKind();
   void fillLots(const Frontage& f, double max_depth, BlockKind kind);
-  void frontBoundary(const Frontage& f, double u0, double u1, double v);
+  // Returns where its 1.5 m gate starts along the frontage.
+  double frontBoundary(const Frontage& f, double u0, double u1, double v);
   void buildingLot(const Frontage& f, double u0, double u1, double max_depth, bool town);
   void gardenLot(const Frontage& f, double u0, double u1, double max_depth);
   void parkingLot(const Frontage& f, double u0, double u1);

@@ -217,7 +217,7 @@ void StreetBuilder::fillLots(const Frontage& f, double block_depth, BlockKind ki
   }
 }
 
-void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, double v) {
+double StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, double v) {
   const double pick = rng_.uniform();
   const double gate = rng_.uniform(u0 + 1.0, std::max(u0 + 1.5, u1 - 3.0));
   for (const auto& [a, b] : {std::pair<double, double>{u0 + 0.2, gate},
@@ -231,6 +231,7 @@ void StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, doubl
       addWall(f, a, b, v + 0.15);
     }
   }
+  return gate;
 }
 
 void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double max_depth,
@@ -240,7 +241,9 @@ void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double 
   if (setback >= 1.0) {
     paintFront(f, u0, u1, 0.0, setback,
                rng_.chance(town ? 0.3 : 0.85) ? GroundKind::kTerrain : GroundKind::kOtherGround);
-    frontBoundary(f, u0, u1, 0.0);
+    // A paved path from the gate to the door.
+    const double gate = frontBoundary(f, u0, u1, 0.0);
+    paintFront(f, gate, gate + 1.5, 0.0, setback + 0.01, GroundKind::kOtherGround);
     for (int i = rng_.integer(town ? 0 : 2, town ? 2 : 5); i > 0; --i) {
       addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(0.6, setback - 0.3));
     }
@@ -267,7 +270,7 @@ void StreetBuilder::buildingLot(const Frontage& f, double u0, double u1, double 
 
 void StreetBuilder::gardenLot(const Frontage& f, double u0, double u1, double max_depth) {
   paintFront(f, u0, u1, 0.0, max_depth, GroundKind::kTerrain);
-  frontBoundary(f, u0, u1, 0.0);
+  frontBoundary(f, u0, u1, 0.0);  // a garden without a path to a door
   const int trees = rng_.integer(2, 5);
   for (int i = 0; i < trees; ++i) {
     const Eigen::Vector2d p = at(f, rng_.uniform(u0 + 2, u1 - 2), rng_.uniform(3.0, max_depth));

@@ -106,9 +106,14 @@ void StreetBuilder::placeParkedVehicles() {
     }
   }
   if (!truck_placed) {
-    // No parking ahead on the far side: the truck stops at the kerb there to deliver.
-    double x = o_.route_length + rng_.uniform(15.0, 35.0);
-    if (nearCrossing(x, 6.0)) x += 20.0;
+    // No parking ahead on the far side: the truck stops at the kerb there to deliver, clear of
+    // the crossings and short of the trees or houses that close the street 40-75 m ahead (a
+    // truck behind them would leave the sequence without one).
+    const double first = o_.route_length + rng_.uniform(15.0, 35.0);
+    double x = first;
+    for (double step = 2.0; nearCrossing(x, 6.0) && step < 30.0; step += 2.0) {
+      x = o_.route_length + 12.0 + std::fmod(first - o_.route_length - 12.0 + step, 26.0);
+    }
     addLarge(LargeVehicle::kTruck, V(x, curb_ - 1.3, 0.0), kPi + rng_.normal(0, 0.02), 0.0);
   }
   if (kind_ == StreetKind::kCountryRoad) {
@@ -233,6 +238,9 @@ void StreetBuilder::placePeople() {
   const double sidewalk = widestSidewalk();
   for (const auto& c : crosses_) {
     if (placed >= o_.pedestrians || kind_ == StreetKind::kCountryRoad) break;
+    // A group at a crossing the sensor never comes near would use up the sequence's people
+    // unseen.
+    if (c.x < -30.0 || c.x > o_.route_length + 40.0) continue;
     const double sx = rng_.chance(0.5) ? -1.0 : 1.0, sy = rng_.chance(0.5) ? -1.0 : 1.0;
     const V corner(c.x + sx * (c.half_width + 0.5 * sidewalk), sy * (curb_ + 1.0), curb_h_);
     for (int i = rng_.integer(3, 7); i > 0 && placed < o_.pedestrians; --i, ++placed) {
