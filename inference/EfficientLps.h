@@ -7,9 +7,9 @@
 
 #include <vector>
 
+#include "inference/ControlParameters.h"
 #include "inference/EfficientLpsConfig.h"
 #include "inference/detection/InstanceHead.h"
-#include "inference/fusion/ControlParameters.h"
 #include "inference/nn/EfficientNetEncoder.h"
 #include "inference/nn/ProximityConvolution.h"
 #include "inference/nn/RangeAwareFusion.h"

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "inference/ControlParameters.h"
 #include "inference/EfficientLpsConfig.h"
-#include "inference/fusion/ControlParameters.h"
 #include "inference/weights/WeightsMetadata.h"
 #include "model/backprojection/KnnBackProjector.h"
 #include "model/core/PanopticLabels.h"

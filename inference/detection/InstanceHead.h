@@ -8,10 +8,10 @@
 
 #include <vector>
 
+#include "inference/ControlParameters.h"
 #include "inference/detection/BoxHead.h"
 #include "inference/detection/MaskHead.h"
 #include "inference/detection/RegionProposalNetwork.h"
-#include "inference/fusion/ControlParameters.h"
 
 namespace lps::inference {
 

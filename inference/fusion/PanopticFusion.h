@@ -9,8 +9,8 @@
 
 #include <vector>
 
+#include "inference/ControlParameters.h"
 #include "inference/detection/InstanceHead.h"
-#include "inference/fusion/ControlParameters.h"
 
 namespace lps::inference {
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "inference/fusion/ControlParameters.h"
+#include "inference/ControlParameters.h"
 #include "model/core/Result.h"
 
 namespace lps::inference {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "inference/fusion/ControlParameters.h"
+#include "inference/ControlParameters.h"
 
 namespace lps::inference {
 

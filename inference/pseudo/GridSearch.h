@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "inference/fusion/ControlParameters.h"
+#include "inference/ControlParameters.h"
 #include "model/core/Result.h"
 #include "model/metrics/PanopticCounts.h"
 #include "model/schema/LabelSchema.h"

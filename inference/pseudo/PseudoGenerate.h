@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "inference/fusion/ControlParameters.h"
+#include "inference/ControlParameters.h"
 #include "inference/pseudo/PseudoLabelRegularisation.h"
 #include "model/backprojection/KnnBackProjector.h"
 #include "model/core/Result.h"

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "inference/ControlParameters.h"
 #include "inference/EfficientLpsConfig.h"
 #include "inference/Predictor.h"
-#include "inference/fusion/ControlParameters.h"
 #include "model/core/Result.h"
 #include "model/core/Scan.h"
 #include "model/schema/LabelSchema.h"

@@ -173,71 +173,94 @@ TEST(IncludeLayering, WidgetsSeeOnlyThePredictorOfInference) {
   }
 }
 
-// "model/annotation" for "model/annotation/AnnotationDocument.h": the concept folder below a
-// top-level folder; empty for a file at the top or outside the tree.
+// The node of the folder graph a path belongs to: "model/annotation" for
+// "model/annotation/AnnotationDocument.h" (the concept folder below a top-level folder), and a
+// file at the top of one (such as "inference/ControlParameters.h") is a node of its own, so that
+// a loop of folders through a top-level header counts too; empty outside the tree.
 std::string conceptFolderOf(const std::string& path) {
   const std::size_t first = path.find('/');
   if (first == std::string::npos) return std::string();
-  const std::size_t second = path.find('/', first + 1);
-  return second == std::string::npos ? std::string() : path.substr(0, second);
+  return path.substr(0, path.find('/', first + 1));
 }
 
-// A cycle of folders in `edges` (each folder -> the folders its files include), as "a -> b ->
-// a"; empty when there is none.
-std::string findCycle(const std::map<std::string, std::map<std::string, std::string>>& edges) {
-  std::map<std::string, int> state;  // 1: on the current path, 2: done
-  std::vector<std::string> path;
-  std::function<std::string(const std::string&)> visit = [&](const std::string& folder) {
-    state[folder] = 1;
-    path.push_back(folder);
-    const auto out = edges.find(folder);
-    if (out != edges.end()) {
-      for (const auto& [target, example] : out->second) {
-        if (state[target] == 1) {
-          std::string cycle;
-          for (auto it = std::find(path.begin(), path.end(), target); it != path.end(); ++it) {
-            cycle += *it + " -> ";
+// Each folder -> the folders its files include -> one include that makes the edge.
+using FolderGraph = std::map<std::string, std::map<std::string, std::string>>;
+
+// A cycle of folders in `edges`, every step with the include that makes it ("a -> b
+// (a/x.h:3 includes b/y.h) -> a (b/y.h:5 includes a/z.h)"); empty when there is none.
+std::string findCycle(const FolderGraph& edges) {
+  std::map<std::string, int> state;                       // 1: on the current path, 2: done
+  std::vector<std::pair<std::string, std::string>> path;  // folder, the include that led there
+  std::function<std::string(const std::string&, const std::string&)> visit =
+      [&](const std::string& folder, const std::string& via) {
+        state[folder] = 1;
+        path.emplace_back(folder, via);
+        const auto out = edges.find(folder);
+        if (out != edges.end()) {
+          for (const auto& [target, example] : out->second) {
+            if (state[target] == 1) {
+              auto step = std::find_if(path.begin(), path.end(),
+                                       [&](const auto& p) { return p.first == target; });
+              std::string cycle = step->first;
+              for (++step; step != path.end(); ++step) {
+                cycle += " -> " + step->first + " (" + step->second + ")";
+              }
+              return cycle + " -> " + target + " (" + example + ")";
+            }
+            if (state[target] == 0) {
+              const std::string found = visit(target, example);
+              if (!found.empty()) return found;
+            }
           }
-          return cycle + target + " (e.g. " + example + ")";
         }
-        if (state[target] == 0) {
-          const std::string found = visit(target);
-          if (!found.empty()) return found;
-        }
-      }
-    }
-    path.pop_back();
-    state[folder] = 2;
-    return std::string();
-  };
+        path.pop_back();
+        state[folder] = 2;
+        return std::string();
+      };
   for (const auto& entry : edges) {
     if (state[entry.first] == 0) {
-      const std::string found = visit(entry.first);
+      const std::string found = visit(entry.first, std::string());
       if (!found.empty()) return found;
     }
   }
   return std::string();
 }
 
-// The concept folders of model/ and of widgets/ form layers: no two of them include each other,
-// directly or through others.
+// The folder graph below `top`: an edge for every include of one of its folders (or top-level
+// files) from another.
+FolderGraph folderGraphOf(const std::string& top) {
+  FolderGraph edges;
+  for (const Include& include : includesUnder(top)) {
+    const std::string from = conceptFolderOf(include.file);
+    const std::string to = conceptFolderOf(include.target);
+    if (from.empty() || to.empty() || from == to || !startsWith(to, top + "/")) continue;
+    edges[from].emplace(to, describe(include));
+  }
+  return edges;
+}
+
+// The concept folders of model/, inference/ and widgets/ form layers: no two of them include
+// each other, directly or through others (nor through a top-level file such as
+// inference/ControlParameters.h, which both detection/ and fusion/ read).
 TEST(IncludeLayering, ConceptFoldersIncludeEachOtherWithoutACycle) {
-  for (const char* top : {"model", "widgets"}) {
-    std::map<std::string, std::map<std::string, std::string>> edges;
-    for (const Include& include : includesUnder(top)) {
-      const std::string from = conceptFolderOf(include.file);
-      const std::string to = conceptFolderOf(include.target);
-      if (from.empty() || to.empty() || from == to || !startsWith(to, std::string(top) + "/")) {
-        continue;
-      }
-      edges[from].emplace(to, describe(include));
-    }
+  for (const char* top : {"model", "inference", "widgets"}) {
+    const FolderGraph edges = folderGraphOf(top);
+    EXPECT_FALSE(edges.empty()) << top << ": no includes between its folders were read";
     EXPECT_EQ(findCycle(edges), "") << top;
   }
-  // The search itself, on a hand-made graph with one cycle and one without.
+}
+
+// The search itself, on hand-made graphs: one with a cycle (named with every include on it),
+// one without, and the nodes of top-level files.
+TEST(IncludeLayering, FindsAFolderCycleAndNamesItsIncludes) {
   EXPECT_EQ(findCycle({{"a", {{"b", "x"}}}, {"b", {{"c", "y"}}}, {"c", {{"a", "z"}}}}),
-            "a -> b -> c -> a (e.g. z)");
+            "a -> b (x) -> c (y) -> a (z)");
   EXPECT_EQ(findCycle({{"a", {{"b", "x"}, {"c", "x"}}}, {"b", {{"c", "y"}}}}), "");
+  EXPECT_EQ(findCycle({{"a", {{"b", "w"}}}, {"b", {{"c", "x"}}}, {"c", {{"b", "y"}}}}),
+            "b -> c (x) -> b (y)");
+  EXPECT_EQ(conceptFolderOf("inference/detection/InstanceHead.h"), "inference/detection");
+  EXPECT_EQ(conceptFolderOf("inference/Predictor.h"), "inference/Predictor.h");
+  EXPECT_EQ(conceptFolderOf("QMainWindow"), "");
 }
 
 // One file's includes, known by hand, so that the rules above cannot pass because nothing was

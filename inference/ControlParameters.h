@@ -1,8 +1,9 @@
 #pragma once
 // Every inference-time control parameter of the instance head and the panoptic fusion in one
-// place (REFERENCE.md section 7): the pseudo-label generator tunes exactly these. Plain C++ so
-// the facade can expose it. Defaults are the paper's fusion values (c_t 0.5, o_t 0.5,
-// min_sa 128) and Mask R-CNN's test settings.
+// place (REFERENCE.md section 7): the pseudo-label generator tunes exactly these. Plain C++ at
+// the top of inference/, beside EfficientLpsConfig.h, so that the facade can expose it and both
+// detection/ and fusion/ read it without including each other. Defaults are the paper's fusion
+// values (c_t 0.5, o_t 0.5, min_sa 128) and Mask R-CNN's test settings.
 
 namespace lps::inference {
 
