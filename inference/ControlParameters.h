@@ -5,6 +5,8 @@
 // detection/ and fusion/ read it without including each other. Defaults are the paper's fusion
 // values (c_t 0.5, o_t 0.5, min_sa 128) and Mask R-CNN's test settings.
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 struct ControlParameters {
@@ -19,42 +21,15 @@ struct ControlParameters {
   int max_detections = 100;
   double mask_threshold = 0.5;  // on sigmoid(mask logit)
 
-  ControlParameters& setConfidenceThreshold(double v) {
-    confidence_threshold = v;
-    return *this;
-  }
-  ControlParameters& setOverlapThreshold(double v) {
-    overlap_threshold = v;
-    return *this;
-  }
-  ControlParameters& setMinStuffArea(int v) {
-    min_stuff_area = v;
-    return *this;
-  }
-  ControlParameters& setSoftmaxThreshold(double v) {
-    softmax_threshold = v;
-    return *this;
-  }
-  ControlParameters& setRcnnNmsIou(double v) {
-    rcnn_nms_iou = v;
-    return *this;
-  }
-  ControlParameters& setRcnnScoreThreshold(double v) {
-    rcnn_score_threshold = v;
-    return *this;
-  }
-  ControlParameters& setRpnProposals(int v) {
-    rpn_proposals = v;
-    return *this;
-  }
-  ControlParameters& setRpnNmsIou(double v) {
-    rpn_nms_iou = v;
-    return *this;
-  }
-  ControlParameters& setMaxDetections(int v) {
-    max_detections = v;
-    return *this;
-  }
+  LPS_SETTER(setConfidenceThreshold, confidence_threshold)
+  LPS_SETTER(setOverlapThreshold, overlap_threshold)
+  LPS_SETTER(setMinStuffArea, min_stuff_area)
+  LPS_SETTER(setSoftmaxThreshold, softmax_threshold)
+  LPS_SETTER(setRcnnNmsIou, rcnn_nms_iou)
+  LPS_SETTER(setRcnnScoreThreshold, rcnn_score_threshold)
+  LPS_SETTER(setRpnProposals, rpn_proposals)
+  LPS_SETTER(setRpnNmsIou, rpn_nms_iou)
+  LPS_SETTER(setMaxDetections, max_detections)
 };
 
 }  // namespace lps::inference

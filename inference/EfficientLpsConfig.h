@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 
 namespace lps::inference {
@@ -67,10 +68,7 @@ struct EfficientLpsConfig {
   int roi_sampling_ratio = 2;
   double roi_canonical_size = 56.0;  // FPN level = floor(log2(sqrt(wh) / 56)), clamped
 
-  EfficientLpsConfig& setPreset(std::string v) {
-    preset = std::move(v);
-    return *this;
-  }
+  LPS_SETTER(setPreset, preset)
   EfficientLpsConfig& setInputSize(int h, int w) {
     input_height = h;
     input_width = w;
@@ -81,35 +79,17 @@ struct EfficientLpsConfig {
     projection_width = width;
     return *this;
   }
-  EfficientLpsConfig& setNumClasses(int v) {
-    num_classes = v;
-    return *this;
-  }
-  EfficientLpsConfig& setThingClasses(std::vector<int> v) {
-    thing_classes = std::move(v);
-    return *this;
-  }
-  EfficientLpsConfig& useProximityConv(bool v) {
-    use_proximity_conv = v;
-    return *this;
-  }
+  LPS_SETTER(setNumClasses, num_classes)
+  LPS_SETTER(setThingClasses, thing_classes)
+  LPS_SETTER(useProximityConv, use_proximity_conv)
   EfficientLpsConfig& setPcmGrid(int search, int kernel) {
     pcm_search_grid = search;
     pcm_kernel = kernel;
     return *this;
   }
-  EfficientLpsConfig& useRangeEncoder(bool v) {
-    use_range_encoder = v;
-    return *this;
-  }
-  EfficientLpsConfig& setRangeFusion(RangeFusionMode v) {
-    range_fusion = v;
-    return *this;
-  }
-  EfficientLpsConfig& useRangeGuidedHeads(bool v) {
-    range_guided_heads = v;
-    return *this;
-  }
+  LPS_SETTER(useRangeEncoder, use_range_encoder)
+  LPS_SETTER(setRangeFusion, range_fusion)
+  LPS_SETTER(useRangeGuidedHeads, range_guided_heads)
 
   int numThingClasses() const { return static_cast<int>(thing_classes.size()); }
   // Learning ids that are neither things nor the ignored class 0.

@@ -16,6 +16,7 @@
 #include "inference/EfficientLpsConfig.h"
 #include "inference/weights/WeightsMetadata.h"
 #include "model/backprojection/KnnBackProjector.h"
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/core/Scan.h"
@@ -28,22 +29,10 @@ struct PredictorOptions {
   bool keep_image_outputs = false;  // fill Prediction::image for the GUI
   ControlParameters controls;
   KnnBackProjectionOptions knn;
-  PredictorOptions& setThreads(int v) {
-    threads = v;
-    return *this;
-  }
-  PredictorOptions& keepImageOutputs(bool v) {
-    keep_image_outputs = v;
-    return *this;
-  }
-  PredictorOptions& setControls(const ControlParameters& v) {
-    controls = v;
-    return *this;
-  }
-  PredictorOptions& setKnn(const KnnBackProjectionOptions& v) {
-    knn = v;
-    return *this;
-  }
+  LPS_SETTER(setThreads, threads)
+  LPS_SETTER(keepImageOutputs, keep_image_outputs)
+  LPS_SETTER(setControls, controls)
+  LPS_SETTER(setKnn, knn)
 };
 
 struct PredictedInstance {

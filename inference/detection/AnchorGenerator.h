@@ -7,24 +7,17 @@
 
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 struct AnchorOptions {
   double scale = 8.0;  // official EfficientLPS: sizes 32..256 at strides 4..32
   std::vector<double> ratios = {0.5, 1.0, 2.0};  // height / width
   std::vector<int> strides = {4, 8, 16, 32};
-  AnchorOptions& setScale(double v) {
-    scale = v;
-    return *this;
-  }
-  AnchorOptions& setRatios(std::vector<double> v) {
-    ratios = std::move(v);
-    return *this;
-  }
-  AnchorOptions& setStrides(std::vector<int> v) {
-    strides = std::move(v);
-    return *this;
-  }
+  LPS_SETTER(setScale, scale)
+  LPS_SETTER(setRatios, ratios)
+  LPS_SETTER(setStrides, strides)
   int anchorsPerCell() const { return static_cast<int>(ratios.size()); }
 };
 

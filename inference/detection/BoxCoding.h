@@ -7,6 +7,8 @@
 
 #include <array>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 struct BoxCoder {
@@ -14,10 +16,7 @@ struct BoxCoder {
   std::array<double, 4> stds{1, 1, 1, 1};
   double max_log_scale = 4.135166556742356;  // log(1000 / 16): no box grows beyond that
 
-  BoxCoder& setStds(std::array<double, 4> v) {
-    stds = v;
-    return *this;
-  }
+  LPS_SETTER(setStds, stds)
   // N x 4 deltas that turn `reference` into `target`.
   torch::Tensor encode(const torch::Tensor& reference, const torch::Tensor& target) const;
   // N x 4 boxes from reference boxes and N x 4 deltas.

@@ -7,24 +7,17 @@
 
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 struct RoiAlignOptions {
   int64_t output_size = 7;
   double spatial_scale = 1.0;  // feature pixels per input pixel (1 / stride)
   int64_t sampling_ratio = 2;
-  RoiAlignOptions& setOutputSize(int64_t v) {
-    output_size = v;
-    return *this;
-  }
-  RoiAlignOptions& setSpatialScale(double v) {
-    spatial_scale = v;
-    return *this;
-  }
-  RoiAlignOptions& setSamplingRatio(int64_t v) {
-    sampling_ratio = v;
-    return *this;
-  }
+  LPS_SETTER(setOutputSize, output_size)
+  LPS_SETTER(setSpatialScale, spatial_scale)
+  LPS_SETTER(setSamplingRatio, sampling_ratio)
 };
 
 // features B x C x H x W; rois R x 5 (batch index, x1, y1, x2, y2 in input pixels)

@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 // Instances of one image, from its projected panoptic labels.
@@ -32,18 +34,9 @@ struct IouAssignerOptions {
   // Also make each GT's best anchor positive when its IoU is at least this (Faster R-CNN), so
   // that small objects get anchors; <= 0 disables.
   double low_quality_min_iou = 0.3;
-  IouAssignerOptions& positiveIou(double v) {
-    positive_iou = v;
-    return *this;
-  }
-  IouAssignerOptions& negativeIou(double v) {
-    negative_iou = v;
-    return *this;
-  }
-  IouAssignerOptions& lowQualityMinIou(double v) {
-    low_quality_min_iou = v;
-    return *this;
-  }
+  LPS_SETTER(positiveIou, positive_iou)
+  LPS_SETTER(negativeIou, negative_iou)
+  LPS_SETTER(lowQualityMinIou, low_quality_min_iou)
 };
 
 struct IouAssignment {

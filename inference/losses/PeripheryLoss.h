@@ -14,14 +14,13 @@
 
 #include <torch/types.h>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 struct PeripheryLossOptions {
   double range_scale = 1.0 / 80.0;  // ranges in units of the sensor's maximum range
-  PeripheryLossOptions& rangeScale(double v) {
-    range_scale = v;
-    return *this;
-  }
+  LPS_SETTER(rangeScale, range_scale)
 };
 
 // instance_probabilities: I x H x W, p_i per pixel for the I ground-truth instances (already

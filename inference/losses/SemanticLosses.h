@@ -6,20 +6,16 @@
 
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps::inference {
 
 struct WeightedLogLossOptions {
   int64_t ignore_index = 0;  // learning id 0 is "unlabelled" and never contributes
   // Keep only this top fraction of the hardest pixels (1.0 = all pixels; official code 0.25).
   double ohem_fraction = 1.0;
-  WeightedLogLossOptions& ignoreIndex(int64_t v) {
-    ignore_index = v;
-    return *this;
-  }
-  WeightedLogLossOptions& ohemFraction(double v) {
-    ohem_fraction = v;
-    return *this;
-  }
+  LPS_SETTER(ignoreIndex, ignore_index)
+  LPS_SETTER(ohemFraction, ohem_fraction)
 };
 
 // logits: B x C x H x W, target: B x H x W (int64 learning ids), class_weights: C (or undefined

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/aggregation/SequenceAggregate.h"
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/schema/LabelSchema.h"
 
@@ -25,26 +26,11 @@ struct InstanceLinkingOptions {
   int max_gap = 2;              // scans an object may be unseen (occluded) and still keep its track
   bool same_class_only = true;  // car and moving car count as one class (one id space)
 
-  InstanceLinkingOptions& boxMargin(float v) {
-    box_margin = v;
-    return *this;
-  }
-  InstanceLinkingOptions& minIou(float v) {
-    min_iou = v;
-    return *this;
-  }
-  InstanceLinkingOptions& maxCentreStep(float v) {
-    max_centre_step = v;
-    return *this;
-  }
-  InstanceLinkingOptions& maxGap(int v) {
-    max_gap = v;
-    return *this;
-  }
-  InstanceLinkingOptions& sameClassOnly(bool v) {
-    same_class_only = v;
-    return *this;
-  }
+  LPS_SETTER(boxMargin, box_margin)
+  LPS_SETTER(minIou, min_iou)
+  LPS_SETTER(maxCentreStep, max_centre_step)
+  LPS_SETTER(maxGap, max_gap)
+  LPS_SETTER(sameClassOnly, same_class_only)
 };
 
 // An instance of one scan: its id space (static thing class) and the scan's own id.

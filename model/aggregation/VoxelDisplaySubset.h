@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps {
 
 struct VoxelDisplayOptions {
@@ -15,10 +17,7 @@ struct VoxelDisplayOptions {
   // shows poles and sign posts as separate objects.
   float voxel_size = 0.15f;
 
-  VoxelDisplayOptions& voxelSize(float v) {
-    voxel_size = v;
-    return *this;
-  }
+  LPS_SETTER(voxelSize, voxel_size)
 };
 
 class VoxelDisplaySubset {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "model/annotation/LabelDiff.h"
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 
 namespace lps {
@@ -49,18 +50,9 @@ struct JournalOptions {
   // A brush stroke writes ~30 kB per sample; past this size the document rewrites the journal
   // as one record from the base labels (the recovered history then has one step for it).
   uint64_t compact_above_bytes = 64ull << 20;
-  JournalOptions& syncIntervalSeconds(double v) {
-    sync_interval_seconds = v;
-    return *this;
-  }
-  JournalOptions& clockSource(JournalClock v) {
-    clock = std::move(v);
-    return *this;
-  }
-  JournalOptions& compactAboveBytes(uint64_t v) {
-    compact_above_bytes = v;
-    return *this;
-  }
+  LPS_SETTER(syncIntervalSeconds, sync_interval_seconds)
+  LPS_SETTER(clockSource, clock)
+  LPS_SETTER(compactAboveBytes, compact_above_bytes)
 };
 
 struct JournalContents {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 #include "model/projection/RangeImage.h"
 
@@ -16,32 +17,17 @@ struct HiddenPointOptions {
   bool include_hidden = false;
   // Hidden points count when their range exceeds the pixel's closest range by at most this.
   float hidden_range_tolerance = 0.5f;  // metres
-  HiddenPointOptions& includeHidden(bool v) {
-    include_hidden = v;
-    return *this;
-  }
-  HiddenPointOptions& hiddenRangeTolerance(float v) {
-    hidden_range_tolerance = v;
-    return *this;
-  }
+  LPS_SETTER(includeHidden, include_hidden)
+  LPS_SETTER(hiddenRangeTolerance, hidden_range_tolerance)
 };
 
 struct BrushOptions {
   float radius_pixels = 5.f;
   bool wrap_columns = true;  // the image is a 360 degree panorama
   HiddenPointOptions hidden;
-  BrushOptions& radiusPixels(float v) {
-    radius_pixels = v;
-    return *this;
-  }
-  BrushOptions& wrapColumns(bool v) {
-    wrap_columns = v;
-    return *this;
-  }
-  BrushOptions& hiddenPoints(const HiddenPointOptions& v) {
-    hidden = v;
-    return *this;
-  }
+  LPS_SETTER(radiusPixels, radius_pixels)
+  LPS_SETTER(wrapColumns, wrap_columns)
+  LPS_SETTER(hiddenPoints, hidden)
 };
 
 struct RegionFillOptions {
@@ -50,22 +36,10 @@ struct RegionFillOptions {
   bool wrap_columns = true;
   bool eight_connected = false;
   HiddenPointOptions hidden;
-  RegionFillOptions& rangeTolerance(float v) {
-    range_tolerance = v;
-    return *this;
-  }
-  RegionFillOptions& wrapColumns(bool v) {
-    wrap_columns = v;
-    return *this;
-  }
-  RegionFillOptions& eightConnected(bool v) {
-    eight_connected = v;
-    return *this;
-  }
-  RegionFillOptions& hiddenPoints(const HiddenPointOptions& v) {
-    hidden = v;
-    return *this;
-  }
+  LPS_SETTER(rangeTolerance, range_tolerance)
+  LPS_SETTER(wrapColumns, wrap_columns)
+  LPS_SETTER(eightConnected, eight_connected)
+  LPS_SETTER(hiddenPoints, hidden)
 };
 
 // Pixels whose centre is within the radius of (row, col); empty pixels are skipped.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/annotation/InstanceIds.h"
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Scan.h"
 
@@ -18,14 +19,8 @@ enum class SmallPieceRule { kJoinNearest, kUnlabel };
 struct MinimumInstanceSize {
   uint32_t min_points = 20;  // 0 or 1: every piece is kept
   SmallPieceRule rule = SmallPieceRule::kJoinNearest;
-  MinimumInstanceSize& minPoints(uint32_t v) {
-    min_points = v;
-    return *this;
-  }
-  MinimumInstanceSize& smallPieces(SmallPieceRule v) {
-    rule = v;
-    return *this;
-  }
+  LPS_SETTER(minPoints, min_points)
+  LPS_SETTER(smallPieces, rule)
 };
 
 // For each instance in `candidates` with fewer than `size.min_points` points in `labels`: its

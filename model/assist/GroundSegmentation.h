@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Scan.h"
 
 namespace lps {
@@ -76,62 +77,20 @@ struct GroundSegmentationOptions {
   // bins accepted there, never above the initial limit.
   float adaptive_sigmas = 2.f;
 
-  GroundSegmentationOptions& sensorHeight(float v) {
-    sensor_height = v;
-    return *this;
-  }
-  GroundSegmentationOptions& minRange(float v) {
-    min_range = v;
-    return *this;
-  }
-  GroundSegmentationOptions& maxRange(float v) {
-    max_range = v;
-    return *this;
-  }
-  GroundSegmentationOptions& planeDistance(float v) {
-    plane_distance = v;
-    return *this;
-  }
-  GroundSegmentationOptions& seedMargin(float v) {
-    seed_margin = v;
-    return *this;
-  }
-  GroundSegmentationOptions& footCell(float v) {
-    foot_cell = v;
-    return *this;
-  }
-  GroundSegmentationOptions& growSlopeDegrees(float v) {
-    grow_slope_degrees = v;
-    return *this;
-  }
-  GroundSegmentationOptions& uprightLeanDegrees(float v) {
-    upright_lean_degrees = v;
-    return *this;
-  }
-  GroundSegmentationOptions& minUpright(float v) {
-    min_upright = v;
-    return *this;
-  }
-  GroundSegmentationOptions& minBinPoints(int v) {
-    min_bin_points = v;
-    return *this;
-  }
-  GroundSegmentationOptions& wallRounds(int v) {
-    wall_rounds = v;
-    return *this;
-  }
-  GroundSegmentationOptions& revertSigmas(float v) {
-    revert_sigmas = v;
-    return *this;
-  }
-  GroundSegmentationOptions& adaptiveSigmas(float v) {
-    adaptive_sigmas = v;
-    return *this;
-  }
-  GroundSegmentationOptions& borrowInnerPlane(bool v) {
-    borrow_inner_plane = v;
-    return *this;
-  }
+  LPS_SETTER(sensorHeight, sensor_height)
+  LPS_SETTER(minRange, min_range)
+  LPS_SETTER(maxRange, max_range)
+  LPS_SETTER(planeDistance, plane_distance)
+  LPS_SETTER(seedMargin, seed_margin)
+  LPS_SETTER(footCell, foot_cell)
+  LPS_SETTER(growSlopeDegrees, grow_slope_degrees)
+  LPS_SETTER(uprightLeanDegrees, upright_lean_degrees)
+  LPS_SETTER(minUpright, min_upright)
+  LPS_SETTER(minBinPoints, min_bin_points)
+  LPS_SETTER(wallRounds, wall_rounds)
+  LPS_SETTER(revertSigmas, revert_sigmas)
+  LPS_SETTER(adaptiveSigmas, adaptive_sigmas)
+  LPS_SETTER(borrowInnerPlane, borrow_inner_plane)
 };
 
 struct GroundPlane {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/core/Scan.h"
@@ -36,14 +37,8 @@ struct CarryOverOptions {
   // difference counts against a metre across.
   int vote_neighbours = 15;
   float height_scale = 3.0f;
-  CarryOverOptions& voteNeighbours(int v) {
-    vote_neighbours = v;
-    return *this;
-  }
-  CarryOverOptions& heightScale(float v) {
-    height_scale = v;
-    return *this;
-  }
+  LPS_SETTER(voteNeighbours, vote_neighbours)
+  LPS_SETTER(heightScale, height_scale)
   // The baseline: every label, from the nearest point, no stretch.
   CarryOverOptions& plain() {
     skip_moving = false;
@@ -51,18 +46,9 @@ struct CarryOverOptions {
     height_scale = 1.0f;
     return *this;
   }
-  CarryOverOptions& maxDistance(float v) {
-    max_distance = v;
-    return *this;
-  }
-  CarryOverOptions& rangeSlope(float v) {
-    range_slope = v;
-    return *this;
-  }
-  CarryOverOptions& skipMoving(bool v) {
-    skip_moving = v;
-    return *this;
-  }
+  LPS_SETTER(maxDistance, max_distance)
+  LPS_SETTER(rangeSlope, range_slope)
+  LPS_SETTER(skipMoving, skip_moving)
 };
 
 struct CarriedLabels {

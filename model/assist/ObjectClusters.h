@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Scan.h"
 
 namespace lps {
@@ -16,18 +17,9 @@ struct ObjectClusterOptions {
   // Beyond this range (metres, horizontal) voxels also reach their second neighbours.
   float wide_from_range = 30.f;
   int min_cluster_points = 10;  // smaller groups are noise: cluster 0
-  ObjectClusterOptions& voxelSize(float v) {
-    voxel_size = v;
-    return *this;
-  }
-  ObjectClusterOptions& wideFromRange(float v) {
-    wide_from_range = v;
-    return *this;
-  }
-  ObjectClusterOptions& minClusterPoints(int v) {
-    min_cluster_points = v;
-    return *this;
-  }
+  LPS_SETTER(voxelSize, voxel_size)
+  LPS_SETTER(wideFromRange, wide_from_range)
+  LPS_SETTER(minClusterPoints, min_cluster_points)
 };
 
 struct ObjectClusters {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "model/assist/BeamNeighbours.h"
+#include "model/core/ChainedSetter.h"
 #include "model/core/Scan.h"
 
 namespace lps {
@@ -26,14 +27,8 @@ struct VerticalFeetOptions {
   // riser (part of the sidewalk) stops lower.
   float min_height = 0.25f;
 
-  VerticalFeetOptions& maxLeanDegrees(float v) {
-    max_lean_degrees = v;
-    return *this;
-  }
-  VerticalFeetOptions& minHeight(float v) {
-    min_height = v;
-    return *this;
-  }
+  LPS_SETTER(maxLeanDegrees, max_lean_degrees)
+  LPS_SETTER(minHeight, min_height)
 };
 
 // Clears `is_ground` for the points on upright surfaces; returns how many it cleared. Nothing

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Scan.h"
 #include "model/projection/PixelAssignment.h"
@@ -19,14 +20,8 @@ struct ScanAugmentationOptions {
   double jitter_sigma = 0.01;         // metres, Gaussian per coordinate
   double jitter_clip = 0.05;          // metres
   double dropout_max_fraction = 0.1;  // drop a uniform [0, max] share of the points
-  ScanAugmentationOptions& maxRotationDegrees(double v) {
-    max_rotation_degrees = v;
-    return *this;
-  }
-  ScanAugmentationOptions& flipYProbability(double v) {
-    flip_y_probability = v;
-    return *this;
-  }
+  LPS_SETTER(maxRotationDegrees, max_rotation_degrees)
+  LPS_SETTER(flipYProbability, flip_y_probability)
   ScanAugmentationOptions& scaleRange(double lo, double hi) {
     min_scale = lo;
     max_scale = hi;
@@ -37,10 +32,7 @@ struct ScanAugmentationOptions {
     jitter_clip = clip;
     return *this;
   }
-  ScanAugmentationOptions& dropoutMaxFraction(double v) {
-    dropout_max_fraction = v;
-    return *this;
-  }
+  LPS_SETTER(dropoutMaxFraction, dropout_max_fraction)
   static ScanAugmentationOptions none();
 };
 

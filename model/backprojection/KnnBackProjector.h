@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/projection/RangeImage.h"
 
 namespace lps {
@@ -17,30 +18,12 @@ struct KnnBackProjectionOptions {
   double cutoff = 1.0;       // metres; farther neighbours do not vote
   bool wrap_columns = true;  // look across the 0 / 2pi seam
   int threads = 1;           // bands of rows voted in parallel; results do not depend on it
-  KnnBackProjectionOptions& setWindow(int v) {
-    window = v;
-    return *this;
-  }
-  KnnBackProjectionOptions& setK(int v) {
-    k = v;
-    return *this;
-  }
-  KnnBackProjectionOptions& setSigma(double v) {
-    sigma = v;
-    return *this;
-  }
-  KnnBackProjectionOptions& setCutoff(double v) {
-    cutoff = v;
-    return *this;
-  }
-  KnnBackProjectionOptions& wrapColumns(bool v) {
-    wrap_columns = v;
-    return *this;
-  }
-  KnnBackProjectionOptions& setThreads(int v) {
-    threads = v;
-    return *this;
-  }
+  LPS_SETTER(setWindow, window)
+  LPS_SETTER(setK, k)
+  LPS_SETTER(setSigma, sigma)
+  LPS_SETTER(setCutoff, cutoff)
+  LPS_SETTER(wrapColumns, wrap_columns)
+  LPS_SETTER(setThreads, threads)
 };
 
 struct BackProjectedLabels {

@@ -12,6 +12,7 @@
 #include <map>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/curation/CandidateTable.h"
 
@@ -22,18 +23,9 @@ struct CurationThresholds {
   double min_score = 0.0;
   std::size_t p_limit = 50;
   double softmax_threshold = 0.0;
-  CurationThresholds& minScore(double v) {
-    min_score = v;
-    return *this;
-  }
-  CurationThresholds& pLimit(std::size_t v) {
-    p_limit = v;
-    return *this;
-  }
-  CurationThresholds& softmaxThreshold(double v) {
-    softmax_threshold = v;
-    return *this;
-  }
+  LPS_SETTER(minScore, min_score)
+  LPS_SETTER(pLimit, p_limit)
+  LPS_SETTER(softmaxThreshold, softmax_threshold)
   bool operator==(const CurationThresholds& o) const {
     return min_score == o.min_score && p_limit == o.p_limit &&
            softmax_threshold == o.softmax_threshold;

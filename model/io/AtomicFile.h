@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 
 namespace lps {
@@ -12,10 +13,7 @@ namespace lps {
 struct AtomicWriteOptions {
   // Keep the file being replaced as `<path>.bak` (hard link, so no extra copy).
   bool keep_backup = false;
-  AtomicWriteOptions& keepBackup(bool v) {
-    keep_backup = v;
-    return *this;
-  }
+  LPS_SETTER(keepBackup, keep_backup)
 };
 
 Status writeFileAtomically(const std::string& path, const void* data, std::size_t bytes,

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 
 namespace lps {
@@ -31,18 +32,9 @@ struct OrderedPipelineOptions {
   int workers = 1;    // threads calling produce; 1 calls both halves on the calling thread
   int lookahead = 1;  // finished items that may wait for the consumer beyond one per worker
   std::function<bool()> cancelled;  // polled between items; empty: never cancelled
-  OrderedPipelineOptions& setWorkers(int v) {
-    workers = v;
-    return *this;
-  }
-  OrderedPipelineOptions& setLookahead(int v) {
-    lookahead = v;
-    return *this;
-  }
-  OrderedPipelineOptions& setCancelled(std::function<bool()> v) {
-    cancelled = std::move(v);
-    return *this;
-  }
+  LPS_SETTER(setWorkers, workers)
+  LPS_SETTER(setLookahead, lookahead)
+  LPS_SETTER(setCancelled, cancelled)
 };
 
 struct OrderedPipelineEnd {

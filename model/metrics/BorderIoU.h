@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/projection/RangeImage.h"
@@ -26,10 +27,7 @@ namespace lps {
 
 struct BorderIoUOptions {
   int border_width = 2;  // pixels, the paper's value
-  BorderIoUOptions& borderWidth(int v) {
-    border_width = v;
-    return *this;
-  }
+  LPS_SETTER(borderWidth, border_width)
 };
 
 struct BorderClassIoU {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 #include "model/metrics/BenchmarkLayout.h"
 #include "model/metrics/BorderIoU.h"
@@ -31,14 +32,8 @@ struct DatasetEvaluationOptions {
   bool border_iou = false;
   std::string dataset;
   ScanCountsObserver on_scan_counts;  // may be empty (e.g. the review's per-scan confusion)
-  DatasetEvaluationOptions& minPoints(int v) {
-    min_points = v;
-    return *this;
-  }
-  DatasetEvaluationOptions& threadCount(int v) {
-    threads = v;
-    return *this;
-  }
+  LPS_SETTER(minPoints, min_points)
+  LPS_SETTER(threadCount, threads)
   DatasetEvaluationOptions& borderIoU(bool on, std::string dataset_folder) {
     border_iou = on;
     dataset = std::move(dataset_folder);

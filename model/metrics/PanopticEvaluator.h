@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/metrics/PanopticCounts.h"
@@ -30,10 +31,7 @@ struct PanopticEvaluatorOptions {
   // Smallest unmatched segment counted as FP or FN: 50 for SemanticKITTI (the benchmark's
   // --min_inst_points default), 15 for nuScenes.
   int min_points = 50;
-  PanopticEvaluatorOptions& minPoints(int v) {
-    min_points = v;
-    return *this;
-  }
+  LPS_SETTER(minPoints, min_points)
 };
 
 class PanopticEvaluator {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/core/Scan.h"
@@ -28,10 +29,7 @@ namespace lps {
 struct PanopticFromBoxesOptions {
   // REFERENCE.md: nuScenes instances with fewer than 15 points are ignored.
   int min_points = 15;
-  PanopticFromBoxesOptions& minPoints(int v) {
-    min_points = v;
-    return *this;
-  }
+  LPS_SETTER(minPoints, min_points)
 };
 
 struct PanopticFromBoxes {

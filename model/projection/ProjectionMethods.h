@@ -1,6 +1,7 @@
 #pragma once
 // The three ways LPS Studio turns a scan into range-image rows and columns.
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Scan.h"
 #include "model/projection/PixelAssignment.h"
 
@@ -13,18 +14,9 @@ struct ScanUnfoldingOptions {
   int width = 2048;
   int expected_rows = 64;
   double yaw_jump_degrees = 310.0;
-  ScanUnfoldingOptions& setWidth(int v) {
-    width = v;
-    return *this;
-  }
-  ScanUnfoldingOptions& expectedRows(int v) {
-    expected_rows = v;
-    return *this;
-  }
-  ScanUnfoldingOptions& yawJumpDegrees(double v) {
-    yaw_jump_degrees = v;
-    return *this;
-  }
+  LPS_SETTER(setWidth, width)
+  LPS_SETTER(expectedRows, expected_rows)
+  LPS_SETTER(yawJumpDegrees, yaw_jump_degrees)
 };
 PixelAssignment unfoldScan(const Scan& scan, const ScanUnfoldingOptions& options = {});
 
@@ -34,22 +26,10 @@ struct SphericalProjectionOptions {
   double fov_down_degrees = -25.0;
   int height = 64;
   int width = 2048;
-  SphericalProjectionOptions& fovUp(double v) {
-    fov_up_degrees = v;
-    return *this;
-  }
-  SphericalProjectionOptions& fovDown(double v) {
-    fov_down_degrees = v;
-    return *this;
-  }
-  SphericalProjectionOptions& setHeight(int v) {
-    height = v;
-    return *this;
-  }
-  SphericalProjectionOptions& setWidth(int v) {
-    width = v;
-    return *this;
-  }
+  LPS_SETTER(fovUp, fov_up_degrees)
+  LPS_SETTER(fovDown, fov_down_degrees)
+  LPS_SETTER(setHeight, height)
+  LPS_SETTER(setWidth, width)
 };
 PixelAssignment projectSpherical(const Scan& scan, const SphericalProjectionOptions& options = {});
 
@@ -58,18 +38,9 @@ struct RingProjectionOptions {
   int rings = 32;
   int width = 1024;
   bool ring_zero_at_top = false;  // nuScenes numbers rings from the lowest beam up
-  RingProjectionOptions& setRings(int v) {
-    rings = v;
-    return *this;
-  }
-  RingProjectionOptions& setWidth(int v) {
-    width = v;
-    return *this;
-  }
-  RingProjectionOptions& ringZeroAtTop(bool v) {
-    ring_zero_at_top = v;
-    return *this;
-  }
+  LPS_SETTER(setRings, rings)
+  LPS_SETTER(setWidth, width)
+  LPS_SETTER(ringZeroAtTop, ring_zero_at_top)
 };
 PixelAssignment projectByRing(const Scan& scan, const RingProjectionOptions& options = {});
 

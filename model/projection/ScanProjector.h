@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Scan.h"
 #include "model/projection/ProjectionMethods.h"
 #include "model/projection/RangeImage.h"
@@ -18,22 +19,10 @@ struct ProjectionConfig {
   int rings = 32;  // image height for ring projection
   double fov_up_degrees = 3.0;
   double fov_down_degrees = -25.0;
-  ProjectionConfig& setKind(ProjectionKind v) {
-    kind = v;
-    return *this;
-  }
-  ProjectionConfig& setWidth(int v) {
-    width = v;
-    return *this;
-  }
-  ProjectionConfig& setRows(int v) {
-    rows = v;
-    return *this;
-  }
-  ProjectionConfig& setRings(int v) {
-    rings = v;
-    return *this;
-  }
+  LPS_SETTER(setKind, kind)
+  LPS_SETTER(setWidth, width)
+  LPS_SETTER(setRows, rows)
+  LPS_SETTER(setRings, rings)
 };
 
 // "auto", "unfolding", "spherical", "ring"; false when the name is unknown.

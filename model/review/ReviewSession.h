@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 #include "model/metrics/BenchmarkLayout.h"
 #include "model/metrics/BorderIoU.h"
@@ -29,30 +30,12 @@ struct ReviewOptions {
   std::vector<std::string> sequences;  // empty = every sequence with labels/
   int min_points = PanopticEvaluatorOptions().min_points;
   bool border_iou = true;  // needs DATASET/sequences/NN/velodyne/FRAME.bin for every scan
-  ReviewOptions& datasetPath(std::string v) {
-    dataset = std::move(v);
-    return *this;
-  }
-  ReviewOptions& predictionsPath(std::string v) {
-    predictions = std::move(v);
-    return *this;
-  }
-  ReviewOptions& baselinePath(std::string v) {
-    baseline = std::move(v);
-    return *this;
-  }
-  ReviewOptions& onlySequences(std::vector<std::string> v) {
-    sequences = std::move(v);
-    return *this;
-  }
-  ReviewOptions& minPoints(int v) {
-    min_points = v;
-    return *this;
-  }
-  ReviewOptions& borderIoU(bool v) {
-    border_iou = v;
-    return *this;
-  }
+  LPS_SETTER(datasetPath, dataset)
+  LPS_SETTER(predictionsPath, predictions)
+  LPS_SETTER(baselinePath, baseline)
+  LPS_SETTER(onlySequences, sequences)
+  LPS_SETTER(minPoints, min_points)
+  LPS_SETTER(borderIoU, border_iou)
 };
 
 struct ReviewedScan {

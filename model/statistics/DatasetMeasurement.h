@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 #include "model/schema/LabelSchema.h"
 #include "model/statistics/DatasetStatistics.h"
@@ -19,14 +20,8 @@ struct DatasetMeasurementOptions {
   StatisticsOptions statistics;
   // Called after each scan with (scans done, scans to do).
   std::function<void(std::size_t, std::size_t)> progress;
-  DatasetMeasurementOptions& setSequences(std::vector<std::string> v) {
-    sequences = std::move(v);
-    return *this;
-  }
-  DatasetMeasurementOptions& maxScans(std::size_t v) {
-    max_scans = v;
-    return *this;
-  }
+  LPS_SETTER(setSequences, sequences)
+  LPS_SETTER(maxScans, max_scans)
 };
 
 struct DatasetMeasurement {

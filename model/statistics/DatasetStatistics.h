@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/PanopticLabels.h"
 #include "model/core/Result.h"
 #include "model/core/Scan.h"
@@ -37,22 +38,10 @@ struct StatisticsOptions {
   double remission_max = 1.0;
   double remission_bin = 0.001;
   ProjectionConfig projection;  // the network's default: unfolding 64 x 2048 for KITTI scans
-  StatisticsOptions& rangeBin(double v) {
-    range_bin = v;
-    return *this;
-  }
-  StatisticsOptions& heightBin(double v) {
-    height_bin = v;
-    return *this;
-  }
-  StatisticsOptions& remissionBin(double v) {
-    remission_bin = v;
-    return *this;
-  }
-  StatisticsOptions& setProjection(const ProjectionConfig& v) {
-    projection = v;
-    return *this;
-  }
+  LPS_SETTER(rangeBin, range_bin)
+  LPS_SETTER(heightBin, height_bin)
+  LPS_SETTER(remissionBin, remission_bin)
+  LPS_SETTER(setProjection, projection)
 };
 
 struct ClassStatistics {

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps {
 
 struct ConsistencyOptions {
@@ -24,34 +26,13 @@ struct ConsistencyOptions {
   float flicker_voxel = 0.2f;
   uint32_t flicker_min_points = 2;
 
-  ConsistencyOptions& splitDistance(float v) {
-    split_distance = v;
-    return *this;
-  }
-  ConsistencyOptions& minInstancePoints(uint32_t v) {
-    min_instance_points = v;
-    return *this;
-  }
-  ConsistencyOptions& isolationRadius(float v) {
-    isolation_radius = v;
-    return *this;
-  }
-  ConsistencyOptions& isolationMinNeighbours(uint32_t v) {
-    isolation_min_neighbours = v;
-    return *this;
-  }
-  ConsistencyOptions& maxUnlabelledShare(double v) {
-    max_unlabelled_share = v;
-    return *this;
-  }
-  ConsistencyOptions& flickerVoxel(float v) {
-    flicker_voxel = v;
-    return *this;
-  }
-  ConsistencyOptions& flickerMinPoints(uint32_t v) {
-    flicker_min_points = v;
-    return *this;
-  }
+  LPS_SETTER(splitDistance, split_distance)
+  LPS_SETTER(minInstancePoints, min_instance_points)
+  LPS_SETTER(isolationRadius, isolation_radius)
+  LPS_SETTER(isolationMinNeighbours, isolation_min_neighbours)
+  LPS_SETTER(maxUnlabelledShare, max_unlabelled_share)
+  LPS_SETTER(flickerVoxel, flicker_voxel)
+  LPS_SETTER(flickerMinPoints, flicker_min_points)
 };
 
 }  // namespace lps

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
 #include "model/core/Result.h"
 #include "model/viewing/CameraPresets.h"  // CameraPose: a comment's view
 #include "model/workflow/ReviewState.h"
@@ -52,18 +53,9 @@ struct ProjectDatabaseOptions {
   int busy_timeout_ms = 5000;  // how long a write waits for another process's write
   WorkflowClock clock = systemWorkflowClock();
 
-  ProjectDatabaseOptions& createIfMissing(bool v) {
-    create = v;
-    return *this;
-  }
-  ProjectDatabaseOptions& busyTimeoutMs(int v) {
-    busy_timeout_ms = v;
-    return *this;
-  }
-  ProjectDatabaseOptions& withClock(WorkflowClock v) {
-    clock = std::move(v);
-    return *this;
-  }
+  LPS_SETTER(createIfMissing, create)
+  LPS_SETTER(busyTimeoutMs, busy_timeout_ms)
+  LPS_SETTER(withClock, clock)
 };
 
 class ProjectDatabase {

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "model/core/ChainedSetter.h"
+
 namespace lps {
 
 struct ActionSpec {
@@ -40,22 +42,13 @@ struct ActionSpec {
     keys << k;
     return *this;
   }
-  ActionSpec& extraKeys(const QList<QKeySequence>& k) {
-    extra_keys = k;
-    return *this;
-  }
-  ActionSpec& inMenu(const QString& path) {
-    menu = path;
-    return *this;
-  }
+  LPS_SETTER(extraKeys, extra_keys)
+  LPS_SETTER(inMenu, menu)
   ActionSpec& separated() {
     separator_before = true;
     return *this;
   }
-  ActionSpec& toolBar(int group_number) {
-    tool_bar = group_number;
-    return *this;
-  }
+  LPS_SETTER(toolBar, tool_bar)
   ActionSpec& toggle(bool on, std::function<void(bool)> follow) {
     kind = Kind::kToggle;
     checked = on;
@@ -73,14 +66,8 @@ struct ActionSpec {
     handler = [run](bool) { run(); };
     return *this;
   }
-  ActionSpec& withData(const QString& d) {
-    data = d;
-    return *this;
-  }
-  ActionSpec& describe(const QString& words) {
-    help = words;
-    return *this;
-  }
+  LPS_SETTER(withData, data)
+  LPS_SETTER(describe, help)
 };
 
 using ActionTableRows = std::vector<ActionSpec>;

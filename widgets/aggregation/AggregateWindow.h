@@ -66,14 +66,8 @@ struct AggregateWindowOptions {
   // The locks of this process (the main window's ProjectReview::scanLocks); null: the window
   // opens the dataset's project database itself when there is one.
   std::shared_ptr<HeldScanLocks> locks;
-  AggregateWindowOptions& scanLocks(std::shared_ptr<HeldScanLocks> v) {
-    locks = std::move(v);
-    return *this;
-  }
-  AggregateWindowOptions& registryToShare(std::shared_ptr<AnnotationRegistry> v) {
-    registry = std::move(v);
-    return *this;
-  }
+  LPS_SETTER(scanLocks, locks)
+  LPS_SETTER(registryToShare, registry)
   LPS_SETTER(startClass, start_class)
   LPS_SETTER(displayOptions, display)
   LPS_SETTER(unsavedAnswer, unsaved_answer)
