@@ -1,7 +1,8 @@
 // The bundled model and its card (resources/models/README.md) belong together: the card names
 // the file's SHA-256 (checked exactly), and `lps predict` + `lps eval` with the file give the
 // card's figures on the held-out simulated sequence (regenerated with the same seed) and on the
-// real labelled scans, each within kFigureTolerance percentage points.
+// real labelled scans (also read without remission, from the run's x y z PCDs of the same
+// frames), each within kFigureTolerance percentage points.
 //
 // Why a tolerance: another BLAS, CPU (its summation order) or libm moves logits and simulated
 // ranges in their last bits, and a point whose two top classes are that close flips. A few
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <regex>
@@ -113,4 +115,24 @@ TEST(BundledModel, ReproducesTheCardsRealScanFigures) {
 }
 
 }  // namespace
+TEST(BundledModel, ReproducesTheCardsRealScanFiguresWithoutRemission) {
+  LPS_REQUIRE_SHARED_DATA();
+  // Frames 0-2 of the real run are the labelled scans above stored as x y z PCDs: the same
+  // points, no remission channel.
+  test::TempDir dir;
+  const std::filesystem::path run = test::sharedData("semantickitti_seq00_run/sequences/00");
+  const std::filesystem::path set = dir.file("xyz/sequences/00");
+  std::filesystem::create_directories(set / "velodyne");
+  std::filesystem::create_directories(set / "labels");
+  for (const std::string frame : {"000000", "000001", "000002"}) {
+    std::filesystem::create_symlink(run / "velodyne" / (frame + ".pcd"),
+                                    set / "velodyne" / (frame + ".pcd"));
+    std::filesystem::create_symlink(run / "labels" / (frame + ".label"),
+                                    set / "labels" / (frame + ".label"));
+  }
+  const auto expected = cardRow("the same real scans without remission");
+  ASSERT_EQ(expected.size(), 7u);
+  expectFiguresNearCard(predictAndEvaluate(dir, dir.file("xyz")), expected);
+}
+
 }  // namespace lps
