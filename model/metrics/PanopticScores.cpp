@@ -51,14 +51,14 @@ double meanOf(const std::vector<ClassScores>& classes, const std::vector<int>& i
 
 }  // namespace
 
-const ClassScores* PanopticScores::find(const std::string& name) const {
+const ClassScores* PanopticScores::find(const std::string& name) const& {
   for (const ClassScores& c : classes) {
     if (c.name == name) return &c;
   }
   return nullptr;
 }
 
-const ClassScores* PanopticScores::find(int learning_id) const {
+const ClassScores* PanopticScores::find(int learning_id) const& {
   for (const ClassScores& c : classes) {
     if (c.learning_id == learning_id) return &c;
   }

@@ -37,9 +37,12 @@ struct PanopticScores {
   std::vector<int64_t> confusion;
   int64_t scans = 0;
 
-  // nullptr when the class is not evaluated.
-  const ClassScores* find(const std::string& name) const;
-  const ClassScores* find(int learning_id) const;
+  // nullptr when the class is not evaluated. The pointer points into `classes`, so find() on a
+  // temporary does not compile: the scores would be destroyed at the end of the statement.
+  const ClassScores* find(const std::string& name) const&;
+  const ClassScores* find(int learning_id) const&;
+  const ClassScores* find(const std::string& name) const&& = delete;
+  const ClassScores* find(int learning_id) const&& = delete;
 };
 
 // One class's figures (any learning id, evaluated or not).

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 #include "model/metrics/PanopticEvaluator.h"
 #include "tests/metrics/BruteForcePanoptic.h"
@@ -33,6 +36,33 @@ PanopticScores evaluate(const LabelPair& scan, int min_points) {
   const Status added = e.addScan(scan.gtLabels(), scan.predLabels());
   EXPECT_TRUE(added.isOk()) << (added.isOk() ? "" : added.message());
   return e.results();
+}
+
+// Whether `find(Key)` compiles on an expression of type Scores (a named object or a temporary).
+template <typename Scores, typename Key, typename = void>
+struct FindCompiles : std::false_type {};
+template <typename Scores, typename Key>
+struct FindCompiles<Scores, Key,
+                    std::void_t<decltype(std::declval<Scores>().find(std::declval<Key>()))>>
+    : std::true_type {};
+
+// find() returns a pointer into the scores' classes: on a temporary it would dangle at the end of
+// the statement (seven tests once read destroyed scores that way), so it must not compile.
+static_assert(FindCompiles<const PanopticScores&, std::string>::value);
+static_assert(FindCompiles<PanopticScores&, int>::value);
+static_assert(!FindCompiles<PanopticScores, std::string>::value);
+static_assert(!FindCompiles<PanopticScores, int>::value);
+static_assert(!FindCompiles<const PanopticScores&&, const char*>::value);
+
+TEST(PanopticEvaluator, FindOnNamedScoresPointsIntoTheirClasses) {
+  const PanopticScores s = evaluate(selfTestScan(), 1);
+  ASSERT_FALSE(s.classes.empty());
+  for (const ClassScores& c : s.classes) {
+    EXPECT_EQ(s.find(c.name), &c) << c.name;
+    EXPECT_EQ(s.find(c.learning_id), &c) << c.name;
+  }
+  EXPECT_EQ(s.find("no such class"), nullptr);
+  EXPECT_EQ(s.find(-1), nullptr);
 }
 
 TEST(PanopticEvaluator, ReproducesTheReferenceSelfTest) {
@@ -181,7 +211,8 @@ TEST(PanopticEvaluator, MinPointsAppliesToStuffAndIouOfExactlyHalfIsNoMatch) {
   EXPECT_EQ(half_sky->fn, 1);
   LabelPair above;
   above.add(101, kSky, 0, kSky, 0).add(99, kGrass, 0, kSky, 0);
-  EXPECT_EQ(evaluate(above, 50).find("sky")->tp, 1);
+  const PanopticScores above_scores = evaluate(above, 50);
+  EXPECT_EQ(above_scores.find("sky")->tp, 1);
 }
 
 TEST(PanopticEvaluator, GtIgnoredPointsAreRemovedBeforeSegmentsAreCounted) {
@@ -345,7 +376,8 @@ TEST(PanopticEvaluator, MergeRejectsOtherClassCountsAndAppendsClashingScanPositi
   for (const auto& entry : a.counts().scan_iou_sums) positions.push_back(entry.first);
   EXPECT_EQ(positions, (std::vector<int64_t>{4, 5, 6}));
   EXPECT_EQ(a.counts().scans, 3);
-  EXPECT_EQ(a.results().find("person")->tp, 6);
+  const PanopticScores merged = a.results();
+  EXPECT_EQ(merged.find("person")->tp, 6);
   // countScan results merged one by one line up in call order.
   PanopticCounts sequential(5);
   for (int i = 0; i < 3; ++i) {
