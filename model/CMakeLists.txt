@@ -11,9 +11,10 @@ target_link_libraries(lps_model
   PRIVATE lps_opencv ${HDF5_CXX_LIBRARIES} ${LPS_LIBZIP_LIBRARY} SQLite::SQLite3)
 target_include_directories(lps_model SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 set_target_properties(lps_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# A local that hides a member or an outer variable is a warning here (third-party headers are
-# SYSTEM includes, so their shadowing stays silent); model/ has none.
-target_compile_options(lps_model PRIVATE -Wshadow)
+# A local that hides a member or an outer variable, and an implicit conversion that may change a
+# value (a count turned into a float, a double into an int), are warnings here (third-party
+# headers are SYSTEM includes, so theirs stay silent); model/ has none of either.
+target_compile_options(lps_model PRIVATE -Wshadow -Wconversion)
 # The checkout's absolute paths go to the one file that uses them: in every other object they
 # would make each clone's compile unique and miss ccache (CCACHE_BASEDIR only rewrites paths in
 # include and source arguments, not in macro values).

@@ -175,7 +175,7 @@ Result<std::vector<int>> lassoPixels(const RangeImage& image, const PixelPolygon
   std::vector<float> crossings;
   for (int row = first_row; row <= last_row; ++row) {
     // Scanline through the pixel centres: the edges it crosses bound the inside spans.
-    const float y = row + 0.5f;
+    const float y = static_cast<float>(row) + 0.5f;
     crossings.clear();
     for (std::size_t k = 0; k < n; ++k) {
       const float y0 = polygon.ys[k], y1 = polygon.ys[(k + 1) % n];

@@ -1,6 +1,7 @@
 #include "model/assist/CarryOverScore.h"
 
 #include "model/annotation/MovingClasses.h"
+#include "model/core/Ratio.h"
 
 namespace lps {
 
@@ -25,19 +26,19 @@ Result<CarryOverScore> scoreCarryOver(const PanopticLabels& carried, const Panop
     if (p >= 0 && !schema.isIgnored(p)) ++predicted_n[p];
     if (p == t) ++hit[t];
   }
-  s.accuracy = s.points ? static_cast<double>(s.same_label) / s.points : 0.0;
+  s.accuracy = ratioOrZero(s.same_label, s.points);
   double sum = 0, sum_static = 0;
   std::size_t static_classes = 0;
   for (int c : schema.evaluatedClasses()) {
     const uint64_t uni = truth_n[c] + predicted_n[c] - hit[c];
     if (uni == 0) continue;
-    const double iou = static_cast<double>(hit[c]) / uni;
+    const double iou = ratioOrZero(hit[c], uni);
     s.class_iou.emplace_back(schema.learningName(c), iou);
     sum += iou;
     if (truth_static[c] > 0 || truth_n[c] == 0) sum_static += iou, ++static_classes;
   }
-  s.miou = s.class_iou.empty() ? 0.0 : sum / s.class_iou.size();
-  s.miou_static = static_classes ? sum_static / static_classes : 0.0;
+  s.miou = ratioOrZero(sum, s.class_iou.size());
+  s.miou_static = ratioOrZero(sum_static, static_classes);
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/core/PanopticLabels.h"
+#include "model/core/Ratio.h"
 #include "model/core/Result.h"
 #include "model/schema/LabelSchema.h"
 
@@ -22,7 +23,7 @@ struct ThingClassRecall {
   uint64_t recovered = 0;
   uint64_t over_segmented = 0;
   uint64_t under_segmented = 0;
-  double recall() const { return instances ? static_cast<double>(recovered) / instances : 0.0; }
+  double recall() const { return ratioOrZero(recovered, instances); }
 };
 
 struct ClusterScore {

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "model/core/Ratio.h"
+
 namespace lps {
 
 bool isGroundClass(uint32_t s) {
@@ -14,12 +16,12 @@ bool isUnlabelledForGround(uint32_t s) { return s == 0 || s == 1; }
 
 double GroundScore::precision() const {
   const uint64_t predicted = true_positives + false_positives;
-  return predicted ? static_cast<double>(true_positives) / predicted : 0.0;
+  return ratioOrZero(true_positives, predicted);
 }
 
 double GroundScore::recall() const {
   const uint64_t actual = true_positives + false_negatives;
-  return actual ? static_cast<double>(true_positives) / actual : 0.0;
+  return ratioOrZero(true_positives, actual);
 }
 
 namespace {
@@ -30,7 +32,7 @@ double GroundScore::f1() const { return harmonicMean(precision(), recall()); }
 
 double GroundScore::precisionWithoutUnlabelled() const {
   const uint64_t predicted = true_positives + false_positives - unlabelled_positives;
-  return predicted ? static_cast<double>(true_positives) / predicted : 0.0;
+  return ratioOrZero(true_positives, predicted);
 }
 
 double GroundScore::f1WithoutUnlabelled() const {

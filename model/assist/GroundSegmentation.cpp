@@ -44,10 +44,11 @@ struct ZoneLayout {
     int z = 0;
     while (z + 1 < kZones && r >= bounds[z + 1]) ++z;
     const int rings = o.zone_rings[z], sectors = o.zone_sectors[z];
-    const int ring = std::min(
-        rings - 1, static_cast<int>((r - bounds[z]) / (bounds[z + 1] - bounds[z]) * rings));
+    const int ring =
+        std::min(rings - 1, static_cast<int>((r - bounds[z]) / (bounds[z + 1] - bounds[z]) *
+                                             static_cast<float>(rings)));
     const float turn = (std::atan2(y, x) + kPi) / (2 * kPi);
-    const int sector = std::min(sectors - 1, static_cast<int>(turn * sectors));
+    const int sector = std::min(sectors - 1, static_cast<int>(turn * static_cast<float>(sectors)));
     *global_ring = first_ring[z] + ring;
     return first_bin[z] + ring * sectors + sector;
   }
@@ -59,7 +60,7 @@ struct ZoneLayout {
     const float r = std::sqrt(x * x + y * y);
     int z = 0;
     while (z + 1 < kZones && r >= bounds[z + 1]) ++z;
-    const float step = (bounds[z + 1] - bounds[z]) / o.zone_rings[z];
+    const float step = (bounds[z + 1] - bounds[z]) / static_cast<float>(o.zone_rings[z]);
     if (r <= step) return nullptr;
     const float scale = (r - step) / r;
     int ring = 0;
@@ -124,7 +125,7 @@ float lowestMean(const std::vector<LidarPoint>& pts, std::vector<int32_t>& idx, 
   std::nth_element(idx.begin() + first, idx.begin() + first + n - 1, idx.end(), by_height);
   double sum = 0;
   for (std::size_t k = first; k < first + n; ++k) sum += pts[idx[k]].z;
-  return static_cast<float>(sum / n);
+  return static_cast<float>(sum / static_cast<double>(n));
 }
 
 // Moves points below `noise_below` to the front and returns how many: in the first zone, points

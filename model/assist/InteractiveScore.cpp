@@ -4,6 +4,8 @@
 #include <chrono>
 #include <map>
 
+#include "model/core/Ratio.h"
+
 namespace lps {
 
 int InstanceClicks::clicksTo(double threshold, int max_clicks) const {
@@ -49,7 +51,7 @@ std::vector<InstanceClicks> evaluateClicks(const PointGraph& graph, const Panopt
         inter += truth[i] && selected[i];
         uni += truth[i] || selected[i];
       }
-      iou = uni ? static_cast<double>(inter) / uni : 0.0;
+      iou = ratioOrZero(inter, uni);
       r.iou.push_back(iou);
       if (iou >= 0.9 && r.iou.size() >= 5) break;
     }
@@ -86,7 +88,7 @@ InteractiveSummary summarise(const std::vector<InstanceClicks>& instances, int l
       *v /= n;
     }
   }
-  s.ms_per_click = clicks ? 1000 * seconds / clicks : 0.0;
+  s.ms_per_click = ratioOrZero(1000 * seconds, clicks);
   return s;
 }
 

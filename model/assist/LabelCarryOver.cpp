@@ -42,7 +42,7 @@ std::vector<uint8_t> blockedPoints(const std::vector<Eigen::Vector3f>& source,
   }
   std::vector<uint64_t> moved;
   for (const auto& [key, t] : instances) {
-    if (t.matched < o.instance_match_share * t.points) {
+    if (static_cast<float>(t.matched) < o.instance_match_share * static_cast<float>(t.points)) {
       moved.push_back(key);
       out.moved_instances.push_back(t.first_raw);
     }

@@ -84,7 +84,7 @@ int64_t PointGrid::nearest(const Eigen::Vector3f& q, float radius) const {
         }
       }
     }
-    const float reach = s * cell_;
+    const float reach = static_cast<float>(s) * cell_;
     if (best >= 0 && best_d2 <= reach * reach) break;
   }
   return best;
@@ -117,7 +117,7 @@ void PointGrid::nearestK(const Eigen::Vector3f& q, std::size_t k, float radius,
     // Points of later shells are at least s cells away.
     if (out.size() >= k) {
       std::nth_element(out.begin(), out.begin() + (k - 1), out.end());
-      const float reach = s * cell_;
+      const float reach = static_cast<float>(s) * cell_;
       if (out[k - 1].first <= reach * reach) break;
     }
   }

@@ -7,6 +7,7 @@
 
 #include "model/assist/PointGrid.h"
 #include "model/assist/PointNormals.h"
+#include "model/core/Ratio.h"
 
 namespace lps {
 namespace {
@@ -94,7 +95,7 @@ IcpResult registerScans(const Scan& source, const Scan& target, const Eigen::Mat
         squared += residual * residual;
       }
       result.pairs = pairs;
-      result.rms_residual = pairs ? std::sqrt(squared / pairs) : 0.0;
+      result.rms_residual = std::sqrt(ratioOrZero(squared, pairs));
       if (pairs < 6) break;
       const Eigen::Matrix<double, 6, 1> x = h.ldlt().solve(-g);
       if (!x.allFinite()) break;

@@ -56,7 +56,7 @@ Rgb rampColour(float t) {
   if (!std::isfinite(t)) t = 0.f;
   t = std::clamp(t, 0.f, 1.f) * (stops.size() - 1);
   const int i = std::min(static_cast<int>(t), static_cast<int>(stops.size()) - 2);
-  const float f = t - i;
+  const float f = t - static_cast<float>(i);
   Rgb c;
   c.r = static_cast<uint8_t>(stops[i][0] + f * (stops[i + 1][0] - stops[i][0]));
   c.g = static_cast<uint8_t>(stops[i][1] + f * (stops[i + 1][1] - stops[i][1]));

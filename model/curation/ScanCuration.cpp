@@ -59,7 +59,8 @@ CuratedScan curateScan(const ScanCurationInput& in, const CurationThresholds& t)
   }
   for (std::size_t k = 0; k < out.instances.size(); ++k) {
     CuratedInstance& ci = out.instances[k];
-    if (with_confidence && ci.points > 0) ci.mean_confidence = confidence_sum[k] / ci.points;
+    if (with_confidence && ci.points > 0)
+      ci.mean_confidence = confidence_sum[k] / static_cast<double>(ci.points);
     if (ci.decision == InstanceDecision::kReject) {
       ci.outcome = InstanceOutcome::kRejected;
     } else if (ci.decision == InstanceDecision::kAccept) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "model/core/Ratio.h"
+
 namespace lps {
 
 DatasetStatisticsAccumulator::ClassAccumulator::ClassAccumulator(const StatisticsOptions& o)
@@ -90,7 +92,7 @@ DatasetStatistics DatasetStatisticsAccumulator::finish() const {
   s.points = points_;
   s.points_per_scan =
       describeValues(std::vector<double>(points_per_scan_.begin(), points_per_scan_.end()));
-  s.zero_remission_share = points_ ? static_cast<double>(zero_remission_) / points_ : 0.0;
+  s.zero_remission_share = ratioOrZero(zero_remission_, points_);
   s.non_finite_points = non_finite_;
   s.unknown_label_points = unknown_labels_;
   s.rows = static_cast<int>(row_pixels_.size());
@@ -98,7 +100,7 @@ DatasetStatistics DatasetStatisticsAccumulator::finish() const {
   s.measured_with = options_;
   for (std::uint64_t pixels : row_pixels_) {
     const double possible = static_cast<double>(s.scans) * columns_;
-    s.row_return_rate.push_back(possible > 0 ? pixels / possible : 0.0);
+    s.row_return_rate.push_back(possible > 0 ? static_cast<double>(pixels) / possible : 0.0);
   }
   for (std::size_t c = 0; c < classes_.size(); ++c) {
     const ClassAccumulator& acc = classes_[c];
@@ -107,7 +109,7 @@ DatasetStatistics DatasetStatisticsAccumulator::finish() const {
     cs.name = schema_.learningName(cs.learning_id);
     cs.thing = schema_.isThing(cs.learning_id);
     cs.points = acc.points;
-    cs.share = points_ ? static_cast<double>(acc.points) / points_ : 0.0;
+    cs.share = ratioOrZero(acc.points, points_);
     cs.range = acc.range.describe();
     cs.remission = acc.remission.describe();
     cs.height = acc.height.describe();

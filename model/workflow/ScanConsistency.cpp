@@ -6,6 +6,7 @@
 
 #include "model/annotation/MovingClasses.h"
 #include "model/annotation/PointComponents.h"
+#include "model/core/Ratio.h"
 #include "model/workflow/VoxelNeighbourhood.h"
 
 namespace lps {
@@ -231,7 +232,7 @@ class ScanChecker {
 
   void unlabelledShare(std::vector<uint32_t> unlabelled) {
     if (labels_.size() == 0) return;
-    const double share = static_cast<double>(unlabelled.size()) / labels_.size();
+    const double share = ratioOrZero(unlabelled.size(), labels_.size());
     if (share <= o_.max_unlabelled_share) return;
     std::ostringstream detail;
     detail.precision(3);

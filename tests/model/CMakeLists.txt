@@ -9,6 +9,7 @@ lps_add_gtest(test_model_foundation
     test_projection_exactness.cpp
     test_knn_exactness.cpp
     test_result.cpp
+    test_ratio.cpp
   LIBS lps_model LABELS unit data)
 
 # PNG bytes from model/ (OpenCV is private to lps_model; the test decodes with OpenCV itself).
