@@ -21,6 +21,7 @@ enum class Material : uint8_t {
   kFenceLattice,
   kFenceMetal,
   kFoliage,
+  kDenseFoliage,
   kBark,
   kPoleMetal,
   kSignFace,
