@@ -20,21 +20,17 @@ constexpr std::array<SurfaceMaterial, static_cast<std::size_t>(Material::kCount)
     {0.28f, 0.06f, 0.07f, 0.01f, 0.01f, 0.4f, 0.f, 0.02f},     // lattice fence
     {0.24f, 0.08f, 0.08f, 0.02f, 0.f, 0.7f, 0.f, 0.05f},       // metal railing: thin bars
     {0.31f, 0.04f, 0.09f, 0.03f, 0.05f, 0.25f, 0.25f, 0.02f},  // foliage: porous
-    // Trimmed hedges and garden shrubs: dense leaves return close to their surface. Real low
-    // vegetation of 00/0-2 is about as rough as sim fences (local surface variation 0.087),
-    // loose crowns twice that.
-    {0.31f, 0.04f, 0.09f, 0.03f, 0.015f, 0.06f, 0.04f, 0.02f},
-    {0.27f, 0.03f, 0.07f, 0.01f, 0.01f, 0.f, 0.f, 0.04f},  // bark
-    {0.24f, 0.05f, 0.08f, 0.01f, 0.f, 0.f, 0.f, 0.25f},    // pole metal
-    {0.34f, 0.12f, 0.15f, 0.01f, 0.f, 0.f, 0.f, 0.02f},    // sign face (some retroreflective)
-    {0.24f, 0.08f, 0.06f, 0.02f, 0.f, 0.f, 0.f, 0.4f},     // car paint: often black
-    {0.06f, 0.02f, 0.03f, 0.50f, 0.f, 0.f, 0.f, 0.8f},     // car glass
-    {0.06f, 0.02f, 0.03f, 0.02f, 0.f, 0.f, 0.f, 0.6f},     // tyre
-    {0.88f, 0.05f, 0.06f, 0.f, 0.f, 0.f, 0.f, 0.f},        // licence plate: retroreflective
-    {0.60f, 0.10f, 0.08f, 0.f, 0.f, 0.f, 0.f, 0.f},        // tail light reflector
-    {0.24f, 0.08f, 0.06f, 0.01f, 0.01f, 0.f, 0.f, 0.1f},   // clothing
-    {0.30f, 0.05f, 0.05f, 0.01f, 0.f, 0.f, 0.f, 0.05f},    // skin
-    {0.20f, 0.06f, 0.06f, 0.05f, 0.f, 0.f, 0.f, 0.2f},     // bike frame: thin, often missed
+    {0.27f, 0.03f, 0.07f, 0.01f, 0.01f, 0.f, 0.f, 0.04f},      // bark
+    {0.24f, 0.05f, 0.08f, 0.01f, 0.f, 0.f, 0.f, 0.25f},        // pole metal
+    {0.34f, 0.12f, 0.15f, 0.01f, 0.f, 0.f, 0.f, 0.02f},        // sign face (some retroreflective)
+    {0.24f, 0.08f, 0.06f, 0.02f, 0.f, 0.f, 0.f, 0.4f},         // car paint: often black
+    {0.06f, 0.02f, 0.03f, 0.50f, 0.f, 0.f, 0.f, 0.8f},         // car glass
+    {0.06f, 0.02f, 0.03f, 0.02f, 0.f, 0.f, 0.f, 0.6f},         // tyre
+    {0.88f, 0.05f, 0.06f, 0.f, 0.f, 0.f, 0.f, 0.f},            // licence plate: retroreflective
+    {0.60f, 0.10f, 0.08f, 0.f, 0.f, 0.f, 0.f, 0.f},            // tail light reflector
+    {0.24f, 0.08f, 0.06f, 0.01f, 0.01f, 0.f, 0.f, 0.1f},       // clothing
+    {0.30f, 0.05f, 0.05f, 0.01f, 0.f, 0.f, 0.f, 0.05f},        // skin
+    {0.20f, 0.06f, 0.06f, 0.05f, 0.f, 0.f, 0.f, 0.2f},         // bike frame: thin, often missed
 }};
 
 }  // namespace

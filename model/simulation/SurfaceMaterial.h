@@ -21,7 +21,6 @@ enum class Material : uint8_t {
   kFenceLattice,
   kFenceMetal,
   kFoliage,
-  kDenseFoliage,
   kBark,
   kPoleMetal,
   kSignFace,

@@ -129,10 +129,8 @@ class StreetBuilder {
   void addBuilding(const Frontage& f, double u0, double u1, double v0, double v1, double height);
   void addTree(double x, double y, double scale);
   void addConifer(double x, double y, double scale);
-  // Garden shrubs and hedges are trimmed (dense foliage); undergrowth and field hedgerows not.
-  void addBush(const Frontage& f, double u, double v, Material leaves = Material::kDenseFoliage);
-  void addHedge(const Frontage& f, double u0, double u1, double v,
-                Material leaves = Material::kDenseFoliage);
+  void addBush(const Frontage& f, double u, double v);
+  void addHedge(const Frontage& f, double u0, double u1, double v);
   void addFence(const Frontage& f, double u0, double u1, double v);
   void addWall(const Frontage& f, double u0, double u1, double v);
   void addPole(double x, double y, double radius, double height);

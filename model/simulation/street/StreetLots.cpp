@@ -134,13 +134,10 @@ void StreetBuilder::streetTrees(const Frontage& verge, int side, double x0, doub
     if (!nearCrossing(x, 3.0)) addTree(x, y, rng_.uniform(0.8, 1.15));
   }
   if (verge_[side] > 0) {
-    // Planted shrubs in town, wild ones along country roads.
-    const Material leaves =
-        kind_ == StreetKind::kCountryRoad ? Material::kFoliage : Material::kDenseFoliage;
     for (double u = rng_.uniform(1, 6); u < x1 - x0 - 1; u += rng_.uniform(3, 9)) {
-      if (!nearCrossing(x0 + u, 2.0)) addBush(verge, u, 0.5 * verge_[side], leaves);
+      if (!nearCrossing(x0 + u, 2.0)) addBush(verge, u, 0.5 * verge_[side]);
     }
-    if (kind_ == StreetKind::kCountryRoad && rng_.chance(0.85)) {
+    if (kind_ == StreetKind::kCountryRoad && rng_.chance(0.5)) {
       // Crash barrier at the edge of the shoulder.
       Frontage rail{{x0, s * (curb_ + 0.3)}, {1, 0}, {0, s}, x1 - x0};
       const float steel = drawReflectivity(Material::kFenceMetal, rng_);
@@ -226,9 +223,7 @@ double StreetBuilder::frontBoundary(const Frontage& f, double u0, double u1, dou
   for (const auto& [a, b] : {std::pair<double, double>{u0 + 0.2, gate},
                              std::pair<double, double>{gate + 1.5, u1 - 0.2}}) {
     if (b - a < 0.5) continue;
-    // KITTI 00's front gardens are hedged: a band at the back of the sidewalk that was a fence
-    // two times in three taught the network to call real hedges fence.
-    if (pick < 0.45) {
+    if (pick < 0.2) {
       addHedge(f, a, b, v + 0.3);
     } else if (pick < 0.85) {
       addFence(f, a, b, v + 0.1);
@@ -326,10 +321,10 @@ void StreetBuilder::fieldLot(const Frontage& f, double u0, double u1, double max
   if (pick < 0.6) {
     addFence(f, u0 + 0.2, u1 - 0.2, 0.4);
   } else if (pick < 0.9) {
-    addHedge(f, u0 + 0.2, u1 - 0.2, 0.6, Material::kFoliage);
+    addHedge(f, u0 + 0.2, u1 - 0.2, 0.6);
   }
   for (int i = rng_.integer(0, 3); i > 0; --i) {
-    addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(2.0, max_depth), Material::kFoliage);
+    addBush(f, rng_.uniform(u0 + 1, u1 - 1), rng_.uniform(2.0, max_depth));
   }
   // A tree line or the edge of a wood closes the view at the back of the field.
   const double back = rng_.uniform(25.0, 55.0);
@@ -349,7 +344,7 @@ void StreetBuilder::woodlandLot(const Frontage& f, double u0, double u1, double 
   if (rng_.chance(0.35)) addFence(f, u0 + 0.2, u1 - 0.2, 0.3);
   // Undergrowth along the edge, then trees in loose rows.
   for (double u = u0 + rng_.uniform(0.3, 1.5); u < u1 - 0.5; u += rng_.uniform(1.2, 3.0)) {
-    addBush(f, u, rng_.uniform(0.8, 2.5), Material::kFoliage);
+    addBush(f, u, rng_.uniform(0.8, 2.5));
   }
   for (double v = rng_.uniform(2.0, 4.0); v < 1.6 * max_depth; v += rng_.uniform(3.0, 5.5)) {
     for (double u = u0 + rng_.uniform(0.5, 3.0); u < u1 - 0.5; u += rng_.uniform(3.0, 5.5)) {

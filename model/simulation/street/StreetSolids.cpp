@@ -143,27 +143,22 @@ void StreetBuilder::addConifer(double x, double y, double scale) {
   }
 }
 
-void StreetBuilder::addBush(const Frontage& f, double u, double v, Material leaves) {
+void StreetBuilder::addBush(const Frontage& f, double u, double v) {
   const Eigen::Vector2d p = at(f, u, v);
   const double r = rng_.uniform(0.5, 1.5), h = rng_.uniform(0.5, 1.4);
   addStatic(ScenePrimitive::ellipsoid(V(p.x(), p.y(), 0.6 * h), V(r, r * rng_.uniform(0.7, 1.3), h),
-                                      rng_.uniform(0, kPi), kVegetation, leaves,
-                                      drawReflectivity(leaves, rng_)));
+                                      rng_.uniform(0, kPi), kVegetation, Material::kFoliage,
+                                      drawReflectivity(Material::kFoliage, rng_)));
 }
 
-void StreetBuilder::addHedge(const Frontage& f, double u0, double u1, double v, Material leaves) {
-  // A narrower core with lumps bulging out of its sides and top: a box's flat face read as a
-  // fence to the network (real hedges are uneven at the scale of a metre).
-  const double h = rng_.uniform(0.7, 1.7), half_w = rng_.uniform(0.35, 0.7);
-  const float reflectivity = drawReflectivity(leaves, rng_);
-  frontBox(f, u0, u1, v - 0.7 * half_w, v + 0.7 * half_w, 0.0, 0.85 * h, kVegetation, leaves,
-           reflectivity);
-  for (double u = u0 + 0.3; u < u1 - 0.3; u += rng_.uniform(0.5, 0.9)) {
-    const Eigen::Vector2d p = at(f, u, v + rng_.normal(0.0, 0.06));
-    const V radii(rng_.uniform(0.45, 0.8), half_w * rng_.uniform(0.85, 1.2),
-                  h * rng_.uniform(0.35, 0.55));
-    addStatic(ScenePrimitive::ellipsoid(V(p.x(), p.y(), h * rng_.uniform(0.5, 0.7)), radii,
-                                        yawOf(f), kVegetation, leaves, reflectivity));
+void StreetBuilder::addHedge(const Frontage& f, double u0, double u1, double v) {
+  const double h = rng_.uniform(0.9, 2.2), half_w = rng_.uniform(0.35, 0.7);
+  const float leaves = drawReflectivity(Material::kFoliage, rng_);
+  frontBox(f, u0, u1, v - half_w, v + half_w, 0.0, h, kVegetation, Material::kFoliage, leaves);
+  for (double u = u0 + 0.6; u < u1 - 0.6; u += rng_.uniform(1.0, 2.0)) {
+    const Eigen::Vector2d p = at(f, u, v);
+    addStatic(ScenePrimitive::ellipsoid(V(p.x(), p.y(), h), V(0.7, half_w, 0.25), yawOf(f),
+                                        kVegetation, Material::kFoliage, leaves));
   }
 }
 
