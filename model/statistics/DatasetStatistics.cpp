@@ -98,10 +98,9 @@ DatasetStatistics DatasetStatisticsAccumulator::finish() const {
   s.rows = static_cast<int>(row_pixels_.size());
   s.columns = columns_;
   s.measured_with = options_;
-  for (std::uint64_t pixels : row_pixels_) {
-    const double possible = static_cast<double>(s.scans) * columns_;
-    s.row_return_rate.push_back(possible > 0 ? static_cast<double>(pixels) / possible : 0.0);
-  }
+  const double possible = static_cast<double>(s.scans) * columns_;  // pixels of one row
+  for (std::uint64_t pixels : row_pixels_)
+    s.row_return_rate.push_back(ratioOrZero(pixels, possible));
   for (std::size_t c = 0; c < classes_.size(); ++c) {
     const ClassAccumulator& acc = classes_[c];
     ClassStatistics cs;
